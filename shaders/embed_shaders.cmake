@@ -1,0 +1,13 @@
+# Turns every shaders/*.glsl into a raw string constant in one generated header.
+file(GLOB files "${IN_DIR}/*.glsl")
+list(SORT files)
+set(content "// Generated from shaders/*.glsl by cmake/embed_shaders.cmake. Do not edit.\n#pragma once\n")
+foreach(f ${files})
+  get_filename_component(name "${f}" NAME_WE)
+  get_filename_component(ext "${f}" EXT)
+  string(REPLACE "." "_" ext "${ext}")
+  file(READ "${f}" src)
+  string(APPEND content "inline constexpr const char* shader_${name}${ext} = R\"GLSL(${src})GLSL\";\n")
+endforeach()
+file(WRITE "${OUT}.tmp" "${content}")
+file(RENAME "${OUT}.tmp" "${OUT}")
