@@ -1,0 +1,24 @@
+// Rays against the mesh: for picking and for snapping a widget into the middle of a limb.
+#pragma once
+#include "core/mesh/mesh.h"
+
+#include <optional>
+#include <vector>
+
+namespace rs {
+
+struct Ray {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // unit length
+};
+
+// Distances t > 0 along the ray of every triangle it crosses, sorted ascending
+// (Moller-Trumbore, both faces counted).
+std::vector<float> ray_hits(const Mesh& mesh, const Ray& ray);
+
+// The point halfway between where the ray enters the mesh and where it leaves it again (the
+// first two surface hits): the middle of the limb under the cursor. nullopt when the ray
+// misses, or when it touches the surface only once (an open mesh seen edge-on).
+std::optional<glm::vec3> middle_under_ray(const Mesh& mesh, const Ray& ray);
+
+}  // namespace rs

@@ -1,0 +1,221 @@
+// glTF 2.0 reader: every triangle primitive of every mesh node in the default scene, with the
+// node world transforms applied. A skinned file comes in its bind pose (its mesh node's world
+// transform applied, as the files in shared/assets are authored); its skin is set aside.
+#include "core/io/input_error.h"
+#include "core/io/mesh_load.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cstring>
+
+namespace rs {
+
+namespace {
+
+// Keeps images encoded (as in the file) instead of decoding them: an export carries the
+// original bytes, and loading stays fast.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+std::string one_line(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text;
+}
+
+glm::mat4 local_matrix(const tinygltf::Node& node) {
+    if (node.matrix.size() == 16) {
+        glm::dmat4 m = glm::make_mat4(node.matrix.data());
+        return glm::mat4(m);
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (node.translation.size() == 3)
+        t = glm::translate(glm::mat4(1.0f), glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+    if (node.rotation.size() == 4)
+        r = glm::mat4_cast(glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2])));
+    if (node.scale.size() == 3)
+        s = glm::scale(glm::mat4(1.0f), glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+    return t * r * s;
+}
+
+// Reads accessor element `i` component-wise as floats (handles normalized integer types).
+class AccessorReader {
+public:
+    AccessorReader(const tinygltf::Model& model, int accessor_index, const std::string& path)
+        : accessor_(model.accessors.at(accessor_index)) {
+        if (accessor_.bufferView < 0 || accessor_.bufferView >= int(model.bufferViews.size()))
+            throw InputError(path, "accessor " + std::to_string(accessor_index) + " has no buffer view");
+        const tinygltf::BufferView& view = model.bufferViews[accessor_.bufferView];
+        const tinygltf::Buffer& buffer = model.buffers.at(view.buffer);
+        components_ = tinygltf::GetNumComponentsInType(accessor_.type);
+        component_size_ = tinygltf::GetComponentSizeInBytes(accessor_.componentType);
+        if (components_ <= 0 || component_size_ <= 0)
+            throw InputError(path, "accessor " + std::to_string(accessor_index) + " has an unknown type");
+        stride_ = view.byteStride ? view.byteStride : size_t(components_ * component_size_);
+        const size_t start = view.byteOffset + accessor_.byteOffset;
+        const size_t need = accessor_.count ? start + stride_ * (accessor_.count - 1) + components_ * component_size_ : start;
+        if (need > buffer.data.size() || view.byteOffset + view.byteLength > buffer.data.size())
+            throw InputError(path, "accessor " + std::to_string(accessor_index) + " reads past the end of its buffer (truncated file?)");
+        data_ = buffer.data.data() + start;
+    }
+    size_t count() const { return accessor_.count; }
+    int components() const { return components_; }
+
+    float get(size_t i, int c) const {
+        const unsigned char* p = data_ + i * stride_ + c * component_size_;
+        switch (accessor_.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return accessor_.normalized ? *p / 255.0f : *p;
+            case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return accessor_.normalized ? std::max(v / 127.0f, -1.0f) : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return accessor_.normalized ? v / 65535.0f : v; }
+            case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return accessor_.normalized ? std::max(v / 32767.0f, -1.0f) : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return float(v); }
+        }
+        return 0.0f;
+    }
+    uint32_t get_index(size_t i) const {
+        const unsigned char* p = data_ + i * stride_;
+        switch (accessor_.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return v; }
+            default: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+        }
+    }
+
+private:
+    const tinygltf::Accessor& accessor_;
+    const unsigned char* data_ = nullptr;
+    size_t stride_ = 0;
+    int components_ = 0, component_size_ = 0;
+};
+
+struct GltfReader {
+    const tinygltf::Model& model;
+    const std::string& path;
+    Mesh mesh;
+
+    void read_primitive(const tinygltf::Primitive& prim, const glm::mat4& world) {
+        if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) return;  // points/lines/strips: not a surface we rig
+        const auto pos_it = prim.attributes.find("POSITION");
+        if (pos_it == prim.attributes.end()) return;
+        AccessorReader pos(model, pos_it->second, path);
+        const uint32_t base = uint32_t(mesh.positions.size());
+        const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
+        for (size_t i = 0; i < pos.count(); ++i)
+            mesh.positions.push_back(glm::vec3(world * glm::vec4(pos.get(i, 0), pos.get(i, 1), pos.get(i, 2), 1.0f)));
+        read_normals(prim, normal_matrix, base, pos.count());
+        read_uvs(prim, base, pos.count());
+        Primitive out{uint32_t(mesh.indices.size()), 0, prim.material};
+        const bool flip = glm::determinant(glm::mat3(world)) < 0.0f;  // mirrored node: keep CCW outward
+        if (prim.indices >= 0) {
+            AccessorReader idx(model, prim.indices, path);
+            for (size_t i = 0; i + 2 < idx.count(); i += 3) push_triangle(base, idx.get_index(i), idx.get_index(i + 1), idx.get_index(i + 2), flip);
+        } else {
+            for (uint32_t i = 0; i + 2 < pos.count(); i += 3) push_triangle(base, i, i + 1, i + 2, flip);
+        }
+        out.index_count = uint32_t(mesh.indices.size()) - out.first_index;
+        mesh.primitives.push_back(out);
+    }
+
+    void push_triangle(uint32_t base, uint32_t a, uint32_t b, uint32_t c, bool flip) {
+        mesh.indices.push_back(base + a);
+        mesh.indices.push_back(base + (flip ? c : b));
+        mesh.indices.push_back(base + (flip ? b : c));
+    }
+
+    void read_normals(const tinygltf::Primitive& prim, const glm::mat3& m, uint32_t base, size_t count) {
+        const auto it = prim.attributes.find("NORMAL");
+        // Normals are all-or-nothing across primitives; a gap is filled by compute_normals later.
+        if (it == prim.attributes.end()) { mesh.normals.clear(); missing_normals = true; return; }
+        if (missing_normals) return;
+        AccessorReader n(model, it->second, path);
+        if (n.count() != count) throw InputError(path, "NORMAL count differs from POSITION count");
+        mesh.normals.resize(base);
+        for (size_t i = 0; i < count; ++i) {
+            const glm::vec3 v = m * glm::vec3(n.get(i, 0), n.get(i, 1), n.get(i, 2));
+            const float len = glm::length(v);
+            mesh.normals.push_back(len > 0.0f ? v / len : glm::vec3(0, 1, 0));
+        }
+    }
+
+    void read_uvs(const tinygltf::Primitive& prim, uint32_t base, size_t count) {
+        const auto it = prim.attributes.find("TEXCOORD_0");
+        mesh.uvs.resize(base, glm::vec2(0.0f));
+        if (it == prim.attributes.end()) { mesh.uvs.resize(base + count, glm::vec2(0.0f)); return; }
+        AccessorReader uv(model, it->second, path);
+        for (size_t i = 0; i < count; ++i) mesh.uvs.push_back(glm::vec2(uv.get(i, 0), uv.get(i, 1)));
+    }
+
+    void visit(int node_index, const glm::mat4& parent, int depth) {
+        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > 256)
+            throw InputError(path, "node " + std::to_string(node_index) + " is out of range or the node tree has a cycle");
+        const tinygltf::Node& node = model.nodes[node_index];
+        const glm::mat4 world = parent * local_matrix(node);
+        if (node.mesh >= 0) {
+            if (node.mesh >= int(model.meshes.size())) throw InputError(path, "node " + std::to_string(node_index) + " uses a mesh that does not exist");
+            for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) read_primitive(prim, world);
+        }
+        for (int child : node.children) visit(child, world, depth + 1);
+    }
+
+    void read_materials() {
+        for (const tinygltf::Material& m : model.materials) {
+            Material out;
+            out.name = m.name;
+            const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+            if (f.size() == 4) out.base_color = glm::vec4(f[0], f[1], f[2], f[3]);
+            const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
+            if (tex >= 0 && tex < int(model.textures.size())) out.base_color_texture = model.textures[tex].source;
+            mesh.materials.push_back(out);
+        }
+        for (const tinygltf::Image& img : model.images)
+            mesh.textures.push_back({img.name, img.mimeType, img.image});
+    }
+
+    bool missing_normals = false;
+};
+
+}  // namespace
+
+Mesh read_gltf(const std::string& path) {
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(keep_encoded_image, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool binary = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
+    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                           : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!ok) throw InputError(path, "not a readable glTF file (" + one_line(err.empty() ? "unknown error" : err) + ")");
+
+    GltfReader reader{model, path, {}};
+    reader.read_materials();
+    std::vector<int> roots;
+    if (!model.scenes.empty()) {
+        const int scene = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
+        roots = model.scenes[scene].nodes;
+    } else {
+        // No scene: every node that is no one's child is a root.
+        std::vector<bool> is_child(model.nodes.size(), false);
+        for (const auto& n : model.nodes)
+            for (int c : n.children)
+                if (c >= 0 && c < int(is_child.size())) is_child[c] = true;
+        for (int i = 0; i < int(model.nodes.size()); ++i)
+            if (!is_child[i]) roots.push_back(i);
+    }
+    for (int root : roots) reader.visit(root, glm::mat4(1.0f), 0);
+    if (reader.missing_normals) reader.mesh.normals.clear();
+    for (Primitive& p : reader.mesh.primitives)
+        if (p.material >= int(reader.mesh.materials.size())) p.material = -1;
+    return std::move(reader.mesh);
+}
+
+}  // namespace rs

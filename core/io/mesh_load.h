@@ -1,0 +1,24 @@
+// Loading a character mesh from glTF 2.0 (.gltf, .glb) or, through OpenMesh's reader, from
+// OBJ, PLY, OFF and STL. Every problem is an InputError naming the file.
+#pragma once
+#include "core/mesh/axes.h"
+#include "core/mesh/mesh.h"
+
+#include <string>
+
+namespace rs {
+
+// Loads, rotates into RigStudio's frame by `axes`, validates, and fills normals if missing.
+Mesh load_mesh(const std::string& path, const Axes& axes = {});
+
+// Format readers (file frame, not validated). Used by load_mesh.
+Mesh read_gltf(const std::string& path);
+Mesh read_with_openmesh(const std::string& path);
+
+// Throws InputError for a mesh no tool should accept: no triangles, indices out of range,
+// NaN or infinite coordinates.
+void validate_mesh(const Mesh& mesh, const std::string& path);
+
+bool is_mesh_extension(const std::string& path);  // .gltf .glb .obj .ply .off .stl
+
+}  // namespace rs
