@@ -1,0 +1,115 @@
+#include "core/project/project.h"
+
+#include "core/io/atomic_write.h"
+#include "core/io/input_error.h"
+#include "core/io/json_util.h"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace rs {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+Side parse_side(const std::string& s, const std::string& file) {
+    if (s == "L") return Side::Left;
+    if (s == "R") return Side::Right;
+    if (s == "C") return Side::Center;
+    throw InputError(file, "unknown side '" + s + "' (use L, R or C)");
+}
+
+json widget_json(const Widget& w) {
+    json j = {{"name", w.def.name}, {"parent", w.def.parent}, {"module", w.def.module},
+              {"side", side_name(w.def.side)}, {"position", vec3_json(w.position)}};
+    if (!w.def.mirror.empty()) j["mirror"] = w.def.mirror;
+    if (w.def.pivot_only) j["pivot"] = true;
+    return j;
+}
+
+Widget widget_from_json(const json& j, const std::string& file) {
+    if (!j.is_object() || !j.contains("name") || !j["name"].is_string())
+        throw InputError(file, "a widget has no name");
+    Widget w;
+    w.def.name = j["name"].get<std::string>();
+    w.def.parent = j.value("parent", "");
+    w.def.module = j.value("module", "");
+    w.def.mirror = j.value("mirror", "");
+    w.def.side = parse_side(j.value("side", "C"), file);
+    w.def.pivot_only = j.value("pivot", false);
+    w.position = read_vec3(j.value("position", json()), file, "widget '" + w.def.name + "' position");
+    return w;
+}
+
+std::string relative_mesh_path(const std::string& mesh, const std::string& project_path) {
+    if (mesh.empty()) return mesh;
+    const fs::path base = fs::absolute(project_path).parent_path();
+    return fs::absolute(mesh).lexically_normal().lexically_relative(base).generic_string();
+}
+
+}  // namespace
+
+bool is_project_path(const std::string& path) {
+    const std::string ext = ".rig.json";
+    return path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+std::string project_to_json(const Project& p, const std::string& project_path) {
+    json widgets = json::array();
+    for (const Widget& w : p.widgets.widgets) widgets.push_back(widget_json(w));
+    json j = {
+        {"format", "rigstudio-project"},
+        {"version", kFormatVersion},
+        {"mesh", relative_mesh_path(p.mesh_path, project_path)},
+        {"axes", {{"front", p.axes.front}, {"up", p.axes.up}}},
+        {"template", p.template_name},
+        {"options", {{"mirror", p.widgets.mirror.enabled},
+                     {"centre_on_plane", p.widgets.mirror.centre_on_plane},
+                     {"xray", p.options.xray}}},
+        {"widgets", widgets},
+    };
+    return j.dump(2) + "\n";
+}
+
+Project project_from_json(const std::string& text, const std::string& file) {
+    const json j = parse_json(text, file);
+    if (!j.is_object() || j.value("format", "") != "rigstudio-project")
+        throw InputError(file, "not a RigStudio project (no \"format\": \"rigstudio-project\")");
+    if (j.value("version", 0) > kFormatVersion)
+        throw InputError(file, "made by a newer RigStudio (format version " + std::to_string(j.value("version", 0)) + ")");
+    Project p;
+    const std::string mesh = j.value("mesh", "");
+    if (!mesh.empty()) p.mesh_path = (fs::absolute(file).parent_path() / mesh).lexically_normal().string();
+    if (j.contains("axes")) {
+        p.axes.front = j["axes"].value("front", "+Z");
+        p.axes.up = j["axes"].value("up", "+Y");
+    }
+    p.template_name = j.value("template", "");
+    const json options = j.value("options", json::object());
+    p.widgets.mirror.enabled = options.value("mirror", true);
+    p.widgets.mirror.centre_on_plane = options.value("centre_on_plane", true);
+    p.options.xray = options.value("xray", true);
+    if (!j.contains("widgets") || !j["widgets"].is_array() || j["widgets"].empty())
+        throw InputError(file, "the project has no widgets");
+    for (const json& w : j["widgets"]) p.widgets.widgets.push_back(widget_from_json(w, file));
+    p.widgets.rebuild_index();
+    for (const Widget& w : p.widgets.widgets) {
+        if (!w.def.parent.empty() && p.widgets.find(w.def.parent) < 0)
+            throw InputError(file, "widget '" + w.def.name + "' has parent '" + w.def.parent + "', which does not exist");
+        if (!w.def.mirror.empty() && p.widgets.find(w.def.mirror) < 0)
+            throw InputError(file, "widget '" + w.def.name + "' has mirror '" + w.def.mirror + "', which does not exist");
+    }
+    return p;
+}
+
+void save_project(const Project& project, const std::string& path) {
+    write_file_atomic(path, project_to_json(project, path));
+}
+
+Project load_project(const std::string& path) {
+    return project_from_json(read_text_file(path), path);
+}
+
+}  // namespace rs

@@ -1,0 +1,33 @@
+// A RigStudio project: the inputs of a rig (mesh path, axes, template, every widget, options).
+// The rig itself is rebuilt from these; nothing derived is stored. Saved as .rig.json.
+#pragma once
+#include "core/mesh/axes.h"
+#include "core/mesh/mesh.h"
+#include "core/widgets/widget_set.h"
+
+#include <string>
+
+namespace rs {
+
+struct ProjectOptions {
+    bool xray = true;  // see-through mesh so widgets inside the body stay visible
+};
+
+struct Project {
+    std::string mesh_path;      // absolute (or as given); stored relative to the project file
+    Axes axes;
+    std::string template_name;  // "biped", "quadruped", ...
+    WidgetSet widgets;          // includes added parts; mirror options live here
+    ProjectOptions options;
+};
+
+// The JSON text of a project saved at `project_path` (the mesh path is made relative to it).
+std::string project_to_json(const Project& project, const std::string& project_path);
+Project project_from_json(const std::string& text, const std::string& project_path);
+
+void save_project(const Project& project, const std::string& path);  // atomic
+Project load_project(const std::string& path);                       // InputError on bad input
+
+bool is_project_path(const std::string& path);  // ends with .rig.json
+
+}  // namespace rs

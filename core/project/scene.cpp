@@ -1,0 +1,41 @@
+#include "core/project/scene.h"
+
+#include "core/io/input_error.h"
+#include "core/io/mesh_load.h"
+#include "core/io/widgets_file.h"
+
+namespace rs {
+
+std::string guess_template(const Bounds& bounds) {
+    const glm::vec3 size = bounds.size();
+    return size.z > 0.9f * size.y ? "quadruped" : "biped";
+}
+
+std::string bundled_sample(const std::string& name) {
+    const char* env = std::getenv("RIGSTUDIO_ASSETS");
+    return std::string(env && *env ? env : RIGSTUDIO_ASSET_DIR) + "/samples/" + name + ".glb";
+}
+
+Scene open_scene(const std::string& path, const OpenOptions& options) {
+    Scene scene;
+    if (is_project_path(path)) {
+        scene.project = load_project(path);
+        scene.project_path = path;
+        if (options.axes) scene.project.axes = *options.axes;
+        if (scene.project.mesh_path.empty()) throw InputError(path, "the project names no mesh");
+        scene.mesh = load_mesh(scene.project.mesh_path, scene.project.axes);
+        scene.bounds = compute_bounds(scene.mesh);
+    } else {
+        scene.project.mesh_path = path;
+        scene.project.axes = options.axes.value_or(Axes{});
+        scene.mesh = load_mesh(path, scene.project.axes);
+        scene.bounds = compute_bounds(scene.mesh);
+        scene.project.template_name = options.template_name.value_or(guess_template(scene.bounds));
+        const WidgetTemplate t = load_template(template_path(scene.project.template_name));
+        scene.project.widgets = place_template(t, scene.bounds);
+    }
+    if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);
+    return scene;
+}
+
+}  // namespace rs
