@@ -1,0 +1,113 @@
+#include "app/commands.h"
+#include "app/command_make_samples.h"
+
+#include "core/io/input_error.h"
+#include "core/io/widgets_file.h"
+#include "core/project/scene.h"
+#include "render/gl_context.h"
+#include "render/offscreen.h"
+#include "ui/app_window.h"
+
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+
+namespace rs {
+
+const std::set<std::string> kOpenOptions = {"--template", "--widgets", "--front", "--up"};
+
+namespace {
+
+std::set<std::string> with_open_options(std::set<std::string> extra) {
+    extra.insert(kOpenOptions.begin(), kOpenOptions.end());
+    return extra;
+}
+
+int report_error(const std::exception& e) {
+    std::fprintf(stderr, "rigstudio: %s\n", e.what());
+    return 1;
+}
+
+}  // namespace
+
+OpenOptions open_options_from(const Args& args) {
+    OpenOptions o;
+    if (args.has("--template")) o.template_name = args.get("--template");
+    if (args.has("--front") || args.has("--up")) o.axes = Axes{args.get("--front", "+Z"), args.get("--up", "+Y")};
+    o.widgets_file = args.get("--widgets");
+    return o;
+}
+
+std::string input_file(const Args& args) {
+    if (args.positional.size() > 1) throw UsageError("expected one FILE, got " + std::to_string(args.positional.size()));
+    return args.positional.empty() ? bundled_sample("quadruped") : args.positional[0];
+}
+
+int command_render(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view"}), {"--no-xray"});
+    if (args.positional.size() != 1) throw UsageError("render needs one FILE");
+    if (!args.has("--out")) throw UsageError("render needs --out IMAGE.png");
+    int width = 1280, height = 720;
+    if (args.has("--size")) parse_size(args.get("--size"), width, height);
+    View view = View::Persp;
+    if (args.has("--view") && !parse_view(args.get("--view"), view))
+        throw UsageError("--view must be front, side, top or persp");
+    try {
+        const Scene scene = open_scene(args.positional[0], open_options_from(args));
+        GLFWwindow* window = create_gl_window(width, height, "rigstudio render", false);
+        {
+            SceneRenderer renderer;
+            renderer.set_mesh(scene.mesh);
+            Camera camera;
+            camera.set_view(view);
+            camera.frame(scene.bounds);
+            DrawOptions draw;
+            draw.xray = !args.has("--no-xray");
+            save_png(render_offscreen(renderer, scene.project.widgets, scene.bounds, camera, width, height, draw),
+                     args.get("--out"));
+        }
+        glfwDestroyWindow(window);
+        glfwTerminate();
+    } catch (const std::exception& e) {
+        return report_error(e);
+    }
+    std::printf("wrote %s\n", args.get("--out").c_str());
+    return 0;
+}
+
+int command_widgets(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, with_open_options({"--out"}), {});
+    if (args.positional.size() != 1) throw UsageError("widgets needs one FILE");
+    if (!args.has("--out")) throw UsageError("widgets needs --out WIDGETS.json");
+    try {
+        const Scene scene = open_scene(args.positional[0], open_options_from(args));
+        save_widgets_file(scene.project.widgets, scene.project.template_name, args.get("--out"));
+        std::printf("wrote %zu widgets (%s) to %s\n", scene.project.widgets.size(), scene.project.template_name.c_str(),
+                    args.get("--out").c_str());
+    } catch (const std::exception& e) {
+        return report_error(e);
+    }
+    return 0;
+}
+
+int command_gui(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, with_open_options({"--size"}), {});
+    GuiOptions gui;
+    gui.file = input_file(args);
+    gui.open = open_options_from(args);
+    if (args.has("--size")) parse_size(args.get("--size"), gui.width, gui.height);
+    return run_gui(gui);
+}
+
+}  // namespace rs
+
+namespace rs {
+
+int command_make_samples_cli(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, {"--out"}, {});
+    if (!args.positional.empty()) throw UsageError("make-samples takes no FILE");
+    if (!args.has("--out")) throw UsageError("make-samples needs --out DIR");
+    return run_make_samples(args.get("--out"));
+}
+
+}  // namespace rs

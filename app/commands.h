@@ -1,0 +1,24 @@
+// The command-line commands. Each returns the exit status: 0 success, 1 bad input, 2 bad usage.
+#pragma once
+#include "app/args.h"
+#include "core/project/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace rs {
+
+int command_render(const std::vector<std::string>& argv);
+int command_widgets(const std::vector<std::string>& argv);
+int command_gui(const std::vector<std::string>& argv);
+int command_make_samples_cli(const std::vector<std::string>& argv);
+
+// Options shared by every command that opens a mesh: --template, --widgets, --front, --up.
+extern const std::set<std::string> kOpenOptions;
+
+OpenOptions open_options_from(const Args& args);
+
+// The first positional argument, or the bundled quadruped sample when there is none.
+std::string input_file(const Args& args);
+
+}  // namespace rs

@@ -1,0 +1,58 @@
+// rigstudio: the GUI by default, or a headless command (render, widgets, make-samples).
+#include "app/commands.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage = R"(RigStudio - rig biped and quadruped characters in minutes.
+
+Usage:
+  rigstudio [FILE] [--template biped|quadruped] [--widgets WIDGETS.json] [--front AXIS] [--up AXIS]
+            [--size WxH]
+      Opens the app on a mesh (.glb .gltf .obj .ply .off .stl) or a project (.rig.json);
+      with no FILE, on the bundled quadruped sample.
+  rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray]
+      Draws the scene off-screen (works under Xvfb) and writes a PNG.
+  rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
+      Writes the placed widgets as JSON.
+  rigstudio make-samples --out DIR
+      Regenerates the bundled sample characters (biped.glb, quadruped.glb).
+
+Options for every command that opens a mesh:
+  --template NAME      widget template (default: guessed from the mesh's proportions)
+  --widgets FILE       take widget positions from a widgets JSON file
+  --front AXIS         the character's front in the file: +Z (default), -Z, +X, -X, +Y, -Y
+  --up AXIS            the file's up axis: +Y (default) or +Z
+
+  --help, --version    this text; the version
+Exit status: 0 success, 1 bad input, 2 bad usage.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    if (!args.empty() && args[0] == "--version") {
+        std::printf("rigstudio %s\n", RIGSTUDIO_VERSION);
+        return 0;
+    }
+    try {
+        const std::string command = args.empty() ? "" : args[0];
+        const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());
+        if (command == "render") return rs::command_render(rest);
+        if (command == "widgets") return rs::command_widgets(rest);
+        if (command == "make-samples") return rs::command_make_samples_cli(rest);
+        return rs::command_gui(args);
+    } catch (const rs::UsageError& e) {
+        std::fprintf(stderr, "rigstudio: %s (see rigstudio --help)\n", e.what());
+        return 2;
+    }
+}

@@ -1,0 +1,62 @@
+#include "render/gpu_mesh.h"
+
+#include <cmath>
+
+namespace rs {
+
+GpuMesh::~GpuMesh() {
+    if (vao_) {
+        glDeleteVertexArrays(1, &vao_);
+        glDeleteBuffers(2, vbo_);
+        glDeleteBuffers(1, &ebo_);
+    }
+}
+
+void GpuMesh::upload(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                     const std::vector<uint32_t>& indices) {
+    if (!vao_) {
+        glGenVertexArrays(1, &vao_);
+        glGenBuffers(2, vbo_);
+        glGenBuffers(1, &ebo_);
+    }
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[0]);
+    glBufferData(GL_ARRAY_BUFFER, positions.size() * sizeof(glm::vec3), positions.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[1]);
+    glBufferData(GL_ARRAY_BUFFER, normals.size() * sizeof(glm::vec3), normals.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(uint32_t), indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    count_ = GLsizei(indices.size());
+}
+
+void GpuMesh::draw() const {
+    if (!count_) return;
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void make_sphere(int rings, int segments, std::vector<glm::vec3>& positions, std::vector<uint32_t>& indices) {
+    positions.clear();
+    indices.clear();
+    for (int r = 0; r <= rings; ++r) {
+        const float theta = float(M_PI) * r / rings;
+        for (int s = 0; s <= segments; ++s) {
+            const float phi = 2.0f * float(M_PI) * s / segments;
+            positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+        }
+    }
+    const int row = segments + 1;
+    for (int r = 0; r < rings; ++r)
+        for (int s = 0; s < segments; ++s) {
+            const uint32_t a = r * row + s, b = a + row;
+            indices.insert(indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+        }
+}
+
+}  // namespace rs

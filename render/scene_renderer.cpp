@@ -1,0 +1,107 @@
+#include "render/scene_renderer.h"
+
+#include "render/widget_style.h"
+#include "shader_sources.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace rs {
+
+SceneRenderer::SceneRenderer()
+    : surface_(shader_mesh_vert_glsl, shader_mesh_frag_glsl), lines_(shader_line_vert_glsl, shader_line_frag_glsl) {
+    s_view_proj_ = surface_.uniform("u_view_proj");
+    s_model_ = surface_.uniform("u_model");
+    s_eye_ = surface_.uniform("u_eye");
+    s_color_ = surface_.uniform("u_color");
+    l_view_proj_ = lines_.uniform("u_view_proj");
+    std::vector<glm::vec3> pos;
+    std::vector<uint32_t> idx;
+    make_sphere(12, 20, pos, idx);
+    sphere_.upload(pos, pos, idx);  // a unit sphere's normals are its positions
+}
+
+void SceneRenderer::set_mesh(const Mesh& mesh) { mesh_.upload(mesh.positions, mesh.normals, mesh.indices); }
+
+void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
+                         const DrawOptions& o) {
+    glViewport(0, 0, width, height);
+    glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const glm::mat4 view_proj = camera.projection(float(width) / float(height)) * camera.view_matrix();
+
+    if (o.show_grid) draw_grid(bounds, view_proj);
+
+    surface_.use();
+    surface_.set(s_view_proj_, view_proj);
+    surface_.set(s_model_, glm::mat4(1.0f));
+    surface_.set(s_eye_, camera.eye());
+    glm::vec4 color = o.mesh_color;
+    if (o.xray) {
+        color.a = 0.35f;
+        glDepthMask(GL_FALSE);  // a see-through surface must not hide what is behind it
+    }
+    surface_.set(s_color_, color);
+    mesh_.draw();
+    glDepthMask(GL_TRUE);
+
+    if (o.show_widgets) {
+        if (o.xray) glClear(GL_DEPTH_BUFFER_BIT);  // widgets over the body, still sorted among themselves
+        draw_widgets(widgets, bounds, camera, view_proj, o.selected_widget);
+    }
+}
+
+void SceneRenderer::draw_grid(const Bounds& bounds, const glm::mat4& view_proj) {
+    // Spacing: the power of ten nearest a tenth of the character's size, so the grid reads as
+    // metres on a human and centimetres on a mouse.
+    const glm::vec3 s = bounds.size();
+    const float size = std::max({s.x, s.y, s.z, 1e-6f});
+    const float step = std::pow(10.0f, std::round(std::log10(size * 0.1f)));
+    const int n = int(std::ceil(size * 1.5f / step));
+    const float y = bounds.min.y;
+    const glm::vec3 c(0.0f, y, 0.0f);
+    batch_.clear();
+    for (int i = -n; i <= n; ++i) {
+        const glm::vec4 col = i == 0 ? glm::vec4(0.45f, 0.45f, 0.48f, 1.0f) : glm::vec4(0.30f, 0.31f, 0.33f, 1.0f);
+        batch_.add(c + glm::vec3(i * step, 0, -n * step), c + glm::vec3(i * step, 0, n * step), col);
+        batch_.add(c + glm::vec3(-n * step, 0, i * step), c + glm::vec3(n * step, 0, i * step), col);
+    }
+    lines_.use();
+    lines_.set(l_view_proj_, view_proj);
+    batch_.draw();
+}
+
+void SceneRenderer::draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
+                                 const glm::mat4& view_proj, int selected) {
+    batch_.clear();
+    for (size_t i = 0; i < widgets.size(); ++i) {
+        const Widget& w = widgets.widgets[i];
+        const int parent = widgets.find(w.def.parent);
+        if (parent >= 0) batch_.add(w.position, widgets.widgets[parent].position, widget_colors::link);
+        // The two rings: one horizontal, one facing front, slightly larger than the sphere.
+        const float r = widget_radius(bounds, w.def) * 1.45f;
+        const glm::vec4 ring = widget_color(widgets, int(i), selected) * glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
+        batch_.add_circle(w.position, {1, 0, 0}, {0, 0, 1}, r, ring, 24);
+        batch_.add_circle(w.position, {1, 0, 0}, {0, 1, 0}, r, ring, 24);
+    }
+    lines_.use();
+    lines_.set(l_view_proj_, view_proj);
+    batch_.draw();
+
+    surface_.use();
+    surface_.set(s_view_proj_, view_proj);
+    surface_.set(s_eye_, camera.eye());
+    for (size_t i = 0; i < widgets.size(); ++i) {
+        const Widget& w = widgets.widgets[i];
+        const float r = widget_radius(bounds, w.def);
+        surface_.set(s_model_, glm::scale(glm::translate(glm::mat4(1.0f), w.position), glm::vec3(r)));
+        surface_.set(s_color_, widget_color(widgets, int(i), selected));
+        sphere_.draw();
+    }
+}
+
+}  // namespace rs

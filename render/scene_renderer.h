@@ -1,0 +1,42 @@
+// Draws what core holds: the shaded character (optionally see-through), the ground grid, and
+// the widget guides. Holds GPU copies only; the scene stays in core.
+#pragma once
+#include "core/mesh/mesh.h"
+#include "core/widgets/widget_set.h"
+#include "render/camera.h"
+#include "render/gpu_mesh.h"
+#include "render/line_batch.h"
+#include "render/shader.h"
+
+namespace rs {
+
+struct DrawOptions {
+    bool xray = true;          // see-through mesh; widgets drawn over it
+    bool show_widgets = true;
+    bool show_grid = true;
+    int selected_widget = -1;
+    glm::vec4 mesh_color{0.72f, 0.74f, 0.78f, 1.0f};
+    glm::vec3 background{0.20f, 0.21f, 0.23f};
+};
+
+class SceneRenderer {
+public:
+    SceneRenderer();  // needs a current GL 3.3 core context
+
+    void set_mesh(const Mesh& mesh);  // upload once per loaded mesh
+    // Draws into the bound framebuffer's viewport (x, y, width, height in GL pixels).
+    void draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
+              const DrawOptions& options);
+
+private:
+    void draw_grid(const Bounds& bounds, const glm::mat4& view_proj);
+    void draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
+                      const glm::mat4& view_proj, int selected);
+
+    ShaderProgram surface_, lines_;
+    GLint s_view_proj_, s_model_, s_eye_, s_color_, l_view_proj_;
+    GpuMesh mesh_, sphere_;
+    LineBatch batch_;
+};
+
+}  // namespace rs

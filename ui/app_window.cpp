@@ -1,0 +1,138 @@
+#include "ui/app_window.h"
+
+#include "render/gl.h"
+#include "render/gl_context.h"
+#include "render/scene_renderer.h"
+#include "ui/editor.h"
+#include "ui/panels.h"
+#include "ui/viewport_input.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace rs {
+
+namespace {
+
+void print_widget_positions(const Editor& editor, int width, int height) {
+    const WidgetSet& set = editor.scene.project.widgets;
+    for (const Widget& w : set.widgets) {
+        const glm::vec3 s = editor.camera.project(w.position, width, height);
+        std::printf("widget %s %.1f %.1f\n", w.def.name.c_str(), s.x, s.y);
+    }
+}
+
+struct ImGuiSession {
+    explicit ImGuiSession(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // layout is fixed; no imgui.ini next to the user's files
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+};
+
+void update_title(GLFWwindow* window, const Editor& editor, std::string& shown) {
+    const std::string& name = editor.scene.project_path.empty() ? editor.scene.project.mesh_path : editor.scene.project_path;
+    const std::string title = std::string(editor.dirty ? "* " : "") + name + " - RigStudio";
+    if (title != shown) glfwSetWindowTitle(window, title.c_str());
+    shown = title;
+}
+
+// The frame loop; everything holding GL or ImGui state lives here so it is released while
+// the window (and its context) still exists.
+void run_loop(GLFWwindow* window, Editor& editor) {
+    ImGuiSession imgui(window);
+    SceneRenderer renderer;
+    ViewportInput input;
+    ViewportState state;
+    const bool test_hooks = std::getenv("RIGSTUDIO_TEST_HOOKS") != nullptr;
+    std::string last_status, title;
+    double last_autosave = glfwGetTime();
+    bool first_frame = true;
+    long frame_count = 0;
+
+    while (!glfwWindowShouldClose(window) && !state.request_quit) {
+        glfwWaitEventsTimeout(0.25);  // redraw on input, and a few times a second otherwise
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        int width, height;
+        glfwGetFramebufferSize(window, &width, &height);
+        if (width <= 0 || height <= 0) {  // minimised
+            ImGui::EndFrame();
+            continue;
+        }
+        input.update(editor, state, width, height);
+        draw_main_menu(editor, state);
+        draw_widget_panel(editor);
+        draw_status_bar(editor);
+        draw_file_dialogs(editor, state);
+
+        if (editor.mesh_changed) {
+            renderer.set_mesh(editor.scene.mesh);
+            editor.mesh_changed = false;
+        }
+        DrawOptions draw;
+        draw.xray = editor.scene.project.options.xray;
+        draw.selected_widget = editor.selected;
+        renderer.draw(editor.scene.project.widgets, editor.scene.bounds, editor.camera, width, height, draw);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window);
+
+        if (editor.status != last_status) {  // saves and errors also go to the terminal
+            std::printf("rigstudio: %s\n", editor.status.c_str());
+            std::fflush(stdout);
+            last_status = editor.status;
+        }
+        update_title(window, editor, title);
+        if (first_frame) {
+            if (test_hooks) print_widget_positions(editor, width, height);
+            std::printf("rigstudio: ready\n");
+            first_frame = false;
+        }
+        if (test_hooks) std::printf("frame %ld\n", ++frame_count);  // lets GUI tests wait for input to be handled
+        std::fflush(stdout);
+        if (glfwGetTime() - last_autosave > 60.0) {
+            editor.autosave();
+            last_autosave = glfwGetTime();
+        }
+    }
+}
+
+}  // namespace
+
+int run_gui(const GuiOptions& options) {
+    Editor editor;
+    if (!editor.open(options.file, options.open)) {
+        std::fprintf(stderr, "rigstudio: %s\n", editor.status.c_str());
+        return 1;
+    }
+    GLFWwindow* window = nullptr;
+    try {
+        window = create_gl_window(options.width, options.height, "RigStudio", true);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rigstudio: %s\n", e.what());
+        return 1;
+    }
+    glfwSwapInterval(1);
+    run_loop(window, editor);
+    editor.autosave();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 0;
+}
+
+}  // namespace rs

@@ -1,0 +1,171 @@
+#include "ui/editor.h"
+
+#include "core/io/input_error.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace rs {
+
+void Editor::report(const std::string& message, bool error) {
+    status = message;
+    status_is_error = error;
+}
+
+bool Editor::open(const std::string& path, const OpenOptions& options) {
+    try {
+        Scene next = open_scene(path, options);
+        scene = std::move(next);
+    } catch (const std::exception& e) {
+        report(e.what(), true);  // the current scene stays as it was
+        return false;
+    }
+    selected = -1;
+    dirty = false;
+    mesh_changed = true;
+    history_.clear();
+    camera.set_view(View::Persp);
+    frame_all();
+    report("Opened " + path + " (" + std::to_string(scene.mesh.vertex_count()) + " vertices, template " +
+           scene.project.template_name + ")");
+    return true;
+}
+
+std::string Editor::suggested_save_path() const {
+    if (!scene.project_path.empty()) return scene.project_path;
+    const fs::path mesh(scene.project.mesh_path);
+    return (mesh.parent_path() / (mesh.stem().string() + ".rig.json")).string();
+}
+
+bool Editor::save() {
+    if (scene.project_path.empty()) return false;
+    return save_as(scene.project_path);
+}
+
+bool Editor::save_as(const std::string& path) {
+    std::string target = path;
+    if (!is_project_path(target)) target += ".rig.json";
+    try {
+        save_project(scene.project, target);
+    } catch (const std::exception& e) {
+        report(e.what(), true);
+        return false;
+    }
+    scene.project_path = target;
+    dirty = false;
+    report("Saved " + target);
+    return true;
+}
+
+std::string Editor::autosave_path() {
+    const char* state = std::getenv("XDG_STATE_HOME");
+    const char* home = std::getenv("HOME");
+    const fs::path dir = state && *state ? fs::path(state) / "rigstudio"
+                                         : fs::path(home && *home ? home : "/tmp") / ".local/state/rigstudio";
+    return (dir / "autosave.rig.json").string();
+}
+
+void Editor::autosave() {
+    if (autosaved_) return;
+    try {
+        fs::create_directories(fs::path(autosave_path()).parent_path());
+        save_project(scene.project, autosave_path());
+        autosaved_ = true;
+    } catch (const std::exception& e) {
+        report(std::string("autosave failed: ") + e.what(), true);
+    }
+}
+
+void Editor::begin_edit() {
+    if (!edit_start_) edit_start_ = scene.project.widgets;
+}
+
+void Editor::move_widget(int index, const glm::vec3& position) {
+    if (index < 0 || index >= int(scene.project.widgets.size())) return;
+    scene.project.widgets.move(index, position);
+    dirty = true;
+    autosaved_ = false;
+}
+
+void Editor::end_edit() {
+    if (!edit_start_) return;
+    history_.push(*edit_start_, scene.project.widgets);
+    edit_start_.reset();
+}
+
+void Editor::set_widget_position(int index, const glm::vec3& position) {
+    begin_edit();
+    move_widget(index, position);
+    end_edit();
+}
+
+void Editor::mirror_now(Side from) {
+    begin_edit();
+    scene.project.widgets.mirror_now(from);
+    dirty = true;
+    autosaved_ = false;
+    end_edit();
+    report(from == Side::Left ? "Mirrored left to right" : "Mirrored right to left");
+}
+
+void Editor::set_mirror(bool enabled) {
+    begin_edit();
+    scene.project.widgets.mirror.enabled = enabled;
+    dirty = true;
+    autosaved_ = false;
+    end_edit();
+}
+
+void Editor::add_part(const std::string& part_template, const std::string& parent, const std::string& tag) {
+    try {
+        const WidgetTemplate part = load_template(template_path(part_template));
+        WidgetSet next = scene.project.widgets;
+        rs::add_part(next, part, parent, tag, scene.bounds);
+        history_.push(scene.project.widgets, next);
+        scene.project.widgets = std::move(next);
+        dirty = true;
+        autosaved_ = false;
+        report("Added " + part_template + " under " + parent);
+    } catch (const std::exception& e) {
+        report(e.what(), true);
+    }
+}
+
+void Editor::undo() {
+    end_edit();
+    if (history_.undo(scene.project.widgets)) {
+        dirty = true;
+        autosaved_ = false;
+        report("Undo");
+    }
+    if (selected >= int(scene.project.widgets.size())) selected = -1;
+}
+
+void Editor::redo() {
+    end_edit();
+    if (history_.redo(scene.project.widgets)) {
+        dirty = true;
+        autosaved_ = false;
+        report("Redo");
+    }
+    if (selected >= int(scene.project.widgets.size())) selected = -1;
+}
+
+void Editor::frame_all() { camera.frame(scene.bounds); }
+
+void Editor::frame_selected() {
+    if (selected < 0) return frame_all();
+    const glm::vec3 s = scene.bounds.size();
+    camera.target = scene.project.widgets.widgets[selected].position;
+    camera.distance = std::max({s.x, s.y, s.z}) * 0.6f;
+}
+
+void Editor::set_view(View view) {
+    camera.set_view(view);
+    frame_all();
+}
+
+}  // namespace rs

@@ -1,0 +1,54 @@
+// The widget-fitting editor: the open scene, the selection, the camera and undo, and every
+// command the panels, keys and mouse issue. No ImGui here: panels call these.
+#pragma once
+#include "core/project/scene.h"
+#include "render/camera.h"
+#include "ui/undo_stack.h"
+
+#include <optional>
+#include <string>
+
+namespace rs {
+
+class Editor {
+public:
+    Scene scene;
+    Camera camera;
+    int selected = -1;
+    bool dirty = false;
+    bool mesh_changed = true;  // the renderer must upload the mesh again
+    std::string status;        // last message for the status bar
+    bool status_is_error = false;
+
+    // Opens a mesh or project; on failure keeps the current scene and reports the error.
+    bool open(const std::string& path, const OpenOptions& options = {});
+    bool save();                              // to scene.project_path; false if it has none
+    bool save_as(const std::string& path);
+    std::string suggested_save_path() const;  // next to the mesh, MESH_STEM.rig.json
+    void autosave();                          // to autosave_path() when there are unsaved edits
+    static std::string autosave_path();
+
+    // A drag is one undo step however many moves it makes.
+    void begin_edit();
+    void move_widget(int index, const glm::vec3& position);  // mirrored as the options say
+    void end_edit();
+    void set_widget_position(int index, const glm::vec3& position);  // one step
+
+    void mirror_now(Side from);
+    void set_mirror(bool enabled);
+    void add_part(const std::string& part_template, const std::string& parent, const std::string& tag);
+    void undo();
+    void redo();
+
+    void frame_all();
+    void frame_selected();
+    void set_view(View view);
+
+private:
+    void report(const std::string& message, bool error = false);
+    UndoStack history_;
+    std::optional<WidgetSet> edit_start_;
+    bool autosaved_ = true;
+};
+
+}  // namespace rs

@@ -1,0 +1,88 @@
+#include "ui/viewport_input.h"
+
+#include "ui/widget_picking.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+namespace rs {
+
+void ViewportInput::update(Editor& editor, ViewportState& state, int width, int height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantCaptureMouse || drag_ != Drag::None) handle_mouse(editor, width, height);
+    if (!io.WantTextInput) handle_keys(editor, state);
+}
+
+void ViewportInput::handle_mouse(Editor& editor, int width, int height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
+    const glm::vec2 delta = mouse - last_;
+    last_ = mouse;
+    WidgetSet& widgets = editor.scene.project.widgets;
+
+    if (drag_ == Drag::None) {
+        if (io.MouseWheel != 0.0f) editor.camera.zoom(std::pow(0.88f, io.MouseWheel));
+        if (io.KeyAlt) {  // Maya: Alt + left orbits, middle pans, right zooms
+            if (ImGui::IsMouseClicked(0)) drag_ = Drag::Orbit;
+            else if (ImGui::IsMouseClicked(2)) drag_ = Drag::Pan;
+            else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Zoom;
+        } else if (ImGui::IsMouseClicked(0)) {
+            editor.selected = pick_widget(widgets, editor.scene.bounds, editor.camera, mouse, width, height);
+            if (editor.selected >= 0) {
+                drag_ = Drag::Widget;
+                anchor_ = widgets.widgets[editor.selected].position;
+                grab_offset_ = anchor_ - drag_position(editor.scene.mesh, editor.camera, anchor_, mouse, width, height, false);
+                editor.begin_edit();
+            }
+        } else if (ImGui::IsMouseClicked(1)) {
+            drag_ = Drag::Orbit;  // plain right button orbits, middle pans, wheel zooms
+        } else if (ImGui::IsMouseClicked(2)) {
+            drag_ = Drag::Pan;
+        }
+        return;
+    }
+
+    switch (drag_) {
+        case Drag::Widget: {
+            const bool snap = io.KeyShift;  // Shift: into the middle of the limb under the cursor
+            glm::vec3 p = drag_position(editor.scene.mesh, editor.camera, anchor_, mouse, width, height, snap);
+            if (!snap) p += grab_offset_;
+            if (delta != glm::vec2(0.0f) || snap) editor.move_widget(editor.selected, p);
+            break;
+        }
+        case Drag::Orbit: editor.camera.orbit(-delta.x * 0.008f, delta.y * 0.008f); break;
+        case Drag::Pan: editor.camera.pan(delta.x, delta.y, height); break;
+        case Drag::Zoom: editor.camera.zoom(std::exp(-(delta.x + delta.y) * 0.005f)); break;
+        case Drag::None: break;
+    }
+    if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
+        if (drag_ == Drag::Widget) editor.end_edit();
+        drag_ = Drag::None;
+    }
+}
+
+void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
+    const ImGuiIO& io = ImGui::GetIO();
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (io.KeyCtrl) {
+        if (pressed(GLFW_KEY_Z)) io.KeyShift ? editor.redo() : editor.undo();
+        if (pressed(GLFW_KEY_Y)) editor.redo();
+        if (pressed(GLFW_KEY_S)) {
+            if (io.KeyShift || !editor.save()) state.request_save_as = true;
+        }
+        if (pressed(GLFW_KEY_O)) state.request_open = true;
+        if (pressed(GLFW_KEY_Q)) state.request_quit = true;
+        return;
+    }
+    if (pressed(GLFW_KEY_F)) editor.frame_selected();
+    if (pressed(GLFW_KEY_A) || pressed(GLFW_KEY_HOME)) editor.frame_all();
+    if (pressed(GLFW_KEY_1) || pressed(GLFW_KEY_KP_1)) editor.set_view(View::Front);
+    if (pressed(GLFW_KEY_3) || pressed(GLFW_KEY_KP_3)) editor.set_view(View::Side);
+    if (pressed(GLFW_KEY_7) || pressed(GLFW_KEY_KP_7)) editor.set_view(View::Top);
+    if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_KP_5)) editor.set_view(View::Persp);
+    if (pressed(GLFW_KEY_X)) editor.scene.project.options.xray = !editor.scene.project.options.xray;
+    if (pressed(GLFW_KEY_M)) editor.mirror_now(Side::Left);
+    if (pressed(GLFW_KEY_ESCAPE)) editor.selected = -1;
+}
+
+}  // namespace rs

@@ -1,0 +1,40 @@
+#include "ui/widget_picking.h"
+
+#include "core/geom/ray.h"
+#include "render/widget_style.h"
+
+#include <cmath>
+
+namespace rs {
+
+int pick_widget(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, glm::vec2 pixel, int width,
+                int height, float min_pixels) {
+    int best = -1;
+    float best_depth = 2.0f;
+    for (size_t i = 0; i < widgets.size(); ++i) {
+        const glm::vec3& p = widgets.widgets[i].position;
+        const glm::vec3 s = camera.project(p, width, height);
+        if (s.z < -1.0f || s.z > 1.0f) continue;  // behind the eye or past the far plane
+        const float radius = std::max(widget_radius(bounds, widgets.widgets[i].def) / camera.pixel_size_at(p, height), min_pixels);
+        const float d = glm::length(glm::vec2(s) - pixel);
+        if (d <= radius && s.z < best_depth) {
+            best = int(i);
+            best_depth = s.z;
+        }
+    }
+    return best;
+}
+
+glm::vec3 drag_position(const Mesh& mesh, const Camera& camera, const glm::vec3& anchor, glm::vec2 pixel, int width,
+                        int height, bool snap_to_mesh) {
+    const Ray ray = camera.pixel_ray(pixel.x, pixel.y, width, height);
+    if (snap_to_mesh)
+        if (const auto middle = middle_under_ray(mesh, ray)) return *middle;
+    // Plane through the anchor, normal along the view direction: t = n.(anchor - o) / n.d.
+    const glm::vec3 n = glm::normalize(camera.target - camera.eye());
+    const float denom = glm::dot(n, ray.direction);
+    if (std::fabs(denom) < 1e-6f) return anchor;
+    return ray.origin + ray.direction * (glm::dot(n, anchor - ray.origin) / denom);
+}
+
+}  // namespace rs
