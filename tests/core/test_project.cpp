@@ -1,0 +1,99 @@
+// Project files: save -> load -> save is byte-identical; bad files are reported.
+#include "core/io/input_error.h"
+#include "core/io/widgets_file.h"
+#include "core/project/scene.h"
+#include "support/test_support.h"
+
+#include <filesystem>
+
+using namespace rs;
+
+TEST(Project, SaveLoadSaveGivesIdenticalFiles) {
+    Scene scene = open_scene(bundled_sample("biped"));
+    const int elbow = scene.project.widgets.find("L_elbow_wdg");
+    ASSERT_GE(elbow, 0);
+    scene.project.widgets.move(elbow, scene.project.widgets.widgets[elbow].position + glm::vec3(0.1f, 0.0333f, -0.01f));
+    scene.project.axes = Axes{"+Z", "+Y"};
+    const std::string dir = test::temp_dir();
+    save_project(scene.project, dir + "/a.rig.json");
+    const Project loaded = load_project(dir + "/a.rig.json");
+    save_project(loaded, dir + "/b.rig.json");
+    EXPECT_EQ(test::read_file(dir + "/a.rig.json"), test::read_file(dir + "/b.rig.json"));
+    ASSERT_EQ(loaded.widgets.size(), scene.project.widgets.size());
+    for (size_t i = 0; i < loaded.widgets.size(); ++i) {
+        EXPECT_EQ(loaded.widgets.widgets[i].def.name, scene.project.widgets.widgets[i].def.name);
+        EXPECT_EQ(loaded.widgets.widgets[i].position, scene.project.widgets.widgets[i].position);  // exact
+    }
+    EXPECT_EQ(std::filesystem::path(loaded.mesh_path), std::filesystem::path(bundled_sample("biped")).lexically_normal());
+}
+
+TEST(Project, ReopeningRestoresWidgetsAndMesh) {
+    Scene scene = open_scene(bundled_sample("quadruped"));
+    const int ear = scene.project.widgets.find("L_ear1_wdg");
+    ASSERT_GE(ear, 0);
+    scene.project.widgets.move(ear, {0.2f, 0.7f, 0.3f});
+    const std::string path = test::temp_dir() + "/dog.rig.json";
+    save_project(scene.project, path);
+    const Scene reopened = open_scene(path);
+    EXPECT_EQ(reopened.project.template_name, "quadruped");
+    EXPECT_EQ(reopened.mesh.vertex_count(), scene.mesh.vertex_count());
+    EXPECT_EQ(reopened.project.widgets.widgets[ear].position, glm::vec3(0.2f, 0.7f, 0.3f));
+    const int partner = reopened.project.widgets.find("R_ear1_wdg");
+    EXPECT_EQ(reopened.project.widgets.widgets[partner].position, glm::vec3(-0.2f, 0.7f, 0.3f));
+}
+
+TEST(Project, BadProjectFilesAreReported) {
+    const std::string dir = test::temp_dir();
+    auto error_of = [&](const std::string& name, const std::string& text) -> std::string {
+        test::write_file(dir + "/" + name, text);
+        try {
+            load_project(dir + "/" + name);
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    EXPECT_NE(error_of("a.rig.json", "{ not json").find("a.rig.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(error_of("b.rig.json", R"({"format":"other"})").find("not a RigStudio project"), std::string::npos);
+    EXPECT_NE(error_of("c.rig.json", R"({"format":"rigstudio-project","version":1,"widgets":[
+        {"name":"C_hips_wdg","position":[0,"x",0]}]})").find("'C_hips_wdg' position"), std::string::npos);
+    EXPECT_NE(error_of("d.rig.json", R"({"format":"rigstudio-project","version":1,"widgets":[
+        {"name":"C_hips_wdg","parent":"C_nope_wdg","position":[0,1,0]}]})").find("'C_nope_wdg'"), std::string::npos);
+}
+
+TEST(Project, SavingOverAnUnwritablePathKeepsTheOldFile) {
+    Scene scene = open_scene(bundled_sample("biped"));
+    const std::string dir = test::temp_dir();
+    const std::string path = dir + "/keep.rig.json";
+    save_project(scene.project, path);
+    const std::string before = test::read_file(path);
+    EXPECT_THROW(save_project(scene.project, dir + "/no/such/dir/x.rig.json"), InputError);
+    EXPECT_EQ(test::read_file(path), before);
+    for (const auto& entry : std::filesystem::directory_iterator(dir))  // no temporary left behind
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos);
+}
+
+TEST(WidgetsFile, RoundTripAndUnknownNames) {
+    Scene scene = open_scene(bundled_sample("biped"));
+    const std::string dir = test::temp_dir();
+    WidgetSet moved = scene.project.widgets;
+    moved.widgets[moved.find("L_knee_wdg")].position = {0.3f, 0.4f, 0.5f};
+    save_widgets_file(moved, "biped", dir + "/w.json");
+    WidgetSet target = scene.project.widgets;
+    apply_widgets_file(target, dir + "/w.json");
+    EXPECT_EQ(target.widgets[target.find("L_knee_wdg")].position, glm::vec3(0.3f, 0.4f, 0.5f));
+
+    test::write_file(dir + "/bad.json", R"({"template":"biped","widgets":[{"name":"L_tail_wdg","position":[0,0,0]}]})");
+    WidgetSet untouched = scene.project.widgets;
+    try {
+        apply_widgets_file(untouched, dir + "/bad.json");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'L_tail_wdg' is not in the template"), std::string::npos);
+    }
+}
+
+TEST(Scene, TemplateIsGuessedFromProportions) {
+    EXPECT_EQ(open_scene(bundled_sample("biped")).project.template_name, "biped");
+    EXPECT_EQ(open_scene(bundled_sample("quadruped")).project.template_name, "quadruped");
+}

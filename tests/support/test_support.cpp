@@ -1,0 +1,70 @@
+#include "support/test_support.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace rs::test {
+
+std::string shared_asset(const std::string& name) {
+    const fs::path p = fs::path(RIGSTUDIO_SHARED_ASSETS) / name;
+    return fs::exists(p) ? p.string() : std::string();
+}
+
+namespace {
+struct TempRoot {
+    fs::path path;
+    TempRoot() {
+        char tmpl[] = "/tmp/rigstudio-test-XXXXXX";
+        path = mkdtemp(tmpl);
+    }
+    ~TempRoot() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+}  // namespace
+
+std::string temp_dir() {
+    static TempRoot root;
+    static int counter = 0;
+    fs::path dir = root.path / std::to_string(counter++);
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+}
+
+RunResult run_rigstudio(const std::string& args) {
+    const std::string dir = temp_dir();
+    const std::string out = dir + "/stdout", err = dir + "/stderr";
+    const std::string cmd = std::string("'") + RIGSTUDIO_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+std::string bundled_asset(const std::string& relative) {
+    return (fs::path(RIGSTUDIO_ASSET_DIR) / relative).string();
+}
+
+}  // namespace rs::test

@@ -1,0 +1,30 @@
+// Helpers shared by the test programs: where the shared third-party assets are, temporary
+// directories, running the rigstudio binary.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace rs::test {
+
+// ../shared/assets/NAME, or "" when ../shared is absent (a user's fresh clone).
+std::string shared_asset(const std::string& name);
+
+// Skips the current test with a clear message when ../shared/assets is absent.
+#define RS_REQUIRE_SHARED_ASSET(var, name)                                                      \
+    const std::string var = ::rs::test::shared_asset(name);                                     \
+    if (var.empty()) GTEST_SKIP() << "../shared/assets/" << name << " is absent (fresh clone): skipped"
+
+std::string temp_dir();  // a fresh directory under /tmp, removed at exit
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& bytes);
+
+struct RunResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+// Runs the rigstudio binary with arguments (already shell-quoted where needed).
+RunResult run_rigstudio(const std::string& args);
+std::string bundled_asset(const std::string& relative);  // assets/RELATIVE in the source tree
+
+}  // namespace rs::test
