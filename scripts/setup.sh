@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what RigStudio needs (Debian 12 packages, as root or through sudo) and builds it.
+# Idempotent: installs only what is missing and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(cmake g++ make pkg-config
+  libglfw3-dev libimgui-dev libstb-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
+  libopenmesh-dev libeigen3-dev libgtest-dev libbenchmark-dev
+  xvfb xauth libgl1-mesa-dri xdotool)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+BUILD_DIR=${BUILD_DIR:-build}
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+fi
+cmake --build "$BUILD_DIR" -j"${JOBS:-2}" "$@"
