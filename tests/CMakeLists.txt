@@ -39,3 +39,11 @@ foreach(b ${BENCHES})
   target_compile_definitions(${name} PRIVATE ${TEST_DEFS})
   target_link_libraries(${name} PRIVATE rs_core benchmark::benchmark_main)
 endforeach()
+
+# Editor logic (undo, picking, dragging, saving) without a window.
+file(GLOB UI_TESTS CONFIGURE_DEPENDS ui/*.cpp)
+add_executable(ui_tests ${UI_TESTS} support/test_support.cpp)
+target_compile_definitions(ui_tests PRIVATE ${TEST_DEFS})
+target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ui_tests PRIVATE rs_ui GTest::gtest_main)
+add_test(NAME ui COMMAND ui_tests)
