@@ -1,0 +1,123 @@
+#include "core/rig/build_rig.h"
+
+#include "core/names.h"
+#include "core/rig/rig_builder.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace rs {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Modules in the order their first joint appears: parents' modules build first.
+std::vector<std::string> module_order(const Skeleton& skel) {
+    std::vector<std::string> order;
+    for (const Joint& j : skel.joints)
+        if (std::find(order.begin(), order.end(), j.module) == order.end()) order.push_back(j.module);
+    return order;
+}
+
+float character_height(const Skeleton& skel) {
+    float lo = 1e30f, hi = -1e30f;
+    for (const Joint& j : skel.joints) {
+        lo = std::min(lo, j.position().y);
+        hi = std::max(hi, j.position().y);
+    }
+    return std::max(hi - lo, 1e-3f);
+}
+
+// A removed module: its joints are plain DEF nodes under their parents, frozen at rest.
+void build_passive(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
+    for (int j : ctx.joints_of(module)) {
+        const int node = b.add_node(ctx.skeleton.joints[j].name, ctx.parent_node(j), Layer::Def, ctx.skeleton.joints[j].rest);
+        b.fk(node);
+        ctx.joint_node[j] = node;
+    }
+}
+
+}  // namespace
+
+std::vector<int> ModuleContext::joints_of(const std::string& module) const {
+    std::vector<int> out;
+    for (size_t i = 0; i < skeleton.joints.size(); ++i)
+        if (skeleton.joints[i].module == module) out.push_back(int(i));
+    return out;
+}
+
+int ModuleContext::add_joint(const Joint& joint) {
+    skeleton.joints.push_back(joint);
+    joint_node.push_back(-1);
+    return int(skeleton.joints.size()) - 1;
+}
+
+int ModuleContext::parent_node(int joint) const {
+    const int p = skeleton.joints[joint].parent;
+    return p >= 0 && joint_node[p] >= 0 ? joint_node[p] : root_node;
+}
+
+ControlSpec fk_spec(const std::string& name, float size, int pick_parent) {
+    ControlSpec s;
+    s.name = name;
+    s.kind = "fk";
+    s.shape = ControlShape::Circle;
+    s.size = size;
+    s.pick_parent = pick_parent;
+    return s;
+}
+
+int add_deform_follow(RigBuilder& b, ModuleContext& ctx, int joint, int source) {
+    const Joint& j = ctx.skeleton.joints[joint];
+    const int node = b.add_node(j.name, ctx.parent_node(joint), Layer::Def, j.rest);
+    b.add_step(FollowStep{node, source, glm::inverse(b.rig().nodes[source].rest) * j.rest});
+    ctx.joint_node[joint] = node;
+    return node;
+}
+
+ModuleBuilder module_builder(const std::string& type) {
+    if (type == "root") return build_root_module;
+    if (type == "arm" || type == "leg" || type == "frontLeg" || type == "hindLeg") return build_limb_module;
+    if (type == "spine") return build_spine_module;
+    if (type == "neck") return build_neck_module;
+    if (type == "hand") return build_hand_module;
+    if (type == "tail") return build_tail_module;
+    return build_fk_chain_module;
+}
+
+BuildResult build_rig(const WidgetSet& widgets, const WidgetSet* defaults, const BuildOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BuildResult result;
+    Rig& rig = result.rig;
+    rig.skeleton = build_skeleton(widgets, defaults);
+    result.notes = rig.skeleton.notes;
+    result.timings.skeleton_ms = ms_since(t0);
+
+    const auto t1 = std::chrono::steady_clock::now();
+    rig.height = character_height(rig.skeleton);
+    std::vector<int> joint_node(rig.skeleton.joints.size(), -1);
+    ModuleContext ctx{rig.skeleton, joint_node};
+    ctx.height = rig.height;
+    RigBuilder builder(rig);
+    for (const std::string& module : module_order(rig.skeleton)) {
+        const std::string type = module_type(module);
+        if (options.removed_modules.count(module)) {
+            // The root module carries the placement space everything hangs from: it stays.
+            if (type != "root") {
+                build_passive(builder, ctx, module);
+                result.notes.push_back("module " + module + " removed: its joints stay at rest under their parents");
+                continue;
+            }
+        }
+        module_builder(type)(builder, ctx, module);
+    }
+    rig.deform_nodes = joint_node;
+    result.timings.modules_ms = ms_since(t1);
+    result.timings.total_ms = ms_since(t0);
+    return result;
+}
+
+}  // namespace rs

@@ -1,0 +1,279 @@
+// Rig evaluation: one pass over the precomputed steps, each reading and writing world matrices
+// in RigState. No allocation and no look-ups by name happen here.
+#include "core/rig/rig.h"
+#include "core/rig/spline_ik.h"
+#include "core/rig/two_bone_ik.h"
+
+#include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
+#include <cmath>
+#include <span>
+
+namespace rs {
+
+namespace {
+
+glm::vec3 origin_of(const glm::mat4& m) { return glm::vec3(m[3]); }
+
+// a * b for affine matrices (last row 0 0 0 1): 36 multiplies instead of a general 4x4's 64.
+// Every rig matrix is affine, and this is the evaluation's inner loop.
+glm::mat4 affine_mul(const glm::mat4& a, const glm::mat4& b) {
+    const float* A = &a[0][0];
+    const float* B = &b[0][0];
+    glm::mat4 r;
+    float* R = &r[0][0];
+    for (int c = 0; c < 4; ++c) {
+        const float b0 = B[4 * c], b1 = B[4 * c + 1], b2 = B[4 * c + 2];
+        for (int k = 0; k < 3; ++k) R[4 * c + k] = A[k] * b0 + A[4 + k] * b1 + A[8 + k] * b2;
+        R[4 * c + 3] = 0.0f;
+    }
+    for (int k = 0; k < 3; ++k) R[12 + k] += A[12 + k];
+    R[15] = 1.0f;
+    return r;
+}
+
+
+// The rotation matrix of Euler angles in a rotation order, built directly from the three
+// elementary rotations (the same as mat3_cast(euler_to_quat), with fewer operations).
+glm::mat3 euler_matrix(const glm::vec3& deg, RotateOrder order) {
+    static constexpr int kAxes[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {1, 0, 2}, {2, 1, 0}};
+    const int* axes = kAxes[int(order)];  // applied first to last
+    glm::mat3 r(1.0f);
+    for (int k = 0; k < 3; ++k) {
+        const int a = axes[k];
+        if (deg[a] == 0.0f) continue;
+        const float rad = glm::radians(deg[a]), c = std::cos(rad), s = std::sin(rad);
+        const int i = (a + 1) % 3, j = (a + 2) % 3;  // the plane the axis turns
+        glm::mat3 e(1.0f);
+        e[i][i] = c;
+        e[i][j] = s;
+        e[j][i] = -s;
+        e[j][j] = c;
+        r = e * r;  // later rotations apply on the left (about the parent's fixed axes)
+    }
+    return r;
+}
+
+glm::mat4 channel_matrix(const RigControl& c, const ControlChannels& ch) {
+    glm::mat4 m = ch.rotate == glm::vec3(0.0f) ? glm::mat4(1.0f) : glm::mat4(euler_matrix(ch.rotate, c.order));
+    m[3] = glm::vec4(ch.translate, 1.0f);
+    return m;
+}
+
+glm::mat4 parent_world(const Rig& rig, const RigState& s, int node) {
+    const int p = rig.nodes[node].parent;
+    return p >= 0 ? s.world[p] : glm::mat4(1.0f);
+}
+
+// The node's own motion: its control's channels, then any driven rotation. Skips the work
+// for nodes that have neither (helpers, tips), which are most of them.
+glm::mat4 local_motion(const Rig& rig, const RigPose& pose, const RigState& s, int node) {
+    const int c = rig.nodes[node].control;
+    const glm::vec3& d = s.driven[node];
+    const bool driven = d != glm::vec3(0.0f);
+    const glm::mat4 turn = driven ? glm::mat4(euler_matrix(d, RotateOrder::YXZ)) : glm::mat4(1.0f);
+    if (c < 0) return turn;
+    const glm::mat4 channels = channel_matrix(rig.controls[c], pose.channels[c]);
+    return driven ? affine_mul(channels, turn) : channels;
+}
+
+// Inverse of a rigid transform (rotation and translation): transpose the rotation.
+glm::mat4 rigid_inverse(const glm::mat4& m) {
+    const glm::mat3 rt = glm::transpose(glm::mat3(m));
+    glm::mat4 r(rt);
+    r[3] = glm::vec4(-(rt * glm::vec3(m[3])), 1.0f);
+    return r;
+}
+
+float attribute(const RigPose& pose, int index, float fallback) { return index >= 0 ? pose.attributes[index] : fallback; }
+
+struct StepRunner {
+    const Rig& rig;
+    const RigPose& pose;
+    RigState& s;
+
+    void operator()(const FkStep& st) const {
+        glm::mat4 motion = local_motion(rig, pose, s, st.node);
+        if (st.pivot >= 0) {
+            const glm::vec3 p = pose.channels[st.pivot].translate;
+            const glm::vec3 t(motion[3]);
+            motion[3] = glm::vec4(0, 0, 0, 1);
+            motion = glm::translate(glm::mat4(1.0f), t + p) * motion * glm::translate(glm::mat4(1.0f), -p);
+        }
+        s.world[st.node] = affine_mul(affine_mul(parent_world(rig, s, st.node), rig.nodes[st.node].offset), motion);
+    }
+
+    void operator()(const DrivenStep& st) const { s.driven[st.node][st.axis] += evaluate(st.curve, pose.attributes[st.attribute]); }
+
+    void operator()(const TwoBoneIkStep& st) const {
+        const glm::mat4 upper_rest_world = parent_world(rig, s, st.upper) * rig.nodes[st.upper].offset;
+        TwoBoneIkInput in;
+        in.root = origin_of(upper_rest_world);
+        // Bone lengths at rest, carried by the chain's offsets.
+        const glm::vec3 a = origin_of(rig.nodes[st.lower].rest) - origin_of(rig.nodes[st.upper].rest);
+        const glm::vec3 b = origin_of(rig.nodes[st.end].rest) - origin_of(rig.nodes[st.lower].rest);
+        in.mid = in.root + a;
+        in.end = in.mid + b;
+        in.target = origin_of(s.world[st.target]);
+        in.pole = origin_of(s.world[st.pole]);
+        in.stretch = attribute(pose, st.stretch, 0.0f) > 0.5f;
+        in.lock = std::clamp(attribute(pose, st.lock, 0.0f) / 100.0f, 0.0f, 1.0f);
+        in.bend_hint = glm::normalize(in.pole - in.root + glm::vec3(1e-9f));
+        const TwoBoneIkOutput out = solve_two_bone_ik(in);
+        // Frames: X along each bone, Y towards the fold (away from the pole side).
+        const glm::vec3 line = out.end - in.root;
+        const float len2 = std::max(glm::dot(line, line), 1e-20f);
+        glm::vec3 bend = out.mid - (in.root + line * (glm::dot(out.mid - in.root, line) / len2));
+        if (glm::dot(bend, bend) < 1e-12f * len2) bend = in.pole - in.root;  // straight: the pole decides
+        s.world[st.upper] = aim_frame(in.root, out.mid - in.root, -bend, st.sign);
+        s.world[st.lower] = aim_frame(out.mid, out.end - out.mid, -bend, st.sign);
+        glm::mat4 end = s.world[st.target] * st.end_offset;
+        end[3] = glm::vec4(out.end, 1.0f);
+        s.world[st.end] = end;
+    }
+
+    void operator()(const BlendStep& st) const {
+        const float w = std::clamp(attribute(pose, st.attribute, 0.0f) / 100.0f, 0.0f, 1.0f);
+        if (w == 0.0f || w == 1.0f) {  // a limb fully in one mode, the usual case: no blending
+            s.world[st.out] = s.world[w == 0.0f ? st.a : st.b];
+            return;
+        }
+        s.world[st.out] = to_mat4(blend(to_rigid(s.world[st.a]), to_rigid(s.world[st.b]), w));
+    }
+
+    void operator()(const FollowStep& st) const { s.world[st.node] = affine_mul(s.world[st.source], st.delta); }
+
+    void operator()(const TwistStep& st) const {
+        // The part of `to`'s rotation about the bone axis (X), relative to `from`, spread by fraction.
+        const glm::mat4& from = s.world[st.from];
+        const glm::quat rel = glm::quat_cast(glm::mat3(rigid_inverse(st.rest_relation) * rigid_inverse(from) * s.world[st.to]));
+        const SwingTwist st_split = swing_twist(rel, glm::vec3(1, 0, 0));
+        const glm::quat part = glm::slerp(glm::quat(1, 0, 0, 0), st_split.twist, st.fraction);
+        glm::mat4 m = from * glm::mat4_cast(part);
+        m[3] = glm::vec4(glm::mix(origin_of(s.world[st.from]), origin_of(s.world[st.to]), st.fraction), 1.0f);
+        s.world[st.node] = m;
+    }
+
+    void operator()(const SpaceStep& st) const {
+        glm::mat4 space;
+        const float value = attribute(pose, st.attribute, 0.0f);
+        if (st.blend) {
+            const float w = std::clamp(value / 100.0f, 0.0f, 1.0f);
+            space = to_mat4(blend(to_rigid(s.world[st.targets[0]] * st.offsets[0]), to_rigid(s.world[st.targets[1]] * st.offsets[1]), w));
+        } else {
+            const int k = std::clamp(int(std::lround(value)), 0, st.count - 1);
+            space = s.world[st.targets[k]] * st.offsets[k];
+        }
+        if (st.orient_only) space[3] = (s.world[st.targets[0]] * st.offsets[0])[3];
+        s.world[st.node] = space * local_motion(rig, pose, s, st.node);
+    }
+
+    void operator()(const SplineIkStep& st) const { evaluate_spline(st); }
+
+    void evaluate_spline(const SplineIkStep& st) const;
+};
+
+void StepRunner::evaluate_spline(const SplineIkStep& st) const {
+    const glm::mat4& a = s.world[st.start];
+    const glm::mat4& b = s.world[st.end];
+    const glm::vec3 p0 = origin_of(a), p3 = origin_of(b);
+    const float chord = glm::length(p3 - p0);
+    // Handles along each control's X axis (the chain direction at rest).
+    SplineIkInput in;
+    in.curve = {p0, p0 + glm::normalize(glm::vec3(a[0])) * (st.tangent * chord),
+                p3 - glm::normalize(glm::vec3(b[0])) * (st.tangent * chord), p3};
+    in.rest_lengths = std::span<const float>(st.lengths.data(), size_t(std::max(st.count - 1, 0)));
+    in.rest_curve_length = st.rest_length;
+    in.stretch = attribute(pose, st.stretch, 1.0f) > 0.5f;
+    std::array<glm::vec3, 16> positions;
+    std::array<float, 16> params;
+    solve_spline_ik(in, std::span<glm::vec3>(positions.data(), size_t(st.count)), std::span<float>(params.data(), size_t(st.count)));
+    // Up vectors (Z) blend from the start frame to the end frame; the twist attribute spreads
+    // from nothing at the start to all of it at the end, both by the joints' rest arc length
+    // (t = 0 at the first joint, 1 at the last).
+    const float twist = glm::radians(attribute(pose, st.twist, 0.0f));
+    const glm::quat qa = glm::quat_cast(glm::mat3(a)), qb = glm::quat_cast(glm::mat3(b));
+    float total = 0.0f, along = 0.0f;
+    for (int i = 0; i + 1 < st.count; ++i) total += st.lengths[i];
+    for (int i = 0; i < st.count; ++i) {
+        if (i > 0) along += st.lengths[i - 1];
+        const float t = total > 0.0f ? along / total : (st.count > 1 ? float(i) / float(st.count - 1) : 0.0f);
+        const glm::quat q = glm::slerp(qa, qb, t) * glm::angleAxis(twist * t, glm::vec3(1, 0, 0));
+        if (i == st.count - 1) {  // the last joint turns with the end control
+            glm::mat4 m = glm::mat4_cast(qb * glm::angleAxis(twist, glm::vec3(1, 0, 0)));
+            m[3] = glm::vec4(positions[i], 1.0f);
+            s.world[st.joints[i]] = m;
+            break;
+        }
+        const glm::vec3 aim = positions[i + 1] - positions[i];
+        const glm::vec3 z = q * glm::vec3(0, 0, 1);
+        s.world[st.joints[i]] = aim_frame(positions[i], aim, glm::cross(z, aim), 1.0f);
+    }
+}
+
+}  // namespace
+
+RigPose rest_pose(const Rig& rig) {
+    RigPose pose;
+    pose.channels.assign(rig.controls.size(), ControlChannels{});
+    pose.attributes.resize(rig.attributes.size());
+    for (size_t i = 0; i < rig.attributes.size(); ++i) pose.attributes[i] = rig.attributes[i].default_value;
+    return pose;
+}
+
+void RigState::resize(const Rig& rig) {
+    world.assign(rig.nodes.size(), glm::mat4(1.0f));
+    driven.assign(rig.nodes.size(), glm::vec3(0.0f));
+}
+
+void evaluate(const Rig& rig, const RigPose& pose, RigState& state) {
+    std::fill(state.driven.begin(), state.driven.end(), glm::vec3(0.0f));
+    const StepRunner runner{rig, pose, state};
+    for (const RigStep& step : rig.steps) std::visit(runner, step);
+}
+
+glm::mat4 joint_world(const Rig& rig, const RigState& state, int joint) { return state.world[rig.deform_nodes[joint]]; }
+
+int Rig::find_node(const std::string& name) const {
+    for (size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].name == name) return int(i);
+    return -1;
+}
+
+int Rig::find_control(const std::string& name) const {
+    for (size_t i = 0; i < controls.size(); ++i)
+        if (controls[i].name == name) return int(i);
+    return -1;
+}
+
+int Rig::find_attribute(int control, const std::string& name) const {
+    if (control < 0) return -1;
+    for (int a : controls[control].attributes)
+        if (attributes[a].name == name) return a;
+    return -1;
+}
+
+const char* layer_name(Layer layer) {
+    switch (layer) {
+        case Layer::Org: return "ORG";
+        case Layer::Mch: return "MCH";
+        case Layer::Def: return "DEF";
+        case Layer::Ctrl: return "CTRL";
+    }
+    return "";
+}
+
+const char* shape_name(ControlShape shape) {
+    switch (shape) {
+        case ControlShape::Circle: return "circle";
+        case ControlShape::Box: return "box";
+        case ControlShape::Diamond: return "diamond";
+        case ControlShape::Arrows: return "arrows";
+        case ControlShape::BodyOutline: return "body_outline";
+        case ControlShape::Square: return "square";
+        case ControlShape::Gear: return "gear";
+    }
+    return "";
+}
+
+}  // namespace rs
