@@ -1,7 +1,10 @@
 #include "app/commands.h"
 #include "app/command_make_samples.h"
 
+#include "core/io/atomic_write.h"
 #include "core/io/input_error.h"
+#include "core/rig/build_report.h"
+#include "core/rig/scene_rig.h"
 #include "core/io/widgets_file.h"
 #include "core/project/scene.h"
 #include "render/gl_context.h"
@@ -10,6 +13,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <chrono>
+#include <optional>
 #include <cstdio>
 
 namespace rs {
@@ -44,7 +49,7 @@ std::string input_file(const Args& args) {
 }
 
 int command_render(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view"}), {"--no-xray"});
+    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view"}), {"--no-xray", "--rig"});
     if (args.positional.size() != 1) throw UsageError("render needs one FILE");
     if (!args.has("--out")) throw UsageError("render needs --out IMAGE.png");
     int width = 1280, height = 720;
@@ -63,6 +68,15 @@ int command_render(const std::vector<std::string>& argv) {
             camera.frame(scene.bounds);
             DrawOptions draw;
             draw.xray = !args.has("--no-xray");
+            std::optional<Rig> rig;
+            RigState state;
+            if (args.has("--rig")) {  // the built rig at rest instead of the widgets
+                rig = build_scene_rig(scene).result.rig;
+                state.resize(*rig);
+                evaluate(*rig, rest_pose(*rig), state);
+                draw.rig = &*rig;
+                draw.rig_state = &state;
+            }
             save_png(render_offscreen(renderer, scene.project.widgets, scene.bounds, camera, width, height, draw),
                      args.get("--out"));
         }
@@ -108,6 +122,37 @@ int command_make_samples_cli(const std::vector<std::string>& argv) {
     if (!args.positional.empty()) throw UsageError("make-samples takes no FILE");
     if (!args.has("--out")) throw UsageError("make-samples needs --out DIR");
     return run_make_samples(args.get("--out"));
+}
+
+}  // namespace rs
+
+namespace rs {
+
+// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--save P.rig.json] [--report R.json]
+int command_build(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, with_open_options({"--save", "--report"}), {});
+    if (args.positional.size() != 1) throw UsageError("build needs one FILE");
+    try {
+        const auto t0 = std::chrono::steady_clock::now();
+        Scene scene = open_scene(args.positional[0], open_options_from(args));
+        const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const RigBuildOutput out = build_scene_rig(scene);
+        std::map<std::string, double> timings = out.timings_ms;
+        timings["load"] = load_ms;
+        for (const GuideIssue& g : out.checks) std::fprintf(stderr, "rigstudio: %s\n", format_guide_issue(g).c_str());
+        if (args.has("--save")) save_project(scene.project, args.get("--save"));
+        if (args.has("--report"))
+            write_file_atomic(args.get("--report"), build_report_json(scene.project.template_name, out.result, out.checks, timings).dump(2) + "\n");
+        std::printf("built %s rig: %zu joints, %zu controls, %zu modules in %.1f ms\n", scene.project.template_name.c_str(),
+                    out.result.rig.skeleton.joints.size(), out.result.rig.controls.size(), out.result.rig.modules.size(),
+                    out.timings_ms.at("build"));
+    } catch (const BuildError& e) {
+        std::fprintf(stderr, "rigstudio: %s: %s\n", args.positional[0].c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        return report_error(e);
+    }
+    return 0;
 }
 
 }  // namespace rs

@@ -15,10 +15,14 @@ Usage:
             [--size WxH]
       Opens the app on a mesh (.glb .gltf .obj .ply .off .stl) or a project (.rig.json);
       with no FILE, on the bundled quadruped sample.
-  rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray]
-      Draws the scene off-screen (works under Xvfb) and writes a PNG.
+  rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
+      Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built
+      rig's bones and controls instead of the widgets.
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
+  rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json]
+      Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
+      and into the report).
   rigstudio make-samples --out DIR
       Regenerates the bundled sample characters (biped.glb, quadruped.glb).
 
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
         const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());
         if (command == "render") return rs::command_render(rest);
         if (command == "widgets") return rs::command_widgets(rest);
+        if (command == "build") return rs::command_build(rest);
         if (command == "make-samples") return rs::command_make_samples_cli(rest);
         return rs::command_gui(args);
     } catch (const rs::UsageError& e) {

@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 
+#include "render/rig_drawing.h"
 #include "render/widget_style.h"
 #include "shader_sources.h"
 
@@ -49,10 +50,23 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     mesh_.draw();
     glDepthMask(GL_TRUE);
 
-    if (o.show_widgets) {
+    if (o.rig && o.rig_state) {
+        glClear(GL_DEPTH_BUFFER_BIT);  // controls and bones always over the body, as in every DCC
+        draw_rig(*o.rig, *o.rig_state, view_proj, o.selected_control);
+    } else if (o.show_widgets) {
         if (o.xray) glClear(GL_DEPTH_BUFFER_BIT);  // widgets over the body, still sorted among themselves
         draw_widgets(widgets, bounds, camera, view_proj, o.selected_widget);
     }
+}
+
+void SceneRenderer::draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, int selected) {
+    batch_.clear();
+    add_bones(batch_, rig, state);
+    add_controls(batch_, rig, state, selected);
+    lines_.use();
+    lines_.set(l_view_proj_, view_proj);
+    glLineWidth(1.0f);
+    batch_.draw();
 }
 
 void SceneRenderer::draw_grid(const Bounds& bounds, const glm::mat4& view_proj) {

@@ -2,6 +2,7 @@
 // the widget guides. Holds GPU copies only; the scene stays in core.
 #pragma once
 #include "core/mesh/mesh.h"
+#include "core/rig/rig.h"
 #include "core/widgets/widget_set.h"
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
@@ -11,6 +12,9 @@
 namespace rs {
 
 struct DrawOptions {
+    const Rig* rig = nullptr;            // when set: bones and control curves instead of widgets
+    const RigState* rig_state = nullptr;
+    int selected_control = -1;
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
     bool show_grid = true;
@@ -29,6 +33,7 @@ public:
               const DrawOptions& options);
 
 private:
+    void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, int selected);
     void draw_grid(const Bounds& bounds, const glm::mat4& view_proj);
     void draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
                       const glm::mat4& view_proj, int selected);

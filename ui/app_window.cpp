@@ -75,6 +75,7 @@ void run_loop(GLFWwindow* window, Editor& editor) {
             continue;
         }
         input.update(editor, state, width, height);
+        editor.update_checks();
         draw_main_menu(editor, state);
         draw_widget_panel(editor);
         draw_status_bar(editor);
@@ -87,6 +88,10 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         DrawOptions draw;
         draw.xray = editor.scene.project.options.xray;
         draw.selected_widget = editor.selected;
+        if (editor.rig_mode && editor.rig) {
+            draw.rig = &*editor.rig;
+            draw.rig_state = &editor.rig_state;
+        }
         renderer.draw(editor.scene.project.widgets, editor.scene.bounds, editor.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -1,6 +1,7 @@
 #include "ui/editor.h"
 
 #include "core/io/input_error.h"
+#include "core/rig/scene_rig.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -27,6 +28,12 @@ bool Editor::open(const std::string& path, const OpenOptions& options) {
     dirty = false;
     mesh_changed = true;
     history_.clear();
+    rig.reset();
+    rig_mode = false;
+    guide_context_ = make_guide_context(scene.mesh);
+    defaults_ = default_widgets(scene);
+    checks_dirty_ = true;
+    update_checks();
     camera.set_view(View::Persp);
     frame_all();
     report("Opened " + path + " (" + std::to_string(scene.mesh.vertex_count()) + " vertices, template " +
@@ -86,6 +93,7 @@ void Editor::begin_edit() {
 void Editor::move_widget(int index, const glm::vec3& position) {
     if (index < 0 || index >= int(scene.project.widgets.size())) return;
     scene.project.widgets.move(index, position);
+    checks_dirty_ = true;
     dirty = true;
     autosaved_ = false;
 }
@@ -105,6 +113,7 @@ void Editor::set_widget_position(int index, const glm::vec3& position) {
 void Editor::mirror_now(Side from) {
     begin_edit();
     scene.project.widgets.mirror_now(from);
+    checks_dirty_ = true;
     dirty = true;
     autosaved_ = false;
     end_edit();
@@ -126,6 +135,7 @@ void Editor::add_part(const std::string& part_template, const std::string& paren
         rs::add_part(next, part, parent, tag, scene.bounds);
         history_.push(scene.project.widgets, next);
         scene.project.widgets = std::move(next);
+        checks_dirty_ = true;
         dirty = true;
         autosaved_ = false;
         report("Added " + part_template + " under " + parent);
@@ -136,6 +146,7 @@ void Editor::add_part(const std::string& part_template, const std::string& paren
 
 void Editor::undo() {
     end_edit();
+    checks_dirty_ = true;
     if (history_.undo(scene.project.widgets)) {
         dirty = true;
         autosaved_ = false;
@@ -146,12 +157,44 @@ void Editor::undo() {
 
 void Editor::redo() {
     end_edit();
+    checks_dirty_ = true;
     if (history_.redo(scene.project.widgets)) {
         dirty = true;
         autosaved_ = false;
         report("Redo");
     }
     if (selected >= int(scene.project.widgets.size())) selected = -1;
+}
+
+bool Editor::build_rig() {
+    try {
+        RigBuildOutput out = build_scene_rig(scene);
+        rig = std::move(out.result.rig);
+        pose = rest_pose(*rig);
+        rig_state.resize(*rig);
+        evaluate(*rig, pose, rig_state);
+        rig_mode = true;
+        checks = out.checks;
+        report("Built the rig: " + std::to_string(rig->skeleton.joints.size()) + " joints, " +
+               std::to_string(rig->controls.size()) + " controls, " + std::to_string(rig->modules.size()) +
+               " modules in " + std::to_string(int(out.timings_ms["build"] + 0.5)) + " ms");
+        return true;
+    } catch (const std::exception& e) {
+        report(e.what(), true);
+        return false;
+    }
+}
+
+void Editor::edit_widgets() {
+    rig_mode = false;
+    report("Editing widgets: Build Rig (B) rebuilds from them");
+}
+
+void Editor::update_checks() {
+    if (!checks_dirty_) return;
+    checks = check_guides(scene.project.widgets, guide_context_ ? &*guide_context_ : nullptr, scene.bounds,
+                          defaults_.size() ? &defaults_ : nullptr);
+    checks_dirty_ = false;
 }
 
 void Editor::frame_all() { camera.frame(scene.bounds); }

@@ -2,6 +2,8 @@
 // command the panels, keys and mouse issue. No ImGui here: panels call these.
 #pragma once
 #include "core/project/scene.h"
+#include "core/rig/guide_checks.h"
+#include "core/rig/rig.h"
 #include "render/camera.h"
 #include "ui/undo_stack.h"
 
@@ -19,6 +21,17 @@ public:
     bool mesh_changed = true;  // the renderer must upload the mesh again
     std::string status;        // last message for the status bar
     bool status_is_error = false;
+
+    // The built rig (after Build Rig) and its pose; the widgets stay the source of truth.
+    std::optional<Rig> rig;
+    RigPose pose;
+    RigState rig_state;
+    bool rig_mode = false;           // showing the rig (true) or the widgets (false)
+    std::vector<GuideIssue> checks;  // live guide checks of the current widgets
+
+    bool build_rig();                // from the current widgets; shows the rig
+    void edit_widgets();             // back to the widgets, positions kept
+    void update_checks();            // after widgets moved (cheap: the mesh context is kept)
 
     // Opens a mesh or project; on failure keeps the current scene and reports the error.
     bool open(const std::string& path, const OpenOptions& options = {});
@@ -47,6 +60,9 @@ public:
 private:
     void report(const std::string& message, bool error = false);
     UndoStack history_;
+    std::optional<GuideContext> guide_context_;  // per mesh
+    WidgetSet defaults_;                         // the template as placed: its bend directions
+    bool checks_dirty_ = true;
     std::optional<WidgetSet> edit_start_;
     bool autosaved_ = true;
 };

@@ -56,7 +56,7 @@ void draw_widget_list(Editor& editor) {
     WidgetSet& set = editor.scene.project.widgets;
     std::map<std::string, std::vector<int>> by_module;  // sorted by module name
     for (size_t i = 0; i < set.size(); ++i) by_module[set.widgets[i].def.module].push_back(int(i));
-    ImGui::BeginChild("widget_list", ImVec2(0, -190), true);
+    ImGui::BeginChild("widget_list", ImVec2(0, -320), true);
     for (const auto& [module, members] : by_module) {
         if (!ImGui::TreeNodeEx(module.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
         for (int i : members) {
@@ -101,15 +101,62 @@ void draw_add_part(Editor& editor) {
 
 }  // namespace
 
+namespace {
+
+// The guide checks next to the widgets they concern, each with its fix; a click selects it.
+void draw_checks(Editor& editor) {
+    if (editor.checks.empty()) {
+        ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1.0f), "Guide checks: all clear");
+        return;
+    }
+    if (!ImGui::CollapsingHeader(("Guide checks (" + std::to_string(editor.checks.size()) + ")").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    ImGui::BeginChild("checks", ImVec2(0, 110), true);
+    for (size_t i = 0; i < editor.checks.size(); ++i) {
+        const GuideIssue& g = editor.checks[i];
+        const ImVec4 color = g.severity == GuideSeverity::Error ? ImVec4(1, 0.4f, 0.35f, 1) : ImVec4(1, 0.8f, 0.3f, 1);
+        ImGui::PushStyleColor(ImGuiCol_Text, color);
+        ImGui::PushID(int(i));
+        if (ImGui::Selectable(g.message.c_str())) editor.selected = editor.scene.project.widgets.find(g.widget);
+        ImGui::PopID();
+        ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.fix.c_str());
+    }
+    ImGui::EndChild();
+}
+
+void draw_rig_summary(Editor& editor) {
+    const Rig& rig = *editor.rig;
+    ImGui::Text("Rig: %zu joints, %zu controls", rig.skeleton.joints.size(), rig.controls.size());
+    ImGui::BeginChild("modules", ImVec2(0, -60), true);
+    for (const RigModule& m : rig.modules) {
+        if (!ImGui::TreeNode(m.name.c_str())) continue;
+        for (int c : m.controls) ImGui::BulletText("%s (%s)", rig.controls[c].name.c_str(), rig.controls[c].kind.c_str());
+        ImGui::TreePop();
+    }
+    ImGui::EndChild();
+}
+
+}  // namespace
+
 void draw_widget_panel(Editor& editor) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y));
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y - 26.0f));
     ImGui::Begin("Widgets", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    if (editor.rig_mode && editor.rig) {
+        if (ImGui::Button("Edit Widgets (Tab)", ImVec2(-1, 0))) editor.edit_widgets();
+        if (ImGui::Button("Rebuild Rig (B)", ImVec2(-1, 0))) editor.build_rig();
+        draw_rig_summary(editor);
+        ImGui::End();
+        return;
+    }
+    if (ImGui::Button("Build Rig (B)", ImVec2(-1, 0))) editor.build_rig();
     ImGui::Text("Template: %s  (%zu widgets)", editor.scene.project.template_name.c_str(), editor.scene.project.widgets.size());
     draw_mirror_options(editor);
     ImGui::Separator();
     draw_widget_list(editor);
+    draw_checks(editor);
     draw_selected(editor);
     ImGui::Separator();
     draw_add_part(editor);

@@ -26,7 +26,7 @@ void ViewportInput::handle_mouse(Editor& editor, int width, int height) {
             if (ImGui::IsMouseClicked(0)) drag_ = Drag::Orbit;
             else if (ImGui::IsMouseClicked(2)) drag_ = Drag::Pan;
             else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Zoom;
-        } else if (ImGui::IsMouseClicked(0)) {
+        } else if (ImGui::IsMouseClicked(0) && !editor.rig_mode) {
             editor.selected = pick_widget(widgets, editor.scene.bounds, editor.camera, mouse, width, height);
             if (editor.selected >= 0) {
                 drag_ = Drag::Widget;
@@ -83,6 +83,11 @@ void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
     if (pressed(GLFW_KEY_X)) editor.scene.project.options.xray = !editor.scene.project.options.xray;
     if (pressed(GLFW_KEY_M)) editor.mirror_now(Side::Left);
     if (pressed(GLFW_KEY_ESCAPE)) editor.selected = -1;
+    if (pressed(GLFW_KEY_B)) editor.build_rig();
+    if (pressed(GLFW_KEY_TAB)) {
+        if (editor.rig_mode) editor.edit_widgets();
+        else if (editor.rig) editor.rig_mode = true;
+    }
 }
 
 }  // namespace rs

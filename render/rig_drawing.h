@@ -1,0 +1,24 @@
+// Line drawings of a built rig: bones (joint to parent), and control curves whose shape tells
+// their purpose and whose colour tells their side (left blue, right red, centre yellow).
+#pragma once
+#include "core/rig/rig.h"
+#include "render/line_batch.h"
+
+namespace rs {
+
+namespace control_colors {
+inline constexpr glm::vec4 left{0.25f, 0.55f, 1.00f, 1.0f};
+inline constexpr glm::vec4 right{0.95f, 0.25f, 0.25f, 1.0f};
+inline constexpr glm::vec4 centre{1.00f, 0.85f, 0.15f, 1.0f};
+inline constexpr glm::vec4 selected{1.00f, 1.00f, 1.00f, 1.0f};
+inline constexpr glm::vec4 bone{0.75f, 0.80f, 0.85f, 1.0f};
+}  // namespace control_colors
+
+glm::vec4 control_color(const RigControl& control, bool selected);
+
+void add_bones(LineBatch& lines, const Rig& rig, const RigState& state);
+// One control's curve at its evaluated world transform.
+void add_control_curve(LineBatch& lines, const RigControl& control, const glm::mat4& world, const glm::vec4& color);
+void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, int selected_control);
+
+}  // namespace rs
