@@ -121,3 +121,38 @@ TEST(GuiFitWidgets, DragLeftWidgetSaveAndMirror) {
             EXPECT_EQ(saved_project.widgets.widgets[k].position, original.project.widgets.widgets[k].position)
                 << saved_project.widgets.widgets[k].def.name;
 }
+
+// Build Rig from the keyboard, back to the widgets with Tab, rebuild with the button.
+TEST(GuiBuildRig, KeyAndButtonBuildTheRig) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    test::AppProcess app({bundled_sample("biped"), "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"});
+    ASSERT_TRUE(app.wait_for("rigstudio: ready").has_value());
+    const std::string window = test::xdotool("search --sync --limit 1 --name 'RigStudio'");
+    test::xdotool("windowfocus --sync " + window);
+    auto press = [&](const std::string& keys) {
+        test::xdotool("keydown " + keys);
+        ASSERT_TRUE(app.wait_frames());
+        test::xdotool("keyup " + keys);
+        ASSERT_TRUE(app.wait_frames());
+    };
+    press("b");
+    const auto built = app.seen_or_wait("rigstudio: Built the rig: ");
+    ASSERT_TRUE(built.has_value());
+    EXPECT_NE(built->find("74 joints"), std::string::npos) << *built;
+    press("Tab");
+    EXPECT_TRUE(app.seen_or_wait("rigstudio: Editing widgets").has_value());
+    // The panel's button sits at the top of the left panel.
+    test::xdotool("mousemove --window " + window + " 150 55");
+    ASSERT_TRUE(app.wait_frames());
+    test::xdotool("mousedown 1");
+    ASSERT_TRUE(app.wait_frames());
+    test::xdotool("mouseup 1");
+    ASSERT_TRUE(app.wait_frames());
+    int builds = 0;
+    for (const std::string& line : app.lines()) builds += line.rfind("rigstudio: Built the rig: ", 0) == 0;
+    EXPECT_EQ(builds, 2) << "the Build Rig button did not rebuild";
+    test::xdotool("keydown ctrl+q");
+    EXPECT_EQ(app.wait_exit(), 0);
+    test::xdotool("keyup ctrl+q");
+}
