@@ -52,10 +52,14 @@ double param_at_length(const CubicBezier& c, const ArcLengthTable& table, double
     const double len = table.s[i + 1] - table.s[i];
     double t = len > 0.0 ? t0 + (t1 - t0) * (s - table.s[i]) / len : t0;
     // Newton on f(t) = s_i + L(t_i, t) - s, f' = |B'(t)| > 0 (f is increasing), kept in the bracket.
+    // Quadratic convergence from the linear guess: stop once the arc-length error is below
+    // 1e-7 of the interval (a few nanometres on a spine), usually after one or two steps.
     for (int it = 0; it < 4; ++it) {
         const double sp = speed(c, t);
         if (!(sp > 1e-12 * len * kN)) break;
-        t = std::clamp(t - (table.s[i] + arc_length(c, t0, t) - s) / sp, t0, t1);
+        const double error = table.s[i] + arc_length(c, t0, t) - s;
+        if (std::fabs(error) <= 1e-7 * len) break;
+        t = std::clamp(t - error / sp, t0, t1);
     }
     return t;
 }

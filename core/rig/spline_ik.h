@@ -28,9 +28,9 @@ glm::vec3 bezier_derivative(const CubicBezier& c, float t);
 glm::vec3 bezier_tangent(const CubicBezier& c, float t);
 
 // Cumulative arc length s[i] = length of B over [0, i / N], N = kArcLengthIntervals, each
-// interval integrated by 5-point Gauss-Legendre quadrature of |B'(t)| (about 1e-9 relative
-// for spine-like curves). 65 doubles: meant to sit on the stack.
-constexpr int kArcLengthIntervals = 64;
+// interval integrated by 5-point Gauss-Legendre quadrature of |B'(t)| (about 1e-7 relative
+// for spine-like curves). 13 doubles: meant to sit on the stack.
+constexpr int kArcLengthIntervals = 12;
 struct ArcLengthTable {
     double s[kArcLengthIntervals + 1];
 };
