@@ -40,6 +40,21 @@ void build_passive(RigBuilder& b, ModuleContext& ctx, const std::string& module)
     }
 }
 
+// Pick-walk (Up) goes to the control the modules named; any control left without one walks
+// to the nearest control above it in the node hierarchy, so every control but the root has a
+// parent to walk to.
+void complete_pick_parents(Rig& rig) {
+    for (size_t c = 0; c < rig.controls.size(); ++c) {
+        RigControl& ctrl = rig.controls[c];
+        if (ctrl.pick_parent >= 0) continue;
+        for (int n = rig.nodes[ctrl.node].parent; n >= 0; n = rig.nodes[n].parent)
+            if (rig.nodes[n].control >= 0 && rig.nodes[n].control != int(c)) {
+                ctrl.pick_parent = rig.nodes[n].control;
+                break;
+            }
+    }
+}
+
 }  // namespace
 
 std::vector<int> ModuleContext::joints_of(const std::string& module) const {
@@ -115,6 +130,7 @@ BuildResult build_rig(const WidgetSet& widgets, const WidgetSet* defaults, const
         module_builder(type)(builder, ctx, module);
     }
     rig.deform_nodes = joint_node;
+    complete_pick_parents(rig);
     result.timings.modules_ms = ms_since(t1);
     result.timings.total_ms = ms_since(t0);
     return result;

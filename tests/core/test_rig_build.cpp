@@ -376,3 +376,21 @@ TEST(RigBuild, BuildsOnTheSharedCharactersFromTemplatePlacedWidgets) {
         EXPECT_GT(rig.height, 0.7f * scene.bounds.size().y);
     }
 }
+
+TEST(RigBuild, PickWalkReachesTheRootFromEveryControl) {
+    for (const char* sample : {"biped", "quadruped"}) {
+        Built b = build(sample);
+        const int root = b.rig.find_control("C_root_ctrl");
+        for (size_t c = 0; c < b.rig.controls.size(); ++c) {
+            int at = int(c), steps = 0;
+            while (at != root && at >= 0 && steps < 100) {
+                at = b.rig.controls[at].pick_parent;
+                ++steps;
+            }
+            EXPECT_EQ(at, root) << sample << " " << b.rig.controls[c].name;
+        }
+        // Along a finger, Up goes to the previous joint's control.
+        if (std::string(sample) == "biped")
+            EXPECT_EQ(b.rig.controls[b.rig.find_control("L_index2_ctrl")].pick_parent, b.rig.find_control("L_index1_ctrl"));
+    }
+}
