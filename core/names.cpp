@@ -59,4 +59,9 @@ std::string with_kind(const std::string& name, NodeKind kind) {
     return make_name(parts->side, parts->part, kind);
 }
 
+std::string name_part(const std::string& name) {
+    const auto parts = parse_name(name);
+    return parts ? parts->part : name;
+}
+
 }  // namespace rs

@@ -21,5 +21,6 @@ std::string make_name(Side side, const std::string& part, NodeKind kind);
 std::optional<NameParts> parse_name(const std::string& name);  // nullopt if not in the scheme
 std::string mirror_name(const std::string& name);              // swaps L_ and R_, keeps C_
 std::string with_kind(const std::string& name, NodeKind kind); // "L_elbow_wdg" -> "L_elbow_jnt"
+std::string name_part(const std::string& name);                // "L_elbow_jnt" -> "elbow" (the name if not in the scheme)
 
 }  // namespace rs

@@ -67,4 +67,11 @@ ModuleBuilder module_builder(const std::string& type);
 // A DEF node for a skeleton joint that follows `source` (same rest frame assumed).
 int add_deform_follow(RigBuilder& b, ModuleContext& ctx, int joint, int source);
 
+// The spline IK mechanism the spine and the neck share (core/rig/modules/spine_module.cpp):
+// curve nodes for `chain` (skeleton joints, parent to child, 2..16) driven from the start to
+// the end control node; returns each joint's curve node.
+std::vector<int> add_spline_ik(RigBuilder& b, const ModuleContext& ctx, const std::string& prefix,
+                               const std::vector<int>& chain, int start_control_node, int end_control_node,
+                               int stretch, int twist);
+
 }  // namespace rs

@@ -40,11 +40,6 @@ bool classify(const ModuleContext& ctx, const std::vector<int>& joints, LimbJoin
     return true;
 }
 
-std::string part_name(const std::string& joint_name) {
-    const auto p = parse_name(joint_name);
-    return p ? p->part : joint_name;
-}
-
 // The foot's frame for its pivots: Z forward along the ground (ankle to toe), Y up, X = Y x Z
 // (the left foot's outside); the right foot is the behaviour mirror, so roll and bank numbers
 // mirror.
@@ -82,7 +77,7 @@ struct LimbBuild {
     void make_girdle() {
         if (j.girdle < 0) return;
         ControlSpec s = fk_spec("", ctx.size(0.05f), -1);
-        const int c = ctrl(part_name(J(j.girdle).name), ctx.parent_node(j.girdle), J(j.girdle).rest, s);
+        const int c = ctrl(name_part(J(j.girdle).name), ctx.parent_node(j.girdle), J(j.girdle).rest, s);
         b.fk(b.node_of_control(c));
         add_deform_follow(b, ctx, j.girdle, b.node_of_control(c));
     }
@@ -118,7 +113,7 @@ struct LimbBuild {
         for (int k = 0; k < 4 && chain[k] >= 0; ++k) {
             ControlSpec s = fk_spec("", ctx.size(k == 0 ? 0.06f : 0.045f), pick);
             s.order = k == 0 ? RotateOrder::ZXY : RotateOrder::XYZ;  // twist (X) in the middle of the big swings
-            const int c = ctrl(part_name(J(chain[k]).name) + "Fk", node, J(chain[k]).rest, s);
+            const int c = ctrl(name_part(J(chain[k]).name) + "Fk", node, J(chain[k]).rest, s);
             node = b.node_of_control(c);
             b.fk(node);
             fk[k] = node;

@@ -22,17 +22,7 @@
 
 namespace rs {
 
-// Defined in spine_module.cpp: the spline IK mechanism the spine and the neck share.
-std::vector<int> add_spline_ik(RigBuilder& b, const ModuleContext& ctx, const std::string& prefix,
-                               const std::vector<int>& chain, int start_control_node, int end_control_node,
-                               int stretch, int twist);
-
 namespace {
-
-std::string part_of(const std::string& name) {
-    const auto p = parse_name(name);
-    return p ? p->part : name;
-}
 
 struct NeckBuild {
     RigBuilder& b;
@@ -78,7 +68,7 @@ struct NeckBuild {
     void make_head_control() {
         const int h = chain.back();
         ControlSpec s;
-        s.name = make_name(Side::Center, part_of(J(h).name), NodeKind::Control);
+        s.name = make_name(Side::Center, name_part(J(h).name), NodeKind::Control);
         s.kind = "head";
         s.shape = ControlShape::Circle;
         s.size = ctx.size(0.09f);
@@ -138,7 +128,7 @@ std::vector<int> neck_chain(const ModuleContext& ctx, const std::vector<int>& jo
     const Skeleton& skel = ctx.skeleton;
     int head = -1;
     for (int j : joints)
-        if (part_of(skel.joints[j].name) == "head") head = j;
+        if (name_part(skel.joints[j].name) == "head") head = j;
     std::vector<int> chain;
     if (head >= 0) {
         for (int j = head; j >= 0; j = skel.joints[j].parent) {

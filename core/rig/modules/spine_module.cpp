@@ -32,11 +32,6 @@ namespace rs {
 
 namespace {
 
-std::string part_of(const std::string& name) {
-    const auto p = parse_name(name);
-    return p ? p->part : name;
-}
-
 // A centre frame at `at` with X along `x` and Z towards the character's left (+X world),
 // as the skeleton orients centre joints.
 glm::mat4 centre_frame(const glm::vec3& x_dir, const glm::vec3& at) {
@@ -146,7 +141,7 @@ std::vector<int> add_spline_ik(RigBuilder& b, const ModuleContext& ctx, const st
     for (int i = 0; i < n; ++i) {
         const Joint& jt = skel.joints[chain[i]];
         const int parent = i == 0 ? start : nodes.back();
-        nodes.push_back(b.add_node(prefix + part_of(jt.name) + "Spline_mch", parent, Layer::Mch, jt.rest));
+        nodes.push_back(b.add_node(prefix + name_part(jt.name) + "Spline_mch", parent, Layer::Mch, jt.rest));
         step.joints[i] = nodes.back();
         if (i + 1 < n) step.lengths[i] = arc[i + 1] - arc[i];
     }
@@ -202,9 +197,9 @@ struct SpineBuild {
     void make_controls() {
         body_control = ctx.body_node >= 0 ? b.rig().nodes[ctx.body_node].control : -1;
         const int parent = ctx.body_node >= 0 ? ctx.body_node : ctx.parent_node(joints[0]);
-        hips = control(part_of(J(0).name), "hips", ControlShape::Box, parent, J(0).rest, ctx.size(0.085f), true, body_control);
+        hips = control(name_part(J(0).name), "hips", ControlShape::Box, parent, J(0).rest, ctx.size(0.085f), true, body_control);
         b.fk(b.node_of_control(hips));
-        chest = control(part_of(J(count() - 1).name), "chest", ControlShape::Box, parent, J(count() - 1).rest,
+        chest = control(name_part(J(count() - 1).name), "chest", ControlShape::Box, parent, J(count() - 1).rest,
                         ctx.size(0.095f), true, body_control);
         b.fk(b.node_of_control(chest));
 
@@ -231,7 +226,7 @@ struct SpineBuild {
         int parent = ctx.body_node >= 0 ? ctx.body_node : ctx.parent_node(joints[0]);
         int pick = body_control;
         for (int i = 1; i < count(); ++i) {
-            const int c = control(part_of(J(i).name) + "Fk", "fk", ControlShape::Circle, parent, J(i).rest,
+            const int c = control(name_part(J(i).name) + "Fk", "fk", ControlShape::Circle, parent, J(i).rest,
                                   ctx.size(0.11f), false, pick);
             parent = fk[i] = b.node_of_control(c);
             b.fk(parent);
@@ -246,7 +241,7 @@ struct SpineBuild {
                                                      b.node_of_control(chest), stretch, -1);
         std::vector<int> ik(joints.size(), -1);
         for (int i = 1; i < count(); ++i) {
-            ik[i] = b.add_node("C_" + part_of(J(i).name) + "Ik_mch", curve[i], Layer::Mch, J(i).rest);
+            ik[i] = b.add_node("C_" + name_part(J(i).name) + "Ik_mch", curve[i], Layer::Mch, J(i).rest);
             b.fk(ik[i]);
         }
         return ik;
