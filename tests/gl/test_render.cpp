@@ -3,9 +3,8 @@
 #include "core/project/scene.h"
 #include "render/camera.h"
 #include "render/widget_style.h"
+#include "support/png_image.h"
 #include "support/test_support.h"
-
-#include <stb_image.h>
 
 #include <cmath>
 #include <memory>
@@ -15,22 +14,6 @@ using namespace rs;
 namespace {
 
 constexpr int kW = 1200, kH = 900;
-
-struct Png {
-    int w = 0, h = 0;
-    std::unique_ptr<unsigned char, void (*)(void*)> data{nullptr, stbi_image_free};
-    glm::ivec3 at(int x, int y) const {
-        const unsigned char* p = data.get() + (size_t(y) * w + x) * 3;
-        return {p[0], p[1], p[2]};
-    }
-};
-
-Png load_png(const std::string& path) {
-    Png png;
-    int n = 0;
-    png.data.reset(stbi_load(path.c_str(), &png.w, &png.h, &n, 3));
-    return png;
-}
 
 // Widgets whose projected centre is clear of every other widget's disc, so the pixel there
 // must be their own colour.
@@ -54,7 +37,7 @@ void check_render(const std::string& sample, const std::string& view_name, View 
     const std::string out = test::temp_dir() + "/shot.png";
     const auto r = test::run_rigstudio("render '" + bundled_sample(sample) + "' --out '" + out + "' --size " + std::to_string(kW) + "x" + std::to_string(kH) + " --view " + view_name);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const Png png = load_png(out);
+    const test::PngImage png = test::load_png(out);
     ASSERT_EQ(png.w, kW);
     ASSERT_EQ(png.h, kH);
 

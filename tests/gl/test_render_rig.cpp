@@ -3,9 +3,8 @@
 #include "core/project/scene.h"
 #include "core/rig/scene_rig.h"
 #include "render/camera.h"
+#include "support/png_image.h"
 #include "support/test_support.h"
-
-#include <stb_image.h>
 
 #include <algorithm>
 #include <memory>
@@ -16,24 +15,13 @@ namespace {
 
 constexpr int kW = 1000, kH = 1000;
 
-struct Pixels {
-    int w = 0, h = 0;
-    std::unique_ptr<unsigned char, void (*)(void*)> data{nullptr, stbi_image_free};
-    glm::ivec3 at(int x, int y) const {
-        x = std::clamp(x, 0, w - 1);
-        y = std::clamp(y, 0, h - 1);
-        const unsigned char* p = data.get() + (size_t(y) * w + x) * 3;
-        return {p[0], p[1], p[2]};
-    }
-};
-
 bool is_side_color(const glm::ivec3& c, Side side) {
     if (side == Side::Left) return c.b > 190 && c.r < 140 && c.b - c.r > 80;
     return c.r > 190 && c.g < 120 && c.b < 120;
 }
 
 // Fraction of points along the box's edges with the side's colour within one pixel.
-float box_edge_hits(const Pixels& png, const Camera& cam, const glm::mat4& world, float r, Side side) {
+float box_edge_hits(const test::PngImage& png, const Camera& cam, const glm::mat4& world, float r, Side side) {
     glm::vec3 corner[8];
     for (int i = 0; i < 8; ++i) corner[i] = glm::vec3(world * glm::vec4(i & 1 ? r : -r, i & 2 ? r : -r, i & 4 ? r : -r, 1.0f));
     const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -56,9 +44,7 @@ TEST(RenderRig, IkControlBoxesWhereTheRigPutsThem) {
     const std::string out = test::temp_dir() + "/rig.png";
     const auto r = test::run_rigstudio("render '" + bundled_sample("biped") + "' --rig --view front --size 1000x1000 --out '" + out + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    Pixels png;
-    int n = 0;
-    png.data.reset(stbi_load(out.c_str(), &png.w, &png.h, &n, 3));
+    const test::PngImage png = test::load_png(out);
     ASSERT_EQ(png.w, kW);
 
     const Scene scene = open_scene(bundled_sample("biped"));

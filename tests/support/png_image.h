@@ -1,0 +1,31 @@
+// A PNG read back for pixel checks (RGB, rows top to bottom).
+#pragma once
+#include <glm/glm.hpp>
+#include <stb_image.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+namespace rs::test {
+
+struct PngImage {
+    int w = 0, h = 0;
+    std::unique_ptr<unsigned char, void (*)(void*)> data{nullptr, stbi_image_free};
+    // The pixel at (x, y), clamped to the image.
+    glm::ivec3 at(int x, int y) const {
+        x = std::clamp(x, 0, w - 1);
+        y = std::clamp(y, 0, h - 1);
+        const unsigned char* p = data.get() + (size_t(y) * w + x) * 3;
+        return {p[0], p[1], p[2]};
+    }
+};
+
+inline PngImage load_png(const std::string& path) {
+    PngImage png;
+    int n = 0;
+    png.data.reset(stbi_load(path.c_str(), &png.w, &png.h, &n, 3));
+    return png;
+}
+
+}  // namespace rs::test
