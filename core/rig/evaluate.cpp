@@ -8,6 +8,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <cmath>
 #include <span>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace rs {
 
@@ -15,23 +18,28 @@ namespace {
 
 glm::vec3 origin_of(const glm::mat4& m) { return glm::vec3(m[3]); }
 
-// a * b for affine matrices (last row 0 0 0 1): 36 multiplies instead of a general 4x4's 64.
-// Every rig matrix is affine, and this is the evaluation's inner loop.
+// a * b for the rig's affine matrices: each result column is a weighted sum of a's columns.
+// This is the evaluation's inner loop, so it uses SSE (x86-64's baseline) four floats at a
+// time where available; the scalar fallback skips a's last row, which is always 0 0 0 1.
 glm::mat4 affine_mul(const glm::mat4& a, const glm::mat4& b) {
-    const float* A = &a[0][0];
-    const float* B = &b[0][0];
     glm::mat4 r;
-    float* R = &r[0][0];
+#if defined(__SSE2__)
+    const __m128 a0 = _mm_loadu_ps(&a[0][0]), a1 = _mm_loadu_ps(&a[1][0]), a2 = _mm_loadu_ps(&a[2][0]), a3 = _mm_loadu_ps(&a[3][0]);
     for (int c = 0; c < 4; ++c) {
-        const float b0 = B[4 * c], b1 = B[4 * c + 1], b2 = B[4 * c + 2];
-        for (int k = 0; k < 3; ++k) R[4 * c + k] = A[k] * b0 + A[4 + k] * b1 + A[8 + k] * b2;
-        R[4 * c + 3] = 0.0f;
+        __m128 v = _mm_mul_ps(a0, _mm_set1_ps(b[c][0]));
+        v = _mm_add_ps(v, _mm_mul_ps(a1, _mm_set1_ps(b[c][1])));
+        v = _mm_add_ps(v, _mm_mul_ps(a2, _mm_set1_ps(b[c][2])));
+        v = _mm_add_ps(v, _mm_mul_ps(a3, _mm_set1_ps(b[c][3])));
+        _mm_storeu_ps(&r[c][0], v);
     }
-    for (int k = 0; k < 3; ++k) R[12 + k] += A[12 + k];
-    R[15] = 1.0f;
+#else
+    for (int c = 0; c < 4; ++c) {
+        for (int k = 0; k < 3; ++k) r[c][k] = a[0][k] * b[c][0] + a[1][k] * b[c][1] + a[2][k] * b[c][2] + a[3][k] * b[c][3];
+        r[c][3] = b[c][3];
+    }
+#endif
     return r;
 }
-
 
 // The rotation matrix of Euler angles in a rotation order, built directly from the three
 // elementary rotations (the same as mat3_cast(euler_to_quat), with fewer operations).
@@ -44,12 +52,12 @@ glm::mat3 euler_matrix(const glm::vec3& deg, RotateOrder order) {
         if (deg[a] == 0.0f) continue;
         const float rad = glm::radians(deg[a]), c = std::cos(rad), s = std::sin(rad);
         const int i = (a + 1) % 3, j = (a + 2) % 3;  // the plane the axis turns
-        glm::mat3 e(1.0f);
-        e[i][i] = c;
-        e[i][j] = s;
-        e[j][i] = -s;
-        e[j][j] = c;
-        r = e * r;  // later rotations apply on the left (about the parent's fixed axes)
+        // r = R_a * r: only rows i and j change (later rotations apply about the fixed axes).
+        for (int col = 0; col < 3; ++col) {
+            const float vi = r[col][i], vj = r[col][j];
+            r[col][i] = c * vi - s * vj;
+            r[col][j] = s * vi + c * vj;
+        }
     }
     return r;
 }
@@ -93,6 +101,11 @@ struct StepRunner {
     RigState& s;
 
     void operator()(const FkStep& st) const {
+        const RigNode& node = rig.nodes[st.node];
+        if (node.control < 0 && s.driven[st.node] == glm::vec3(0.0f)) {  // a helper or tip: parent * offset
+            s.world[st.node] = affine_mul(parent_world(rig, s, st.node), node.offset);
+            return;
+        }
         glm::mat4 motion = local_motion(rig, pose, s, st.node);
         if (st.pivot >= 0) {
             const glm::vec3 p = pose.channels[st.pivot].translate;
