@@ -1,0 +1,617 @@
+// compute_skin_weights: bone heat diffusion (Baran and Popovic, "Automatic Rigging and
+// Animation of 3D Characters", SIGGRAPH 2007), made to never fail.
+//
+// The method. Bone j's weight w_j (one value per vertex) is the steady heat on the surface
+// when each vertex is heated by its nearest bone, if it sees that bone:
+//
+//     (-L + M H) w_j = M H p_j                                           (one solve per bone)
+//
+//   L    n x n cotangent Laplacian (negative semi-definite, core/skin/cotan_laplacian.h).
+//   M    n x n lumped mass (vertex areas). Baran writes -Delta w + H w = H p with the
+//        area-normalised Laplacian Delta = M^-1 L; multiplying by M makes the matrix symmetric
+//        positive definite, and scale free: L is dimensionless, M ~ length^2, H ~ 1/length^2.
+//   H    diagonal, H_ii = c / d_i^2, d_i the distance from vertex i to its nearest bone when
+//        the segment to that bone's closest point crosses no triangle, and H_ii = 0 when it
+//        does (the vertex then takes its heat from its neighbours). Which bone is nearest, and
+//        what "sees" means, is core/skin/bone_distance.h. c = 4: Baran suggests c ~ 1, which
+//        in this normalisation blends over twice the width artists paint (the blend length
+//        scales as d / sqrt(c)); c = 4 is closest to the artists' weights of the reference
+//        characters (tests/core/test_skin_weights.cpp), c = 2 and c = 8 are both farther.
+//   p_j  p_ij = 1/k when bone j is one of the k (tied) bones heating vertex i, else 0.
+//
+// Since sum_j p_j = 1 wherever H > 0, the weights of a piece sum to 1 everywhere; and since
+// -L has non-negative edge weights (intrinsic Delaunay), -L + MH is an M-matrix: w_j >= 0.
+// The bones heat through their source segments (source_bones, core/skin/bone_distance.h): a
+// leaf bone whose guessed tail points out of the body is re-aimed through it first.
+//
+// Solving. The matrix is the same for every bone, so it is factored once (sparse LDL^T with
+// an approximate-minimum-degree ordering, over every heated piece at once: pieces are
+// independent blocks) and each bone costs two triangular solves, run on options.threads
+// threads. The solves exploit that a bone's heat is local: its right-hand side is nonzero
+// only where the bone is the source, so the forward solve visits only the elimination-tree
+// ancestors of those vertices (Gilbert and Peierls), and the backward solve, which walks the
+// elimination tree from its roots down, skips any subtree that holds no source and whose
+// boundary values (the column of L above it) are all below kSkip: by the maximum principle of
+// the M-matrix the whole subtree is below kSkip too. On a body of 163 bones most bones are a
+// finger or a face bone, and their solves touch a small part of the factor.
+//
+// The hard cases, one by one:
+//  * Seams (glTF and OBJ split vertices at UV and normal seams) and duplicated, unwelded
+//    vertices: positions are welded for the solve (exact duplicates, and any within 1e-6 of
+//    the bounding box diagonal), and every original vertex takes the weights of its welded
+//    vertex, so all copies of a position get the same weights and seams cannot tear.
+//  * Non-manifold edges and vertices, open boundaries: the tufted Laplacian (Sharp and Crane
+//    2020) handles any triangle soup, so a fin or a T-junction of sheets is diffused across
+//    like any other surface, not cut off.
+//  * Degenerate and needle triangles: mollified edge lengths and intrinsic Delaunay flips
+//    (same reference) give finite, non-negative cotangent weights; triangles whose corners
+//    weld together are dropped.
+//  * Tiny or huge scales: the equation is scale free (above); the only lengths used are
+//    relative (weld tolerance, ray start offset, distance clamp), so weights of a mesh and
+//    bones scaled by 1000 or 0.001 are the same.
+//  * Disconnected pieces (eyes, teeth, clothes, a body made of separate parts): each
+//    connected piece is its own block of the system. Visibility is tested against the whole
+//    mesh; a piece from which no vertex sees its nearest bone that way (a shirt over a body:
+//    every ray to the spine crosses the skin) is tested again against its own triangles only
+//    (reported as heat, with that reason); a piece that still sees nothing (every vertex's
+//    nearest bone hidden behind the piece itself) is heated by the nearest bone of every
+//    vertex without looking, reported as "nearest-heat".
+//  * Vertices whose nearest bone is hidden, inside a heated piece, get H = 0 and take their
+//    neighbours' heat (an armpit, the inside of a thigh facing the other leg).
+//  * Bones partly or wholly outside the mesh: distances still rank them, and their hidden
+//    parts simply heat nothing; leaf bones mostly outside are re-aimed (above).
+//  * Vertices in no triangle: weighted by proximity (inverse distance to the nearest bones).
+//  * The factorisation failing (it should not: the matrix is an M-matrix with a positive
+//    diagonal on every piece): each piece is factored alone, and a piece that still fails is
+//    weighted by proximity, with the reason in the report.
+//  * Non-deform bones are never sources, so their weight is 0 everywhere.
+// Every vertex then keeps its options.max_influences largest weights, pruned of tiny ones and
+// renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
+#include "core/skin/bone_distance.h"
+#include "core/skin/cotan_laplacian.h"
+#include "core/skin/skin_weights.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+
+namespace rs {
+
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kHeat = 4.0;       // Baran's c in H = c / d^2 (see the top of this file)
+constexpr double kSkip = 1e-5;      // backward solve: subtrees below this are left at 0
+constexpr double kKeep = 1e-4;      // solved weights below this are not kept per vertex
+constexpr float kWeldTolerance = 1e-6f;  // of the bounding box diagonal
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+void check_cancel(const WeightOptions& o) {
+    if (o.cancel && o.cancel->load()) throw WeightsCancelled();
+}
+
+void report_progress(const WeightOptions& o, float f) {
+    if (o.progress) o.progress(std::clamp(f, 0.0f, 1.0f));
+}
+
+// ---- welding -------------------------------------------------------------------------------
+
+struct Welded {
+    std::vector<glm::vec3> positions;  // one per welded vertex
+    std::vector<uint32_t> of;          // original vertex -> welded vertex
+    std::vector<uint32_t> triangles;   // welded indices, 3 per triangle, no index repeated
+    float diagonal = 0.0f;             // of the bounding box
+};
+
+// Welds positions closer than kWeldTolerance of the bounding box diagonal (on a grid of
+// cells that size, a vertex joins the first earlier vertex within the tolerance in its own or
+// a neighbouring cell), so exact duplicates (seams) and near-duplicates become one vertex.
+// Triangles whose corners weld together are dropped.
+Welded weld(const Mesh& mesh) {
+    Welded w;
+    const Bounds b = compute_bounds(mesh);
+    w.diagonal = glm::length(b.size());
+    const float tol = std::max(kWeldTolerance * w.diagonal, 1e-30f);
+    auto cell_of = [&](const glm::vec3& p) { return glm::ivec3(glm::floor((p - b.min) / tol)); };
+    auto key = [](glm::ivec3 c) { return (uint64_t(uint32_t(c.x)) * 73856093u) ^ (uint64_t(uint32_t(c.y)) * 19349663u) ^ (uint64_t(uint32_t(c.z)) * 83492791u); };
+    std::unordered_multimap<uint64_t, uint32_t> grid;
+    grid.reserve(mesh.positions.size());
+    w.of.resize(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 p = mesh.positions[i];
+        const glm::ivec3 c = cell_of(p);
+        int found = -1;
+        for (int dz = -1; dz <= 1 && found < 0; ++dz)
+            for (int dy = -1; dy <= 1 && found < 0; ++dy)
+                for (int dx = -1; dx <= 1 && found < 0; ++dx) {
+                    auto range = grid.equal_range(key(c + glm::ivec3(dx, dy, dz)));
+                    for (auto it = range.first; it != range.second && found < 0; ++it)
+                        if (glm::length(w.positions[it->second] - p) <= tol) found = int(it->second);
+                }
+        if (found < 0) {
+            found = int(w.positions.size());
+            w.positions.push_back(p);
+            grid.emplace(key(c), uint32_t(found));
+        }
+        w.of[i] = uint32_t(found);
+    }
+    for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+        const uint32_t a = w.of[mesh.indices[f]], b2 = w.of[mesh.indices[f + 1]], c = w.of[mesh.indices[f + 2]];
+        if (a != b2 && b2 != c && a != c) w.triangles.insert(w.triangles.end(), {a, b2, c});
+    }
+    return w;
+}
+
+// Connected pieces of the welded triangles (union-find): label per welded vertex, -1 for a
+// vertex in no triangle; pieces numbered by their first vertex.
+std::vector<int> piece_labels(const Welded& w, int& count) {
+    std::vector<uint32_t> root(w.positions.size());
+    std::iota(root.begin(), root.end(), 0u);
+    auto find = [&](uint32_t v) {
+        while (root[v] != v) v = root[v] = root[root[v]];
+        return v;
+    };
+    std::vector<char> used(w.positions.size(), 0);
+    for (size_t f = 0; f < w.triangles.size(); f += 3)
+        for (int k = 0; k < 3; ++k) {
+            used[w.triangles[f + k]] = 1;
+            const uint32_t a = find(w.triangles[f + k]), b = find(w.triangles[f + (k + 1) % 3]);
+            if (a != b) root[std::max(a, b)] = std::min(a, b);
+        }
+    std::vector<int> label(w.positions.size(), -1), of_root(w.positions.size(), -1);
+    count = 0;
+    for (uint32_t v = 0; v < w.positions.size(); ++v) {
+        if (!used[v]) continue;
+        const uint32_t r = find(v);
+        if (of_root[r] < 0) of_root[r] = count++;
+        label[v] = of_root[r];
+    }
+    return label;
+}
+
+// Area-weighted normals of the welded vertices (zero for a vertex with no area around it).
+std::vector<glm::vec3> welded_normals(const Welded& w) {
+    std::vector<glm::vec3> n(w.positions.size(), glm::vec3(0.0f));
+    for (size_t f = 0; f < w.triangles.size(); f += 3) {
+        const glm::vec3 &a = w.positions[w.triangles[f]], &b = w.positions[w.triangles[f + 1]], &c = w.positions[w.triangles[f + 2]];
+        const glm::vec3 fn = glm::cross(b - a, c - a);
+        for (int k = 0; k < 3; ++k) n[w.triangles[f + k]] += fn;
+    }
+    for (glm::vec3& v : n) {
+        const float len = glm::length(v);
+        v = len > 0.0f ? v / len : glm::vec3(0.0f);
+    }
+    return n;
+}
+
+float mean_edge_length(const Welded& w) {
+    double sum = 0.0;
+    for (size_t f = 0; f < w.triangles.size(); f += 3)
+        for (int k = 0; k < 3; ++k) sum += glm::length(w.positions[w.triangles[f + k]] - w.positions[w.triangles[f + (k + 1) % 3]]);
+    return w.triangles.empty() ? 0.0f : float(sum / double(w.triangles.size()));
+}
+
+// ---- heat sources per piece ------------------------------------------------------------------
+
+struct Pieces {
+    std::vector<int> label;                 // per welded vertex, -1: in no triangle
+    int count = 0;
+    std::vector<std::vector<uint32_t>> vertices;  // per piece, its welded vertices
+    std::vector<PieceReport> report;        // per piece
+};
+
+Pieces find_pieces(const Welded& w) {
+    Pieces p;
+    p.label = piece_labels(w, p.count);
+    p.vertices.resize(size_t(p.count));
+    p.report.resize(size_t(p.count));
+    for (uint32_t v = 0; v < w.positions.size(); ++v)
+        if (p.label[v] >= 0) p.vertices[size_t(p.label[v])].push_back(v);
+    for (uint32_t o = 0; o < w.of.size(); ++o)
+        if (p.label[w.of[o]] >= 0) ++p.report[size_t(p.label[w.of[o]])].vertices;
+    return p;
+}
+
+// The triangles of each piece (for the second visibility test of a piece that sees nothing).
+std::vector<std::vector<uint32_t>> piece_triangles(const Welded& w, const Pieces& p) {
+    std::vector<std::vector<uint32_t>> t(size_t(p.count));
+    for (size_t f = 0; f < w.triangles.size(); f += 3) {
+        auto& list = t[size_t(p.label[w.triangles[f]])];
+        list.insert(list.end(), w.triangles.begin() + ptrdiff_t(f), w.triangles.begin() + ptrdiff_t(f) + 3);
+    }
+    return t;
+}
+
+bool any_source(const std::vector<VertexSources>& s, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
+        if (s[i].count > 0) return true;
+    return false;
+}
+
+// Sources of every welded vertex in a triangle (indexed by welded vertex), piece by piece
+// with the fallbacks described at the top of this file. `all` holds every welded triangle.
+std::vector<VertexSources> heat_sources(const Welded& w, const std::vector<glm::vec3>& normals, const TriangleBvh& all, Pieces& p,
+                                        const std::vector<Bone>& bones, const SourceOptions& so, const WeightOptions& o) {
+    std::vector<uint32_t> query;
+    std::vector<size_t> piece_begin;
+    for (const auto& verts : p.vertices) piece_begin.push_back(query.size()), query.insert(query.end(), verts.begin(), verts.end());
+    piece_begin.push_back(query.size());
+    std::vector<VertexSources> found = nearest_visible_bones(w.positions, normals, query, bones, all, so, o.threads, o.cancel);
+    check_cancel(o);
+    std::vector<VertexSources> out(w.positions.size());
+    std::vector<std::vector<uint32_t>> own;  // per piece, built on first need
+    for (int piece = 0; piece < p.count; ++piece) {
+        const size_t b = piece_begin[size_t(piece)], e = piece_begin[size_t(piece) + 1];
+        PieceReport& r = p.report[size_t(piece)];
+        r.method = "heat";
+        if (!any_source(found, b, e)) {
+            if (own.empty()) own = piece_triangles(w, p);
+            const TriangleBvh alone(w.positions, own[size_t(piece)]);
+            const std::span<const uint32_t> q(query.data() + b, e - b);
+            const std::vector<VertexSources> again = nearest_visible_bones(w.positions, normals, q, bones, alone, so, o.threads, o.cancel);
+            std::copy(again.begin(), again.end(), found.begin() + ptrdiff_t(b));
+            check_cancel(o);
+            if (any_source(found, b, e)) {
+                r.reason = "nearest bones hidden by the rest of the mesh: visibility tested against this piece alone";
+            } else {
+                for (size_t i = b; i < e; ++i) found[i] = nearest_bones(w.positions[query[i]], normals[query[i]], bones, so);
+                r.method = "nearest-heat";
+                r.reason = "no vertex sees its nearest bone, even alone: each vertex heated by its nearest bone";
+            }
+        }
+        for (size_t i = b; i < e; ++i) out[query[i]] = found[i];
+    }
+    return out;
+}
+
+// ---- the factor and its local solves ---------------------------------------------------------
+
+// A x = b with A = P^T L D L^T P factored once; solves for right-hand sides that are nonzero
+// on few rows, visiting only what they reach (see the top of this file).
+class LocalSolver {
+public:
+    struct Workspace {
+        std::vector<double> y, x;
+        std::vector<char> reached;
+        std::vector<int> reach, visited, stack;
+    };
+
+    // False when the factorisation fails or is not positive definite.
+    bool factor(const SpMat& A);
+    Workspace workspace() const;
+
+    // Solves with b[support[i]] = values[i] (system indices), appending (row, x_row) for
+    // every x_row > kKeep to `out`.
+    void solve(std::span<const int> support, std::span<const double> values, Workspace& ws,
+               std::vector<std::pair<int, float>>& out) const;
+
+private:
+    Eigen::SimplicialLDLT<SpMat> ldlt_;
+    const int *Lp_ = nullptr, *Li_ = nullptr;
+    const double* Lx_ = nullptr;
+    Eigen::VectorXd D_;
+    std::vector<int> perm_, iperm_, parent_, child_start_, children_;
+    int n_ = 0;
+};
+
+bool LocalSolver::factor(const SpMat& A) {
+    n_ = int(A.rows());
+    ldlt_.compute(A);
+    if (ldlt_.info() != Eigen::Success) return false;
+    D_ = ldlt_.vectorD();
+    for (int i = 0; i < n_; ++i)
+        if (!(D_[i] > 0.0) || !std::isfinite(D_[i])) return false;
+    const SpMat& L = ldlt_.matrixL().nestedExpression();
+    Lp_ = L.outerIndexPtr(), Li_ = L.innerIndexPtr(), Lx_ = L.valuePtr();
+    for (int p = 0; p < Lp_[n_]; ++p)
+        if (!std::isfinite(Lx_[p])) return false;
+    perm_.resize(size_t(n_)), iperm_.resize(size_t(n_));
+    for (int i = 0; i < n_; ++i) perm_[size_t(i)] = ldlt_.permutationP().indices()[i], iperm_[size_t(perm_[size_t(i)])] = i;
+    // Elimination tree: a column's parent is its first off-diagonal row (rows are sorted);
+    // children in CSR form; roots have parent -1 (n_ is used as the virtual root).
+    parent_.assign(size_t(n_), -1);
+    child_start_.assign(size_t(n_) + 2, 0);
+    for (int j = 0; j < n_; ++j) {
+        if (Lp_[j + 1] > Lp_[j]) parent_[size_t(j)] = Li_[Lp_[j]];
+        ++child_start_[size_t(parent_[size_t(j)] < 0 ? n_ : parent_[size_t(j)]) + 1];
+    }
+    std::partial_sum(child_start_.begin(), child_start_.end(), child_start_.begin());
+    children_.resize(size_t(n_));
+    std::vector<int> fill(child_start_.begin(), child_start_.end() - 1);
+    for (int j = 0; j < n_; ++j) children_[size_t(fill[size_t(parent_[size_t(j)] < 0 ? n_ : parent_[size_t(j)])]++)] = j;
+    return true;
+}
+
+LocalSolver::Workspace LocalSolver::workspace() const {
+    Workspace ws;
+    ws.y.assign(size_t(n_), 0.0), ws.x.assign(size_t(n_), 0.0), ws.reached.assign(size_t(n_), 0);
+    return ws;
+}
+
+void LocalSolver::solve(std::span<const int> support, std::span<const double> values, Workspace& ws,
+                        std::vector<std::pair<int, float>>& out) const {
+    // Forward: L y = P b over the ancestors of the support, in increasing order.
+    ws.reach.clear();
+    for (size_t i = 0; i < support.size(); ++i) {
+        int k = perm_[size_t(support[i])];
+        ws.y[size_t(k)] += values[i];
+        for (; k >= 0 && !ws.reached[size_t(k)]; k = parent_[size_t(k)]) ws.reached[size_t(k)] = 1, ws.reach.push_back(k);
+    }
+    std::sort(ws.reach.begin(), ws.reach.end());
+    for (int k : ws.reach) {
+        const double yk = ws.y[size_t(k)];
+        if (yk != 0.0)
+            for (int p = Lp_[k]; p < Lp_[k + 1]; ++p) ws.y[size_t(Li_[p])] -= Lx_[p] * yk;
+    }
+    for (int k : ws.reach) ws.y[size_t(k)] /= D_[k];
+    // Backward: L^T x = y, top-down over the elimination tree from the roots the forward
+    // solve reached; a subtree outside the reach whose boundary values are all < kSkip is
+    // skipped (left 0).
+    ws.visited.clear(), ws.stack.clear();
+    for (int k : ws.reach)
+        if (parent_[size_t(k)] < 0) ws.stack.push_back(k);
+    while (!ws.stack.empty()) {
+        const int k = ws.stack.back();
+        ws.stack.pop_back();
+        double sum = 0.0, boundary = 0.0;
+        for (int p = Lp_[k]; p < Lp_[k + 1]; ++p) {
+            const double xr = ws.x[size_t(Li_[p])];
+            sum += Lx_[p] * xr;
+            boundary = std::max(boundary, std::abs(xr));
+        }
+        if (!ws.reached[size_t(k)] && boundary < kSkip) continue;
+        ws.x[size_t(k)] = ws.y[size_t(k)] - sum;
+        ws.visited.push_back(k);
+        for (int c = child_start_[size_t(k)]; c < child_start_[size_t(k) + 1]; ++c) ws.stack.push_back(children_[size_t(c)]);
+    }
+    for (int k : ws.visited) {
+        if (ws.x[size_t(k)] > kKeep) out.emplace_back(iperm_[size_t(k)], float(ws.x[size_t(k)]));
+        ws.x[size_t(k)] = 0.0;
+    }
+    for (int k : ws.reach) ws.y[size_t(k)] = 0.0, ws.reached[size_t(k)] = 0;
+}
+
+// ---- the heat system -------------------------------------------------------------------------
+
+// One factored block of the system: a set of welded vertices (pieces) and its solver.
+struct HeatSystem {
+    std::vector<uint32_t> vertices;  // system row -> welded vertex
+    LocalSolver solver;
+};
+
+// -L + M H over the given welded vertices (whole pieces), system-indexed.
+SpMat heat_matrix(const CotanLaplacian& lap, const std::vector<double>& h, const std::vector<uint32_t>& vertices,
+                  std::vector<int>& row_of) {
+    for (size_t r = 0; r < vertices.size(); ++r) row_of[vertices[r]] = int(r);
+    std::vector<Eigen::Triplet<double>> t;
+    for (size_t r = 0; r < vertices.size(); ++r) {
+        const int v = int(vertices[r]);
+        for (SpMat::InnerIterator it(lap.L, v); it; ++it) t.emplace_back(row_of[size_t(it.row())], int(r), -it.value());
+        t.emplace_back(int(r), int(r), lap.mass[v] * h[size_t(v)]);
+    }
+    SpMat A(Eigen::Index(vertices.size()), Eigen::Index(vertices.size()));
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+}
+
+// Factors all heated pieces together; if that fails, each piece alone, and pieces that still
+// fail are marked for proximity.
+using Systems = std::vector<std::unique_ptr<HeatSystem>>;
+
+Systems factor_systems(const CotanLaplacian& lap, const std::vector<double>& h, Pieces& p, std::vector<char>& proximity_piece) {
+    Systems systems;
+    std::vector<int> row_of(size_t(lap.L.rows()), -1);
+    auto try_factor = [&](std::vector<uint32_t> vertices) {
+        auto s = std::make_unique<HeatSystem>();
+        s->vertices = std::move(vertices);
+        if (!s->solver.factor(heat_matrix(lap, h, s->vertices, row_of))) return false;
+        systems.push_back(std::move(s));
+        return true;
+    };
+    std::vector<uint32_t> all;
+    for (const auto& v : p.vertices) all.insert(all.end(), v.begin(), v.end());
+    if (all.empty() || try_factor(all)) return systems;
+    for (int piece = 0; piece < p.count; ++piece)
+        if (!try_factor(p.vertices[size_t(piece)])) {
+            proximity_piece[size_t(piece)] = 1;
+            p.report[size_t(piece)].method = "proximity";
+            p.report[size_t(piece)].reason = "factorisation failed";
+        }
+    return systems;
+}
+
+// Right-hand sides: per bone, the system rows it heats and M_ii H_ii p_ij there.
+struct BoneRhs {
+    std::vector<int> rows;
+    std::vector<double> values;
+};
+
+std::vector<BoneRhs> right_hand_sides(const HeatSystem& s, const std::vector<VertexSources>& src, const CotanLaplacian& lap,
+                                      const std::vector<double>& h, size_t bone_count) {
+    std::vector<BoneRhs> rhs(bone_count);
+    for (size_t r = 0; r < s.vertices.size(); ++r) {
+        const uint32_t v = s.vertices[r];
+        const VertexSources& vs = src[v];
+        for (int k = 0; k < vs.count; ++k) {
+            rhs[vs.bones[size_t(k)]].rows.push_back(int(r));
+            rhs[vs.bones[size_t(k)]].values.push_back(lap.mass[v] * h[v] / vs.count);
+        }
+    }
+    return rhs;
+}
+
+// Solves every bone of every system on options.threads threads; returns per welded vertex its
+// (bone, weight) list.
+std::vector<std::vector<std::pair<int, float>>> solve_bones(const Systems& systems, const std::vector<VertexSources>& src,
+                                                            const CotanLaplacian& lap, const std::vector<double>& h, size_t bones,
+                                                            size_t welded, const WeightOptions& o, float progress_from) {
+    struct Job {
+        size_t system;
+        const BoneRhs* rhs;
+        uint16_t bone;
+    };
+    std::vector<std::vector<BoneRhs>> rhs;
+    std::vector<Job> jobs;
+    for (const auto& s : systems) rhs.push_back(right_hand_sides(*s, src, lap, h, bones));
+    for (size_t s = 0; s < systems.size(); ++s)
+        for (size_t b = 0; b < bones; ++b)
+            if (!rhs[s][b].rows.empty()) jobs.push_back({s, &rhs[s][b], uint16_t(b)});
+    std::vector<std::vector<std::pair<int, float>>> dense(welded);
+    std::mutex merge;
+    std::atomic<size_t> next{0};
+    size_t done = 0;
+    auto worker = [&] {
+        std::vector<LocalSolver::Workspace> ws(systems.size());
+        std::vector<std::pair<int, float>> x;
+        for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
+            if (o.cancel && o.cancel->load()) return;
+            const Job& job = jobs[j];
+            const HeatSystem& system = *systems[job.system];
+            auto& w = ws[job.system];
+            if (w.y.empty()) w = system.solver.workspace();
+            x.clear();
+            system.solver.solve(job.rhs->rows, job.rhs->values, w, x);
+            std::lock_guard<std::mutex> lock(merge);  // also keeps progress calls one at a time
+            for (auto [row, value] : x) dense[system.vertices[size_t(row)]].emplace_back(job.bone, value);
+            report_progress(o, progress_from + (1.0f - progress_from) * float(++done) / float(jobs.size()));
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, o.threads); ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    check_cancel(o);
+    return dense;
+}
+
+// Inverse-distance weights (1/d^4) over the 8 nearest deform bones: the fallback for vertices
+// the heat solve cannot reach.
+std::vector<std::pair<int, float>> proximity_weights(const glm::vec3& p, const std::vector<Bone>& bones, float min_distance) {
+    std::vector<std::pair<float, int>> d;
+    for (size_t b = 0; b < bones.size(); ++b)
+        if (bones[b].deform) d.emplace_back(std::max(point_segment_distance(p, bones[b].head, bones[b].tail).distance, min_distance), int(b));
+    std::sort(d.begin(), d.end());
+    d.resize(std::min<size_t>(d.size(), 8));
+    std::vector<std::pair<int, float>> out;
+    for (auto [dist, b] : d) out.emplace_back(b, std::pow(d.front().first / dist, 4.0f));
+    return out;
+}
+
+// Input no caller should pass (load_mesh rejects such meshes) is an std::invalid_argument.
+void validate(const Mesh& mesh, const std::vector<Bone>& bones) {
+    for (const glm::vec3& p : mesh.positions)
+        if (!std::isfinite(p.x + p.y + p.z)) throw std::invalid_argument("the mesh has a non-finite vertex position");
+    for (uint32_t i : mesh.indices)
+        if (i >= mesh.positions.size()) throw std::invalid_argument("the mesh has a triangle index out of range");
+    if (std::none_of(bones.begin(), bones.end(), [](const Bone& b) { return b.deform; }))
+        throw std::invalid_argument("no deform bone to weight the mesh to");
+    if (bones.size() > 65535) throw std::invalid_argument("more than 65535 bones");
+    for (const Bone& b : bones)
+        if (!std::isfinite(b.head.x + b.head.y + b.head.z + b.tail.x + b.tail.y + b.tail.z))
+            throw std::invalid_argument("bone " + b.name + " has a non-finite position");
+}
+
+
+// The welded results copied to every original vertex; vertices the heat did not reach (in
+// no triangle, in a piece whose factorisation failed) are weighted by proximity first.
+SkinWeights final_weights(const Mesh& mesh, const Welded& w, const Pieces& pieces, const std::vector<char>& proximity_piece,
+                          std::vector<std::vector<std::pair<int, float>>>& dense, const std::vector<Bone>& sources,
+                          float min_distance, int slots) {
+    std::vector<uint16_t> wb(w.positions.size() * size_t(slots));
+    std::vector<float> ww(w.positions.size() * size_t(slots));
+    for (size_t v = 0; v < w.positions.size(); ++v) {
+        const int piece = pieces.label[v];
+        if (piece < 0 || proximity_piece[size_t(piece)] || dense[v].empty()) dense[v] = proximity_weights(w.positions[v], sources, min_distance);
+        prune_and_normalize(dense[v], slots, &wb[v * size_t(slots)], &ww[v * size_t(slots)]);
+    }
+    SkinWeights out;
+    out.slots = slots;
+    out.bones.resize(mesh.vertex_count() * size_t(slots));
+    out.weights.resize(mesh.vertex_count() * size_t(slots));
+    for (size_t o = 0; o < mesh.vertex_count(); ++o) {
+        std::copy_n(&wb[w.of[o] * size_t(slots)], slots, &out.bones[o * size_t(slots)]);
+        std::copy_n(&ww[w.of[o] * size_t(slots)], slots, &out.weights[o * size_t(slots)]);
+    }
+    return out;
+}
+
+// The report's pieces, with one more entry for the vertices in no triangle (if any).
+std::vector<PieceReport> piece_reports(const Welded& w, const Pieces& pieces) {
+    std::vector<PieceReport> out = pieces.report;
+    size_t loose = 0;
+    for (uint32_t o = 0; o < w.of.size(); ++o) loose += pieces.label[w.of[o]] < 0;
+    if (loose > 0) out.push_back({loose, "proximity", "vertices in no triangle"});
+    return out;
+}
+
+}  // namespace
+
+SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bones, const WeightOptions& options, WeightReport* report) {
+    validate(mesh, bones);
+    WeightReport local;
+    WeightReport& r = report ? *report : local;
+    const auto start = Clock::now();
+    auto t = start;
+    auto stage = [&](const char* name) { r.timings_ms[name] = ms_since(t), t = Clock::now(); };
+    check_cancel(options);
+    report_progress(options, 0.0f);
+    const Welded w = weld(mesh);
+    Pieces pieces = find_pieces(w);
+    const std::vector<glm::vec3> normals = welded_normals(w);
+    stage("weld");
+
+    // The Laplacian depends on the surface only: with two threads or more it is built beside
+    // the bones' visibility (the future waits for it, also when an exception leaves early).
+    double lap_ms = 0.0;
+    std::future<CotanLaplacian> lap_future = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
+        const auto t0 = Clock::now();
+        CotanLaplacian l = cotan_laplacian(w.positions, w.triangles);
+        lap_ms = ms_since(t0);
+        return l;
+    });
+    const TriangleBvh bvh(w.positions, w.triangles);
+    const std::vector<Bone> sources = source_bones(bones, bvh, InsideMesh(mesh));
+    stage("bones");
+    SourceOptions so;
+    so.start_offset = 1e-3f * mean_edge_length(w);
+    so.min_distance = 1e-4f * w.diagonal;
+    const std::vector<VertexSources> src = heat_sources(w, normals, bvh, pieces, sources, so, options);
+    stage("visibility");
+    report_progress(options, 0.15f);
+
+    const CotanLaplacian lap = lap_future.get();
+    r.timings_ms["laplacian (beside bones and visibility)"] = lap_ms;
+    t = Clock::now();
+    std::vector<double> h(w.positions.size(), 0.0);
+    for (size_t v = 0; v < h.size(); ++v)
+        if (src[v].count > 0) h[v] = kHeat / (double(src[v].distance) * double(src[v].distance));
+    check_cancel(options);
+    std::vector<char> proximity_piece(size_t(pieces.count), 0);
+    const Systems systems = factor_systems(lap, h, pieces, proximity_piece);
+    stage("factor");
+    report_progress(options, 0.3f);
+    check_cancel(options);
+
+    auto dense = solve_bones(systems, src, lap, h, bones.size(), w.positions.size(), options, 0.3f);
+    stage("solve");
+    SkinWeights out = final_weights(mesh, w, pieces, proximity_piece, dense, sources, so.min_distance, options.max_influences > 4 ? 8 : 4);
+    r.pieces = piece_reports(w, pieces);
+    stage("prune");
+    r.timings_ms["total"] = ms_since(start);
+    report_progress(options, 1.0f);
+    return out;
+}
+
+}  // namespace rs
