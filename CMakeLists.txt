@@ -29,7 +29,7 @@ set(RIGSTUDIO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 # The per-frame path (rig evaluation, its solvers) is built fully optimised in every build type.
 set_source_files_properties(core/rig/evaluate.cpp core/rig/spline_ik.cpp core/rig/rotation.cpp core/rig/two_bone_ik.cpp
-  core/rig/driven_curve.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+  core/rig/driven_curve.cpp core/skin/skinning.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 add_library(rs_core STATIC ${CORE_SOURCES})
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR} /usr/include/stb)
 target_compile_definitions(rs_core PUBLIC
