@@ -9,7 +9,49 @@ GpuMesh::~GpuMesh() {
         glDeleteVertexArrays(1, &vao_);
         glDeleteBuffers(2, vbo_);
         glDeleteBuffers(1, &ebo_);
+        glDeleteBuffers(2, skin_vbo_);
+        glDeleteBuffers(1, &heat_vbo_);
     }
+}
+
+void GpuMesh::upload_skin(const SkinWeights& w) {
+    if (!vao_) return;
+    const size_t n = w.vertex_count();
+    std::vector<uint16_t> joints(n * 4, 0);
+    std::vector<float> weights(n * 4, 0.0f);
+    for (size_t v = 0; v < n; ++v)
+        for (int i = 0; i < 4 && i < w.slots; ++i) {
+            joints[v * 4 + i] = w.bones[v * w.slots + i];
+            weights[v * 4 + i] = w.weights[v * w.slots + i];
+        }
+    if (!skin_vbo_[0]) glGenBuffers(2, skin_vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, skin_vbo_[0]);
+    glBufferData(GL_ARRAY_BUFFER, joints.size() * sizeof(uint16_t), joints.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(2);
+    glVertexAttribIPointer(2, 4, GL_UNSIGNED_SHORT, 0, nullptr);
+    glBindBuffer(GL_ARRAY_BUFFER, skin_vbo_[1]);
+    glBufferData(GL_ARRAY_BUFFER, weights.size() * sizeof(float), weights.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
+    skinned_ = true;
+}
+
+void GpuMesh::upload_heat(const std::vector<float>& heat) {
+    if (!vao_) return;
+    glBindVertexArray(vao_);
+    if (heat.empty()) {
+        glDisableVertexAttribArray(4);
+        glVertexAttrib1f(4, -1.0f);  // no heat map: the shader uses the surface colour
+    } else {
+        if (!heat_vbo_) glGenBuffers(1, &heat_vbo_);
+        glBindBuffer(GL_ARRAY_BUFFER, heat_vbo_);
+        glBufferData(GL_ARRAY_BUFFER, heat.size() * sizeof(float), heat.data(), GL_DYNAMIC_DRAW);
+        glEnableVertexAttribArray(4);
+        glVertexAttribPointer(4, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    glBindVertexArray(0);
 }
 
 void GpuMesh::upload(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
@@ -30,8 +72,10 @@ void GpuMesh::upload(const std::vector<glm::vec3>& positions, const std::vector<
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(uint32_t), indices.data(), GL_STATIC_DRAW);
+    glVertexAttrib1f(4, -1.0f);  // no heat map until one is uploaded
     glBindVertexArray(0);
     count_ = GLsizei(indices.size());
+    skinned_ = false;
 }
 
 void GpuMesh::draw() const {

@@ -1,5 +1,6 @@
 // A triangle mesh on the GPU (positions and normals, 32-bit indices).
 #pragma once
+#include "core/skin/skin_weights.h"
 #include "render/gl.h"
 
 #include <glm/glm.hpp>
@@ -16,11 +17,18 @@ public:
 
     void upload(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                 const std::vector<uint32_t>& indices);
+    // Skin attributes for GPU skinning: the first four influences of each vertex (location 2:
+    // joint indices, 3: weights). The shader renormalises when a mesh was weighted with 8.
+    void upload_skin(const SkinWeights& weights);
+    // One scalar per vertex (location 4) for the weight heat map; empty clears it.
+    void upload_heat(const std::vector<float>& heat);
+    bool has_skin() const { return skinned_; }
     void draw() const;
     bool empty() const { return count_ == 0; }
 
 private:
-    GLuint vao_ = 0, vbo_[2] = {0, 0}, ebo_ = 0;
+    GLuint vao_ = 0, vbo_[2] = {0, 0}, ebo_ = 0, skin_vbo_[2] = {0, 0}, heat_vbo_ = 0;
+    bool skinned_ = false;
     GLsizei count_ = 0;
 };
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace rs {
@@ -17,10 +18,24 @@ SceneRenderer::SceneRenderer()
     s_eye_ = surface_.uniform("u_eye");
     s_color_ = surface_.uniform("u_color");
     l_view_proj_ = lines_.uniform("u_view_proj");
+    s_skinned_ = surface_.uniform("u_skinned");
+    // The joints' skinning matrices live in a uniform buffer: GL 3.3 guarantees 16 KB, which is
+    // 256 matrices, where plain uniforms only guarantee 64.
+    surface_.bind_uniform_block("Joints", 0);
+    glGenBuffers(1, &joints_ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+    std::vector<glm::mat4> identity(256, glm::mat4(1.0f));
+    glBufferData(GL_UNIFORM_BUFFER, identity.size() * sizeof(glm::mat4), identity.data(), GL_DYNAMIC_DRAW);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
+    glVertexAttrib1f(4, -1.0f);  // no heat map unless a mesh uploads one
     std::vector<glm::vec3> pos;
     std::vector<uint32_t> idx;
     make_sphere(12, 20, pos, idx);
     sphere_.upload(pos, pos, idx);  // a unit sphere's normals are its positions
+}
+
+SceneRenderer::~SceneRenderer() {
+    if (joints_ubo_) glDeleteBuffers(1, &joints_ubo_);
 }
 
 void SceneRenderer::set_mesh(const Mesh& mesh) { mesh_.upload(mesh.positions, mesh.normals, mesh.indices); }
@@ -47,7 +62,15 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
         glDepthMask(GL_FALSE);  // a see-through surface must not hide what is behind it
     }
     surface_.set(s_color_, color);
+    const bool skinned = o.skin_matrices && mesh_.has_skin() && !o.skin_matrices->empty();
+    if (skinned) {
+        const size_t n = std::min<size_t>(o.skin_matrices->size(), 256);
+        glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+        glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), o.skin_matrices->data());
+    }
+    glUniform1i(s_skinned_, skinned ? 1 : 0);
     mesh_.draw();
+    glUniform1i(s_skinned_, 0);
     glDepthMask(GL_TRUE);
 
     if (o.rig && o.rig_state) {

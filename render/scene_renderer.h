@@ -15,6 +15,7 @@ struct DrawOptions {
     const Rig* rig = nullptr;            // when set: bones and control curves instead of widgets
     const RigState* rig_state = nullptr;
     int selected_control = -1;
+    const std::vector<glm::mat4>* skin_matrices = nullptr;  // per joint: GPU-skin the mesh
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
     bool show_grid = true;
@@ -26,8 +27,13 @@ struct DrawOptions {
 class SceneRenderer {
 public:
     SceneRenderer();  // needs a current GL 3.3 core context
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
 
     void set_mesh(const Mesh& mesh);  // upload once per loaded mesh
+    void set_skin(const SkinWeights& weights) { mesh_.upload_skin(weights); }
+    void set_heat(const std::vector<float>& heat) { mesh_.upload_heat(heat); }  // empty: off
     // Draws into the bound framebuffer's viewport (x, y, width, height in GL pixels).
     void draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
               const DrawOptions& options);
@@ -39,7 +45,8 @@ private:
                       const glm::mat4& view_proj, int selected);
 
     ShaderProgram surface_, lines_;
-    GLint s_view_proj_, s_model_, s_eye_, s_color_, l_view_proj_;
+    GLint s_view_proj_, s_model_, s_eye_, s_color_, s_skinned_, l_view_proj_;
+    GLuint joints_ubo_ = 0;  // 256 mat4, std140, binding point 0
     GpuMesh mesh_, sphere_;
     LineBatch batch_;
 };

@@ -19,6 +19,10 @@ public:
 
     void use() const { glUseProgram(program_); }
     GLint uniform(const char* name) const { return glGetUniformLocation(program_, name); }
+    void bind_uniform_block(const char* name, GLuint binding) const {
+        const GLuint index = glGetUniformBlockIndex(program_, name);
+        if (index != GL_INVALID_INDEX) glUniformBlockBinding(program_, index, binding);
+    }
     void set(GLint loc, const glm::mat4& m) const;
     void set(GLint loc, const glm::vec4& v) const;
     void set(GLint loc, const glm::vec3& v) const;
