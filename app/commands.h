@@ -11,6 +11,7 @@ namespace rs {
 int command_render(const std::vector<std::string>& argv);
 int command_widgets(const std::vector<std::string>& argv);
 int command_build(const std::vector<std::string>& argv);
+int command_weights(const std::vector<std::string>& argv);
 int command_gui(const std::vector<std::string>& argv);
 int command_make_samples_cli(const std::vector<std::string>& argv);
 

@@ -16,13 +16,17 @@ Usage:
       Opens the app on a mesh (.glb .gltf .obj .ply .off .stl) or a project (.rig.json);
       with no FILE, on the bundled quadruped sample.
   rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
+                   [--heat JOINT] [--pose POSE.json]
       Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built
-      rig's bones and controls instead of the widgets.
+      rig's bones and controls instead of the widgets; --heat shows one joint's skin weights;
+      --pose skins the mesh on the GPU into a pose file's pose.
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
   rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json]
       Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
       and into the report).
+  rigstudio weights MESH --skeleton SKELETON.json --out WEIGHTS.json [--influences 4|8] [--report R.json]
+      Automatic skin weights (bone heat) for a skeleton made anywhere (progress on stderr).
   rigstudio make-samples --out DIR
       Regenerates the bundled sample characters (biped.glb, quadruped.glb).
 
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
         if (command == "render") return rs::command_render(rest);
         if (command == "widgets") return rs::command_widgets(rest);
         if (command == "build") return rs::command_build(rest);
+        if (command == "weights") return rs::command_weights(rest);
         if (command == "make-samples") return rs::command_make_samples_cli(rest);
         return rs::command_gui(args);
     } catch (const rs::UsageError& e) {

@@ -58,13 +58,14 @@ void run_loop(GLFWwindow* window, Editor& editor) {
     ViewportInput input;
     ViewportState state;
     const bool test_hooks = std::getenv("RIGSTUDIO_TEST_HOOKS") != nullptr;
-    std::string last_status, title;
+    std::string title;
     double last_autosave = glfwGetTime();
     bool first_frame = true;
     long frame_count = 0;
 
     while (!glfwWindowShouldClose(window) && !state.request_quit) {
-        glfwWaitEventsTimeout(0.25);  // redraw on input, and a few times a second otherwise
+        // Redraw on input and a few times a second, or at 60 Hz while a progress bar runs.
+        glfwWaitEventsTimeout(editor.weights_job ? 1.0 / 60.0 : 0.25);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -76,6 +77,7 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         }
         input.update(editor, state, width, height);
         editor.update_checks();
+        editor.poll_weights();
         draw_main_menu(editor, state);
         draw_widget_panel(editor);
         draw_status_bar(editor);
@@ -85,23 +87,30 @@ void run_loop(GLFWwindow* window, Editor& editor) {
             renderer.set_mesh(editor.scene.mesh);
             editor.mesh_changed = false;
         }
+        if (editor.weights_changed && editor.weights) {
+            renderer.set_skin(*editor.weights);
+            editor.weights_changed = false;
+        }
+        if (editor.heat_changed) {
+            renderer.set_heat(editor.rig_mode ? editor.heat_of(editor.heat_joint) : std::vector<float>());
+            editor.heat_changed = false;
+        }
         DrawOptions draw;
         draw.xray = editor.scene.project.options.xray;
         draw.selected_widget = editor.selected;
         if (editor.rig_mode && editor.rig) {
             draw.rig = &*editor.rig;
             draw.rig_state = &editor.rig_state;
+            draw.selected_control = editor.selected_control;
+            if (editor.weights) draw.skin_matrices = &editor.skin_matrices;  // the mesh follows the rig
         }
         renderer.draw(editor.scene.project.widgets, editor.scene.bounds, editor.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glfwSwapBuffers(window);
 
-        if (editor.status != last_status) {  // saves and errors also go to the terminal
-            std::printf("rigstudio: %s\n", editor.status.c_str());
-            std::fflush(stdout);
-            last_status = editor.status;
-        }
+        for (const std::string& m : editor.messages) std::printf("rigstudio: %s\n", m.c_str());  // saves, errors too
+        editor.messages.clear();
         update_title(window, editor, title);
         if (first_frame) {
             if (test_hooks) print_widget_positions(editor, width, height);

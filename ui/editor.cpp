@@ -2,6 +2,7 @@
 
 #include "core/io/input_error.h"
 #include "core/rig/scene_rig.h"
+#include "core/skin/rig_binding.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -14,11 +15,14 @@ namespace rs {
 void Editor::report(const std::string& message, bool error) {
     status = message;
     status_is_error = error;
+    messages.push_back(message);
 }
 
 bool Editor::open(const std::string& path, const OpenOptions& options) {
     try {
         Scene next = open_scene(path, options);
+        weights_job.reset();  // the job reads the old mesh: stop it before it goes
+        weights.reset();
         scene = std::move(next);
     } catch (const std::exception& e) {
         report(e.what(), true);  // the current scene stays as it was
@@ -175,6 +179,12 @@ bool Editor::build_rig() {
         evaluate(*rig, pose, rig_state);
         rig_mode = true;
         checks = out.checks;
+        selected_control = -1;
+        heat_joint = -1;
+        heat_changed = true;
+        weights.reset();
+        pose_changed();
+        start_weights();
         report("Built the rig: " + std::to_string(rig->skeleton.joints.size()) + " joints, " +
                std::to_string(rig->controls.size()) + " controls, " + std::to_string(rig->modules.size()) +
                " modules in " + std::to_string(int(out.timings_ms["build"] + 0.5)) + " ms");
@@ -185,8 +195,74 @@ bool Editor::build_rig() {
     }
 }
 
+Editor::WeightsJob::~WeightsJob() {
+    cancel = true;
+    if (thread.joinable()) thread.join();
+}
+
+void Editor::start_weights() {
+    weights_job.reset();  // cancels and joins a job still running
+    if (!rig) return;
+    auto job = std::make_unique<WeightsJob>();
+    WeightsJob* j = job.get();
+    const Mesh* mesh = &scene.mesh;
+    const Skeleton skeleton = rig->skeleton;
+    j->thread = std::thread([j, mesh, skeleton] {
+        try {
+            WeightOptions options;
+            options.progress = [j](float f) { j->progress = f; };
+            options.cancel = &j->cancel;
+            j->result = bind_skin(*mesh, skeleton, options, &j->report);
+        } catch (const std::exception& e) {
+            j->error = e.what();
+        }
+        j->done = true;
+    });
+    weights_job = std::move(job);
+}
+
+void Editor::cancel_weights() {
+    if (weights_job) weights_job->cancel = true;
+}
+
+void Editor::poll_weights() {
+    if (!weights_job || !weights_job->done) return;
+    weights_job->thread.join();
+    if (weights_job->error.empty()) {
+        weights = std::move(weights_job->result);
+        weights_changed = true;
+        heat_changed = true;
+        std::string how;
+        for (const PieceReport& p : weights_job->report.pieces)
+            how += (how.empty() ? "" : ", ") + p.method + (p.reason.empty() ? "" : " (" + p.reason + ")");
+        report("Skin weights ready: " + std::to_string(weights->vertex_count()) + " vertices; pieces: " + how);
+    } else {
+        report("Skin weights: " + weights_job->error, weights_job->error != WeightsCancelled().what());
+    }
+    weights_job.reset();
+}
+
+void Editor::pose_changed() {
+    if (!rig) return;
+    evaluate(*rig, pose, rig_state);
+    const std::vector<glm::mat4> inverse_bind = inverse_bind_matrices(rig->skeleton);
+    skin_matrices.resize(rig->skeleton.joints.size());
+    for (size_t j = 0; j < skin_matrices.size(); ++j) skin_matrices[j] = joint_world(*rig, rig_state, int(j)) * inverse_bind[j];
+}
+
+std::vector<float> Editor::heat_of(int joint) const {
+    std::vector<float> heat;
+    if (!weights || joint < 0) return heat;
+    heat.assign(weights->vertex_count(), 0.0f);
+    for (size_t v = 0; v < heat.size(); ++v)
+        for (int i = 0; i < weights->slots; ++i)
+            if (weights->bones[v * weights->slots + i] == joint) heat[v] += weights->weights[v * weights->slots + i];
+    return heat;
+}
+
 void Editor::edit_widgets() {
     rig_mode = false;
+    heat_changed = true;
     report("Editing widgets: Build Rig (B) rebuilds from them");
 }
 

@@ -4,6 +4,11 @@
 #include "core/project/scene.h"
 #include "core/rig/guide_checks.h"
 #include "core/rig/rig.h"
+#include "core/skin/skin_weights.h"
+
+#include <atomic>
+#include <memory>
+#include <thread>
 #include "render/camera.h"
 #include "ui/undo_stack.h"
 
@@ -21,6 +26,7 @@ public:
     bool mesh_changed = true;  // the renderer must upload the mesh again
     std::string status;        // last message for the status bar
     bool status_is_error = false;
+    std::vector<std::string> messages;  // every report since the app last printed them
 
     // The built rig (after Build Rig) and its pose; the widgets stay the source of truth.
     std::optional<Rig> rig;
@@ -29,9 +35,32 @@ public:
     bool rig_mode = false;           // showing the rig (true) or the widgets (false)
     std::vector<GuideIssue> checks;  // live guide checks of the current widgets
 
+    // Skin weights, computed off the UI thread after each build; the window keeps drawing.
+    struct WeightsJob {
+        std::thread thread;
+        std::atomic<float> progress{0.0f};
+        std::atomic<bool> cancel{false}, done{false};
+        SkinWeights result;
+        WeightReport report;
+        std::string error;
+        ~WeightsJob();
+    };
+    std::unique_ptr<WeightsJob> weights_job;
+    std::optional<SkinWeights> weights;  // for the rig's skeleton joints (bone index = joint)
+    bool weights_changed = false;        // the renderer must upload them
+    int selected_control = -1;           // in rig mode
+    int heat_joint = -1;                 // joint whose weights are shown as a heat map
+    bool heat_changed = false;
+    std::vector<glm::mat4> skin_matrices;  // per joint, this frame
+
     bool build_rig();                // from the current widgets; shows the rig
     void edit_widgets();             // back to the widgets, positions kept
     void update_checks();            // after widgets moved (cheap: the mesh context is kept)
+    void start_weights();            // (re)computes the weights in the background
+    void cancel_weights();
+    void poll_weights();             // once a frame: takes finished results
+    void pose_changed();             // re-evaluates the rig and the skinning matrices
+    std::vector<float> heat_of(int joint) const;  // per vertex, the joint's weight
 
     // Opens a mesh or project; on failure keeps the current scene and reports the error.
     bool open(const std::string& path, const OpenOptions& options = {});

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <cstring>
+#include <string>
 #include <map>
 
 namespace rs {
@@ -125,16 +126,71 @@ void draw_checks(Editor& editor) {
     ImGui::EndChild();
 }
 
+void draw_weights_status(Editor& editor) {
+    if (editor.weights_job) {
+        ImGui::ProgressBar(editor.weights_job->progress.load(), ImVec2(-70, 0), "skin weights");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) editor.cancel_weights();
+    } else if (editor.weights) {
+        ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1.0f), "Skin weights: ready");
+    } else if (ImGui::Button("Compute skin weights")) {
+        editor.start_weights();
+    }
+}
+
+// A minimal channel box for the selected control: rotate, translate and its attributes.
+void draw_channels(Editor& editor) {
+    const Rig& rig = *editor.rig;
+    if (editor.selected_control < 0) return;
+    const RigControl& c = rig.controls[editor.selected_control];
+    ImGui::Text("%s (%s)", c.name.c_str(), c.kind.c_str());
+    ControlChannels& ch = editor.pose.channels[editor.selected_control];
+    bool changed = false;
+    if (c.rotate) changed |= ImGui::DragFloat3("rotate", &ch.rotate.x, 0.5f, -360.0f, 360.0f, "%.1f");
+    if (c.translate) changed |= ImGui::DragFloat3("translate", &ch.translate.x, rig.height * 0.002f, 0.0f, 0.0f, "%.3f");
+    for (int a : c.attributes) {
+        const RigAttribute& at = rig.attributes[a];
+        float& v = editor.pose.attributes[a];
+        if (at.unit == AttributeUnit::Choice) {
+            int choice = int(v);
+            std::string items;
+            for (const std::string& name : at.choices) items += name + '\0';
+            if (ImGui::Combo(at.name.c_str(), &choice, items.c_str())) {
+                v = float(choice);
+                changed = true;
+            }
+        } else if (at.unit == AttributeUnit::Toggle) {
+            bool on = v > 0.5f;
+            if (ImGui::Checkbox(at.name.c_str(), &on)) {
+                v = on ? 1.0f : 0.0f;
+                changed = true;
+            }
+        } else {
+            changed |= ImGui::SliderFloat(at.name.c_str(), &v, at.min, at.max, "%.1f");
+        }
+    }
+    if (changed) editor.pose_changed();
+}
+
 void draw_rig_summary(Editor& editor) {
     const Rig& rig = *editor.rig;
     ImGui::Text("Rig: %zu joints, %zu controls", rig.skeleton.joints.size(), rig.controls.size());
-    ImGui::BeginChild("modules", ImVec2(0, -60), true);
+    draw_weights_status(editor);
+    ImGui::BeginChild("modules", ImVec2(0, -240), true);
     for (const RigModule& m : rig.modules) {
         if (!ImGui::TreeNode(m.name.c_str())) continue;
-        for (int c : m.controls) ImGui::BulletText("%s (%s)", rig.controls[c].name.c_str(), rig.controls[c].kind.c_str());
+        for (int c : m.controls)
+            if (ImGui::Selectable((rig.controls[c].name + "##c").c_str(), editor.selected_control == c)) editor.selected_control = c;
+        for (size_t j = 0; j < rig.skeleton.joints.size(); ++j)
+            if (rig.skeleton.joints[j].module == m.name &&
+                ImGui::Selectable((rig.skeleton.joints[j].name + "  (weights)").c_str(), editor.heat_joint == int(j))) {
+                editor.heat_joint = editor.heat_joint == int(j) ? -1 : int(j);  // click again: heat map off
+                editor.heat_changed = true;
+            }
         ImGui::TreePop();
     }
     ImGui::EndChild();
+    draw_channels(editor);
 }
 
 }  // namespace

@@ -86,7 +86,10 @@ void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
     if (pressed(GLFW_KEY_B)) editor.build_rig();
     if (pressed(GLFW_KEY_TAB)) {
         if (editor.rig_mode) editor.edit_widgets();
-        else if (editor.rig) editor.rig_mode = true;
+        else if (editor.rig) {
+            editor.rig_mode = true;
+            editor.heat_changed = true;
+        }
     }
 }
 

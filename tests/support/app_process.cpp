@@ -59,9 +59,16 @@ std::optional<std::string> AppProcess::next_line(double timeout_s) {
 }
 
 std::optional<std::string> AppProcess::wait_for(const std::string& prefix, double timeout_s) {
-    while (auto line = next_line(timeout_s))
+    // One deadline for the whole wait: the app prints a line every frame, so a per-line
+    // timeout would never expire.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    for (;;) {
+        const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+        if (left <= 0.0) return std::nullopt;
+        const auto line = next_line(left);
+        if (!line) return std::nullopt;
         if (line->rfind(prefix, 0) == 0) return line;
-    return std::nullopt;
+    }
 }
 
 std::optional<std::string> AppProcess::seen_or_wait(const std::string& prefix, double timeout_s) {
