@@ -156,3 +156,32 @@ TEST(GuiBuildRig, KeyAndButtonBuildTheRig) {
     EXPECT_EQ(app.wait_exit(), 0);
     test::xdotool("keyup ctrl+q");
 }
+
+// Skin weights are computed off the UI thread: the window keeps drawing frames until they
+// are ready, then the status bar says how each piece was weighted.
+TEST(GuiBuildRig, WeightsComputeWhileTheWindowKeepsDrawing) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    test::AppProcess app({bundled_sample("quadruped"), "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"});
+    ASSERT_TRUE(app.wait_for("rigstudio: ready").has_value());
+    const std::string window = test::xdotool("search --sync --limit 1 --name 'RigStudio'");
+    test::xdotool("windowfocus --sync " + window);
+    test::xdotool("keydown b");
+    ASSERT_TRUE(app.wait_frames());
+    test::xdotool("keyup b");
+    const auto ready = app.seen_or_wait("rigstudio: Skin weights ready: ", 120.0);
+    ASSERT_TRUE(ready.has_value());
+    EXPECT_NE(ready->find("18346 vertices"), std::string::npos) << *ready;
+    EXPECT_NE(ready->find("heat"), std::string::npos) << *ready;
+    int frames_between = 0;
+    bool counting = false;
+    for (const std::string& line : app.lines()) {
+        if (line.rfind("rigstudio: Built the rig", 0) == 0) counting = true;
+        if (line.rfind("rigstudio: Skin weights ready", 0) == 0) break;
+        if (counting && line.rfind("frame ", 0) == 0) ++frames_between;
+    }
+    EXPECT_GE(frames_between, 2) << "the window stopped drawing while the weights were computed";
+    test::xdotool("keydown ctrl+q");
+    EXPECT_EQ(app.wait_exit(), 0);
+    test::xdotool("keyup ctrl+q");
+}

@@ -1,0 +1,49 @@
+// `rigstudio weights`: bring your own skeleton, get the artist-file layout back.
+#include "core/io/json_util.h"
+#include "core/io/mesh_load.h"
+#include "core/project/scene.h"
+#include "support/test_support.h"
+
+#include <cmath>
+#include <fstream>
+
+using namespace rs;
+
+TEST(CliWeights, WeightsEveryVertexForASharedSkeleton) {
+    RS_REQUIRE_SHARED_ASSET(mesh, "CesiumMan.glb");
+    RS_REQUIRE_SHARED_ASSET(skel, "CesiumMan.skel.json");
+    const std::string dir = test::temp_dir();
+    const auto r = test::run_rigstudio("weights '" + mesh + "' --skeleton '" + skel + "' --out '" + dir + "/w.json' --report '" + dir + "/r.json'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("weights 100%"), std::string::npos) << "progress on stderr";
+    const json w = parse_json(test::read_file(dir + "/w.json"), "w.json");
+    const json s = parse_json(test::read_file(skel), skel);
+    ASSERT_EQ(w["bones"].size(), s["joints"].size());
+    EXPECT_EQ(w["vertex_order"], "original");
+    ASSERT_EQ(w["weights"].size(), load_mesh(mesh).vertex_count());
+    for (const json& v : w["weights"]) {
+        ASSERT_GE(v.size(), 1u);
+        ASSERT_LE(v.size(), 4u);
+        double sum = 0.0;
+        for (const json& pair : v) {
+            EXPECT_GE(pair[1].get<double>(), 0.0);
+            EXPECT_TRUE(s["joints"][pair[0].get<int>()].value("deform", true));  // only deform bones
+            sum += pair[1].get<double>();
+        }
+        ASSERT_NEAR(sum, 1.0, 1e-5);
+    }
+    const json rep = parse_json(test::read_file(dir + "/r.json"), "r.json");
+    ASSERT_GE(rep["pieces"].size(), 1u);
+    EXPECT_TRUE(rep["pieces"][0].contains("method"));
+    EXPECT_TRUE(rep["timings_ms"].contains("load"));
+}
+
+TEST(CliWeights, BadSkeletonAndUsage) {
+    const std::string dir = test::temp_dir();
+    test::write_file(dir + "/s.json", R"({"joints":[{"name":"a","head":[0,0,0],"tail":[0,"x",0]}]})");
+    const auto r = test::run_rigstudio("weights '" + bundled_sample("biped") + "' --skeleton '" + dir + "/s.json' --out '" + dir + "/w.json'");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("s.json: joint 'a' tail"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::ifstream(dir + "/w.json").good());
+    EXPECT_EQ(test::run_rigstudio("weights '" + bundled_sample("biped") + "' --skeleton x --out y --influences 5").exit_code, 2);
+}
