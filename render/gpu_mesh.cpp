@@ -38,6 +38,14 @@ void GpuMesh::upload_skin(const SkinWeights& w) {
     skinned_ = true;
 }
 
+void GpuMesh::update_vertices(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals) {
+    if (!vao_) return;
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[0]);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, positions.size() * sizeof(glm::vec3), positions.data());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_[1]);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, normals.size() * sizeof(glm::vec3), normals.data());
+}
+
 void GpuMesh::upload_heat(const std::vector<float>& heat) {
     if (!vao_) return;
     glBindVertexArray(vao_);

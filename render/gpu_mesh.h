@@ -23,6 +23,8 @@ public:
     // One scalar per vertex (location 4) for the weight heat map; empty clears it.
     void upload_heat(const std::vector<float>& heat);
     bool has_skin() const { return skinned_; }
+    // Replaces the vertex positions and normals (same count), for meshes skinned on the CPU.
+    void update_vertices(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals);
     void draw() const;
     bool empty() const { return count_ == 0; }
 

@@ -34,6 +34,10 @@ public:
     void set_mesh(const Mesh& mesh);  // upload once per loaded mesh
     void set_skin(const SkinWeights& weights) { mesh_.upload_skin(weights); }
     void set_heat(const std::vector<float>& heat) { mesh_.upload_heat(heat); }  // empty: off
+    // The mesh as skinned on the CPU (dual quaternions): draw it with skin_matrices unset.
+    void set_vertices(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals) {
+        mesh_.update_vertices(positions, normals);
+    }
     // Draws into the bound framebuffer's viewport (x, y, width, height in GL pixels).
     void draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
               const DrawOptions& options);

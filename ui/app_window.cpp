@@ -91,6 +91,10 @@ void run_loop(GLFWwindow* window, Editor& editor) {
             renderer.set_skin(*editor.weights);
             editor.weights_changed = false;
         }
+        if (editor.vertices_changed) {
+            renderer.set_vertices(editor.skinned_positions, editor.skinned_normals);
+            editor.vertices_changed = false;
+        }
         if (editor.heat_changed) {
             renderer.set_heat(editor.rig_mode ? editor.heat_of(editor.heat_joint) : std::vector<float>());
             editor.heat_changed = false;
@@ -102,7 +106,7 @@ void run_loop(GLFWwindow* window, Editor& editor) {
             draw.rig = &*editor.rig;
             draw.rig_state = &editor.rig_state;
             draw.selected_control = editor.selected_control;
-            if (editor.weights) draw.skin_matrices = &editor.skin_matrices;  // the mesh follows the rig
+            if (editor.weights && !editor.dual_quaternion) draw.skin_matrices = &editor.skin_matrices;  // GPU LBS
         }
         renderer.draw(editor.scene.project.widgets, editor.scene.bounds, editor.camera, width, height, draw);
         ImGui::Render();

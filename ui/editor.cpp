@@ -3,6 +3,7 @@
 #include "core/io/input_error.h"
 #include "core/rig/scene_rig.h"
 #include "core/skin/rig_binding.h"
+#include "core/skin/skinning.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -183,6 +184,9 @@ bool Editor::build_rig() {
         heat_joint = -1;
         heat_changed = true;
         weights.reset();
+        skinned_positions = scene.mesh.positions;  // until the new weights arrive: the rest mesh
+        skinned_normals = scene.mesh.normals;
+        vertices_changed = dual_quaternion;
         pose_changed();
         start_weights();
         report("Built the rig: " + std::to_string(rig->skeleton.joints.size()) + " joints, " +
@@ -231,6 +235,7 @@ void Editor::poll_weights() {
     if (weights_job->error.empty()) {
         weights = std::move(weights_job->result);
         weights_changed = true;
+        pose_changed();
         heat_changed = true;
         std::string how;
         for (const PieceReport& p : weights_job->report.pieces)
@@ -248,6 +253,12 @@ void Editor::pose_changed() {
     const std::vector<glm::mat4> inverse_bind = inverse_bind_matrices(rig->skeleton);
     skin_matrices.resize(rig->skeleton.joints.size());
     for (size_t j = 0; j < skin_matrices.size(); ++j) skin_matrices[j] = joint_world(*rig, rig_state, int(j)) * inverse_bind[j];
+    if (dual_quaternion && weights) {  // volume-keeping twists, skinned here and uploaded
+        skinned_positions.resize(scene.mesh.vertex_count());
+        skinned_normals.resize(scene.mesh.vertex_count());
+        skin_dual_quaternion(*weights, skin_matrices, scene.mesh.positions, scene.mesh.normals, skinned_positions, skinned_normals);
+        vertices_changed = true;
+    }
 }
 
 std::vector<float> Editor::heat_of(int joint) const {
@@ -263,6 +274,11 @@ std::vector<float> Editor::heat_of(int joint) const {
 void Editor::edit_widgets() {
     rig_mode = false;
     heat_changed = true;
+    if (dual_quaternion) {  // widgets are fitted on the rest mesh
+        skinned_positions = scene.mesh.positions;
+        skinned_normals = scene.mesh.normals;
+        vertices_changed = true;
+    }
     report("Editing widgets: Build Rig (B) rebuilds from them");
 }
 

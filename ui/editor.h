@@ -52,6 +52,9 @@ public:
     int heat_joint = -1;                 // joint whose weights are shown as a heat map
     bool heat_changed = false;
     std::vector<glm::mat4> skin_matrices;  // per joint, this frame
+    bool dual_quaternion = false;          // skin with DQS on the CPU instead of LBS on the GPU
+    std::vector<glm::vec3> skinned_positions, skinned_normals;  // the CPU-skinned mesh (DQS)
+    bool vertices_changed = false;         // the renderer must upload the CPU-skinned mesh
 
     bool build_rig();                // from the current widgets; shows the rig
     void edit_widgets();             // back to the widgets, positions kept

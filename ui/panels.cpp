@@ -133,6 +133,16 @@ void draw_weights_status(Editor& editor) {
         if (ImGui::Button("Cancel")) editor.cancel_weights();
     } else if (editor.weights) {
         ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1.0f), "Skin weights: ready");
+        bool dqs = editor.dual_quaternion;
+        if (ImGui::Checkbox("Dual-quaternion skinning", &dqs)) {
+            editor.dual_quaternion = dqs;
+            editor.pose_changed();
+            if (!dqs) {  // back to the GPU's linear blend over the rest mesh
+                editor.skinned_positions = editor.scene.mesh.positions;
+                editor.skinned_normals = editor.scene.mesh.normals;
+                editor.vertices_changed = true;
+            }
+        }
     } else if (ImGui::Button("Compute skin weights")) {
         editor.start_weights();
     }

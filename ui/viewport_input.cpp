@@ -89,6 +89,7 @@ void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
         else if (editor.rig) {
             editor.rig_mode = true;
             editor.heat_changed = true;
+            editor.pose_changed();
         }
     }
 }

@@ -7,7 +7,9 @@
 #include "ui/widget_picking.h"
 
 #include <cstdlib>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 using namespace rs;
 
@@ -114,4 +116,35 @@ TEST(Editor, AddPartIsOneUndoStep) {
     EXPECT_GT(e.scene.project.widgets.size(), before) << e.status;
     e.undo();
     EXPECT_EQ(e.scene.project.widgets.size(), before);
+}
+
+TEST(Editor, WeightsInTheBackgroundThenTheMeshFollowsThePose) {
+    Editor e = open_sample("biped");
+    ASSERT_TRUE(e.build_rig());
+    ASSERT_TRUE(e.weights_job != nullptr);  // started by the build, off this thread
+    for (int i = 0; i < 6000 && e.weights_job; ++i) {
+        e.poll_weights();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(e.weights.has_value()) << e.status;
+    EXPECT_EQ(e.weights->vertex_count(), e.scene.mesh.vertex_count());
+    // Rest pose: every skinning matrix is the identity.
+    for (const glm::mat4& m : e.skin_matrices)
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) ASSERT_NEAR(m[c][r], c == r ? 1.0f : 0.0f, 1e-5f);
+    // Dual quaternions on the CPU: a turned head moves the head's vertices, not the feet's.
+    e.dual_quaternion = true;
+    e.pose.channels[e.rig->find_control("C_head_ctrl")].rotate = {0.0f, 40.0f, 0.0f};
+    e.pose_changed();
+    ASSERT_EQ(e.skinned_positions.size(), e.scene.mesh.vertex_count());
+    EXPECT_TRUE(e.vertices_changed);
+    float head_moved = 0.0f, foot_moved = 0.0f;
+    const float h = e.scene.bounds.size().y;
+    for (size_t v = 0; v < e.skinned_positions.size(); ++v) {
+        const float d = glm::length(e.skinned_positions[v] - e.scene.mesh.positions[v]);
+        if (e.scene.mesh.positions[v].y > 0.93f * h) head_moved = std::max(head_moved, d);
+        if (e.scene.mesh.positions[v].y < 0.05f * h) foot_moved = std::max(foot_moved, d);
+    }
+    EXPECT_GT(head_moved, 0.02f * h);
+    EXPECT_LT(foot_moved, 1e-5f * h);
 }
