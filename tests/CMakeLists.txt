@@ -5,31 +5,29 @@ set(TEST_DEFS
   RIGSTUDIO_SHARED_ASSETS="${RIGSTUDIO_SHARED_DIR}/assets"
   RIGSTUDIO_BINARY="$<TARGET_FILE:rigstudio>")
 
+# One GoogleTest program per folder of tests, registered with CTest as NAME.
+# rs_test(NAME LIBRARY GLOBS... [NEEDS_APP] [SUPPORT extra.cpp...])
+function(rs_test name library)
+  cmake_parse_arguments(ARG "NEEDS_APP" "" "GLOBS;SUPPORT" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${ARG_GLOBS})
+  add_executable(${name}_tests ${sources} support/test_support.cpp ${ARG_SUPPORT})
+  target_compile_definitions(${name}_tests PRIVATE ${TEST_DEFS})
+  target_include_directories(${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name}_tests PRIVATE ${library} GTest::gtest_main)
+  if(ARG_NEEDS_APP)
+    add_dependencies(${name}_tests rigstudio)  # these tests run the real binary
+  endif()
+  add_test(NAME ${name} COMMAND ${name}_tests)
+endfunction()
+
 # Unit tests of core, one file per module.
-file(GLOB CORE_TESTS CONFIGURE_DEPENDS core/*.cpp)
-add_executable(core_tests ${CORE_TESTS} support/test_support.cpp)
-target_compile_definitions(core_tests PRIVATE ${TEST_DEFS})
-target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(core_tests PRIVATE rs_core GTest::gtest_main)
-add_test(NAME core COMMAND core_tests)
-
+rs_test(core rs_core GLOBS core/*.cpp)
+# Editor logic (undo, picking, dragging, saving, background weights) without a window.
+rs_test(ui rs_ui GLOBS ui/*.cpp)
 # GL tests: the real binary renders off-screen under Xvfb; pixels are checked.
-file(GLOB GL_TESTS CONFIGURE_DEPENDS gl/*.cpp)
-add_executable(gl_tests ${GL_TESTS} support/test_support.cpp)
-target_compile_definitions(gl_tests PRIVATE ${TEST_DEFS})
-target_include_directories(gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_tests PRIVATE rs_render GTest::gtest_main)
-add_dependencies(gl_tests rigstudio)
-add_test(NAME gl COMMAND gl_tests)
-
+rs_test(gl rs_render GLOBS gl/*.cpp NEEDS_APP)
 # End-to-end tests of the command line and GUI tests driving the window with xdotool.
-file(GLOB E2E_TESTS CONFIGURE_DEPENDS e2e/*.cpp gui/*.cpp)
-add_executable(e2e_tests ${E2E_TESTS} support/test_support.cpp support/app_process.cpp)
-target_compile_definitions(e2e_tests PRIVATE ${TEST_DEFS})
-target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(e2e_tests PRIVATE rs_render GTest::gtest_main)
-add_dependencies(e2e_tests rigstudio)
-add_test(NAME e2e COMMAND e2e_tests)
+rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp)
 
 # Benchmarks (Google Benchmark), one program per file.
 file(GLOB BENCHES CONFIGURE_DEPENDS bench/*.cpp)
@@ -39,11 +37,3 @@ foreach(b ${BENCHES})
   target_compile_definitions(${name} PRIVATE ${TEST_DEFS})
   target_link_libraries(${name} PRIVATE rs_core benchmark::benchmark_main)
 endforeach()
-
-# Editor logic (undo, picking, dragging, saving) without a window.
-file(GLOB UI_TESTS CONFIGURE_DEPENDS ui/*.cpp)
-add_executable(ui_tests ${UI_TESTS} support/test_support.cpp)
-target_compile_definitions(ui_tests PRIVATE ${TEST_DEFS})
-target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ui_tests PRIVATE rs_ui GTest::gtest_main)
-add_test(NAME ui COMMAND ui_tests)
