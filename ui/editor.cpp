@@ -177,7 +177,7 @@ bool Editor::build_rig() {
         rig = std::move(out.result.rig);
         pose = rest_pose(*rig);
         rig_state.resize(*rig);
-        evaluate(*rig, pose, rig_state);
+        inverse_bind = inverse_bind_matrices(rig->skeleton);
         rig_mode = true;
         checks = out.checks;
         selected_control = -1;
@@ -250,7 +250,6 @@ void Editor::poll_weights() {
 void Editor::pose_changed() {
     if (!rig) return;
     evaluate(*rig, pose, rig_state);
-    const std::vector<glm::mat4> inverse_bind = inverse_bind_matrices(rig->skeleton);
     skin_matrices.resize(rig->skeleton.joints.size());
     for (size_t j = 0; j < skin_matrices.size(); ++j) skin_matrices[j] = joint_world(*rig, rig_state, int(j)) * inverse_bind[j];
     if (dual_quaternion && weights) {  // volume-keeping twists, skinned here and uploaded

@@ -52,6 +52,7 @@ public:
     int heat_joint = -1;                 // joint whose weights are shown as a heat map
     bool heat_changed = false;
     std::vector<glm::mat4> skin_matrices;  // per joint, this frame
+    std::vector<glm::mat4> inverse_bind;   // per joint, set once per build
     bool dual_quaternion = false;          // skin with DQS on the CPU instead of LBS on the GPU
     std::vector<glm::vec3> skinned_positions, skinned_normals;  // the CPU-skinned mesh (DQS)
     bool vertices_changed = false;         // the renderer must upload the CPU-skinned mesh
