@@ -1,6 +1,7 @@
 #include "core/project/project.h"
 
 #include "core/io/atomic_write.h"
+#include "core/io/base64.h"
 #include "core/io/input_error.h"
 #include "core/io/json_util.h"
 
@@ -49,6 +50,35 @@ std::string relative_mesh_path(const std::string& mesh, const std::string& proje
     return fs::absolute(mesh).lexically_normal().lexically_relative(base).generic_string();
 }
 
+json library_json(const std::vector<LibraryPose>& library) {
+    json out = json::array();
+    for (const LibraryPose& p : library) {
+        json entry = {{"name", p.name}, {"pose", named_pose_json(p.pose)}};
+        if (!p.thumbnail_png.empty()) entry["thumbnail"] = base64_encode(p.thumbnail_png);
+        out.push_back(entry);
+    }
+    return out;
+}
+
+std::vector<LibraryPose> library_from_json(const json& j, const std::string& file) {
+    if (!j.is_array()) throw InputError(file, "\"poses\" must be an array");
+    std::vector<LibraryPose> library;
+    for (const json& entry : j) {
+        if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
+            throw InputError(file, "a library pose has no name");
+        LibraryPose p;
+        p.name = entry["name"].get<std::string>();
+        p.pose = named_pose_from_json(entry.value("pose", json()), file);
+        if (entry.contains("thumbnail")) {
+            const auto png = entry["thumbnail"].is_string() ? base64_decode(entry["thumbnail"].get<std::string>()) : std::nullopt;
+            if (!png) throw InputError(file, "library pose '" + p.name + "' has a thumbnail that is not base64");
+            p.thumbnail_png = *png;
+        }
+        library.push_back(std::move(p));
+    }
+    return library;
+}
+
 }  // namespace
 
 bool is_project_path(const std::string& path) {
@@ -70,6 +100,8 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
                      {"xray", p.options.xray}}},
         {"widgets", widgets},
     };
+    if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
+    if (!p.library.empty()) j["poses"] = library_json(p.library);
     return j.dump(2) + "\n";
 }
 
@@ -95,6 +127,8 @@ Project project_from_json(const std::string& text, const std::string& file) {
         throw InputError(file, "the project has no widgets");
     for (const json& w : j["widgets"]) p.widgets.widgets.push_back(widget_from_json(w, file));
     p.widgets.rebuild_index();
+    if (j.contains("pose")) p.pose = named_pose_from_json(j["pose"], file);
+    if (j.contains("poses")) p.library = library_from_json(j["poses"], file);
     for (const Widget& w : p.widgets.widgets) {
         if (!w.def.parent.empty() && p.widgets.find(w.def.parent) < 0)
             throw InputError(file, "widget '" + w.def.name + "' has parent '" + w.def.parent + "', which does not exist");

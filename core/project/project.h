@@ -1,8 +1,10 @@
 // A RigStudio project: the inputs of a rig (mesh path, axes, template, every widget, options).
-// The rig itself is rebuilt from these; nothing derived is stored. Saved as .rig.json.
+// The rig itself is rebuilt from these; nothing derived is stored. The current pose and
+// the pose library are kept by control name. Saved as .rig.json.
 #pragma once
 #include "core/mesh/axes.h"
 #include "core/mesh/mesh.h"
+#include "core/pose/named_pose.h"
 #include "core/widgets/widget_set.h"
 
 #include <string>
@@ -13,12 +15,21 @@ struct ProjectOptions {
     bool xray = true;  // see-through mesh so widgets inside the body stay visible
 };
 
+// A saved pose in the project's pose library, with a thumbnail of the character in it.
+struct LibraryPose {
+    std::string name;
+    NamedPose pose;
+    std::string thumbnail_png;  // PNG bytes (base64 in the file); may be empty
+};
+
 struct Project {
     std::string mesh_path;      // absolute (or as given); stored relative to the project file
     Axes axes;
     std::string template_name;  // "biped", "quadruped", ...
     WidgetSet widgets;          // includes added parts; mirror options live here
     ProjectOptions options;
+    NamedPose pose;                    // the current pose of the rig (empty: rest)
+    std::vector<LibraryPose> library;  // the pose library
 };
 
 // The JSON text of a project saved at `project_path` (the mesh path is made relative to it).

@@ -10,5 +10,7 @@
 namespace rs {
 
 RigPose load_pose(const Rig& rig, const std::string& path);  // InputError on bad input
+// Writes the controls that differ from rest, atomically.
+void save_pose(const Rig& rig, const RigPose& pose, const std::string& path);
 
 }  // namespace rs

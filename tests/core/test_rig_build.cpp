@@ -271,7 +271,9 @@ TEST(RigBuild, RemovingAnyModuleLeavesARigThatEvaluates) {
         expect_all_finite(b);
         for (size_t j = 0; j < b.rig.skeleton.joints.size(); ++j)
             ASSERT_LT(glm::length(glm::vec3(b.state.world[b.rig.deform_nodes[j]][3]) - b.rig.skeleton.joints[j].position()), 1e-5f * b.h);
-        if (m.type != "root") EXPECT_EQ(module_index(b.rig, m.name), -1) << m.name;
+        if (m.type != "root") {
+            EXPECT_EQ(module_index(b.rig, m.name), -1) << m.name;
+        }
     }
 }
 
@@ -390,7 +392,8 @@ TEST(RigBuild, PickWalkReachesTheRootFromEveryControl) {
             EXPECT_EQ(at, root) << sample << " " << b.rig.controls[c].name;
         }
         // Along a finger, Up goes to the previous joint's control.
-        if (std::string(sample) == "biped")
+        if (std::string(sample) == "biped") {
             EXPECT_EQ(b.rig.controls[b.rig.find_control("L_index2_ctrl")].pick_parent, b.rig.find_control("L_index1_ctrl"));
+        }
     }
 }
