@@ -21,15 +21,19 @@ RigPose mirror_pose(const Rig& rig, const RigPose& pose) {
     RigPose out = pose;
     for (size_t c = 0; c < rig.controls.size(); ++c) {
         const int p = partner[c];
-        const glm::mat4& w = rig.nodes[rig.controls[c].node].rest;
-        const glm::mat4& wp = rig.nodes[rig.controls[p].node].rest;
         const ControlChannels& ch = pose.channels[c];
-        glm::mat4 local = glm::mat4_cast(euler_to_quat(ch.rotate, rig.controls[c].order));
-        local[3] = glm::vec4(ch.translate, 1.0f);
-        const glm::mat4 mirrored = glm::inverse(wp) * m * (w * local * glm::inverse(w)) * m * wp;
         ControlChannels& o = out.channels[p];
-        o.translate = glm::vec3(mirrored[3]);
-        o.rotate = quat_to_euler(glm::quat_cast(glm::mat3(mirrored)), rig.controls[p].order, ch.rotate);
+        if (ch.translate == glm::vec3(0.0f) && ch.rotate == glm::vec3(0.0f)) {
+            o = ch;  // rest mirrors to rest exactly (the product below leaves float noise)
+        } else {
+            const glm::mat4& w = rig.nodes[rig.controls[c].node].rest;
+            const glm::mat4& wp = rig.nodes[rig.controls[p].node].rest;
+            glm::mat4 local = glm::mat4_cast(euler_to_quat(ch.rotate, rig.controls[c].order));
+            local[3] = glm::vec4(ch.translate, 1.0f);
+            const glm::mat4 mirrored = glm::inverse(wp) * m * (w * local * glm::inverse(w)) * m * wp;
+            o.translate = glm::vec3(mirrored[3]);
+            o.rotate = quat_to_euler(glm::quat_cast(glm::mat3(mirrored)), rig.controls[p].order, ch.rotate);
+        }
         // Attributes follow their control to the partner.
         const auto& from = rig.controls[c].attributes;
         const auto& to = rig.controls[p].attributes;
