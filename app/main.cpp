@@ -1,5 +1,6 @@
 // rigstudio: the GUI by default, or a headless command (render, widgets, make-samples).
 #include "app/commands.h"
+#include "app/command_pose.h"
 
 #include <cstdio>
 #include <cstring>
@@ -25,6 +26,12 @@ Usage:
   rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json]
       Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
       and into the report).
+  rigstudio pose FILE --pose POSE.json [--mirror] [--blend PERCENT] [--add-to-library NAME]
+                 --out POSED.rig.json
+      Applies a pose file to a project (or a mesh) and saves it as the project's current pose:
+      --mirror puts it on the other side, --blend goes PERCENT of the way from the current
+      pose, --add-to-library also keeps it in the pose library (with a thumbnail when there is
+      a display).
   rigstudio weights MESH --skeleton SKELETON.json --out WEIGHTS.json [--influences 4|8] [--report R.json]
       Automatic skin weights (bone heat) for a skeleton made anywhere (progress on stderr).
   rigstudio make-samples --out DIR
@@ -58,6 +65,7 @@ int main(int argc, char** argv) {
         if (command == "render") return rs::command_render(rest);
         if (command == "widgets") return rs::command_widgets(rest);
         if (command == "build") return rs::command_build(rest);
+        if (command == "pose") return rs::command_pose(rest);
         if (command == "weights") return rs::command_weights(rest);
         if (command == "make-samples") return rs::command_make_samples_cli(rest);
         return rs::command_gui(args);

@@ -1,0 +1,73 @@
+// rigstudio pose (see command_pose.h). The pose file is blended in from the project's current
+// pose (--blend PERCENT, default 100), mirrored first with --mirror, and stored by name as
+// the project's current pose. Bad input writes nothing.
+#include "app/command_pose.h"
+
+#include "app/commands.h"
+#include "core/io/atomic_write.h"
+#include "core/io/input_error.h"
+#include "core/pose/pose_ops.h"
+#include "core/rig/scene_rig.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace rs {
+namespace {
+
+// --blend PERCENT: a number from 0 to 100.
+float blend_weight(const Args& args) {
+    if (!args.has("--blend")) return 1.0f;
+    const std::string text = args.get("--blend");
+    size_t used = 0;
+    float percent = NAN;
+    try {
+        percent = std::stof(text, &used);
+    } catch (const std::exception&) {
+    }
+    if (used != text.size() || !(percent >= 0.0f && percent <= 100.0f))
+        throw UsageError("--blend must be a percentage from 0 to 100, got '" + text + "'");
+    return percent / 100.0f;
+}
+
+NamedPose read_pose_file(const std::string& path) { return named_pose_from_json(parse_json(read_text_file(path), path), path); }
+
+size_t attribute_count(const NamedPose& pose) {
+    size_t n = 0;
+    for (const auto& [name, c] : pose.controls) n += c.attributes.size();
+    return n;
+}
+
+}  // namespace
+
+int command_pose(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = {"--pose", "--out", "--blend"};
+    valued.insert(kOpenOptions.begin(), kOpenOptions.end());
+    const Args args = parse_args(argv, valued, {"--mirror"});
+    if (args.positional.size() != 1) throw UsageError("pose needs one FILE (a project or a mesh)");
+    if (!args.has("--pose") || !args.has("--out")) throw UsageError("pose needs --pose POSE.json and --out POSED.rig.json");
+    ApplyPoseOptions apply;
+    apply.weight = blend_weight(args);
+    apply.mirror = args.has("--mirror");
+    const std::string& file = args.positional[0];
+    try {
+        Scene scene = open_scene(file, open_options_from(args));
+        const Rig rig = build_scene_rig(scene).result.rig;
+        const RigPose current = resolve_pose(rig, scene.project.pose, file);
+        const NamedPose named = read_pose_file(args.get("--pose"));
+        scene.project.pose = capture_pose(rig, apply_named_pose(rig, current, named, apply, args.get("--pose")));
+        save_project(scene.project, args.get("--out"));
+        std::printf("posed %zu controls (%zu attributes) of %s%s at %g%%: wrote %s\n", scene.project.pose.controls.size(),
+                    attribute_count(scene.project.pose), file.c_str(), apply.mirror ? " mirrored" : "", apply.weight * 100.0f,
+                    args.get("--out").c_str());
+    } catch (const BuildError& e) {
+        std::fprintf(stderr, "rigstudio: %s: %s\n", file.c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rigstudio: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace rs
