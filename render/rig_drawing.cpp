@@ -1,5 +1,6 @@
 #include "render/rig_drawing.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rs {
@@ -24,49 +25,57 @@ void add_bones(LineBatch& lines, const Rig& rig, const RigState& state) {
 
 namespace {
 
-void add_box(LineBatch& lines, const glm::mat4& w, float r, const glm::vec4& color) {
+using Segments = std::vector<glm::vec3>;  // pairs of end points
+
+void circle(Segments& out, const glm::vec3& o, const glm::vec3& u, const glm::vec3& v, float r, int n) {
+    for (int i = 0; i < n; ++i) {
+        const float a0 = 2.0f * float(M_PI) * i / n, a1 = 2.0f * float(M_PI) * (i + 1) / n;
+        out.push_back(o + r * (std::cos(a0) * u + std::sin(a0) * v));
+        out.push_back(o + r * (std::cos(a1) * u + std::sin(a1) * v));
+    }
+}
+
+void box(Segments& out, const glm::mat4& w, float r) {
     glm::vec3 c[8];
     for (int i = 0; i < 8; ++i) c[i] = glm::vec3(w * glm::vec4(i & 1 ? r : -r, i & 2 ? r : -r, i & 4 ? r : -r, 1.0f));
     const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-    for (const auto& e : edges) lines.add(c[e[0]], c[e[1]], color);
+    for (const auto& e : edges) out.insert(out.end(), {c[e[0]], c[e[1]]});
 }
 
-void add_diamond(LineBatch& lines, const glm::mat4& w, float r, const glm::vec4& color) {
+void diamond(Segments& out, const glm::mat4& w, float r) {
     const glm::vec3 o(w[3]);
     const glm::vec3 axes[3] = {glm::vec3(w[0]) * r, glm::vec3(w[1]) * r, glm::vec3(w[2]) * r};
     for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b)
             for (int sa : {-1, 1})
-                for (int sb : {-1, 1}) lines.add(o + float(sa) * axes[a], o + float(sb) * axes[b], color);
+                for (int sb : {-1, 1}) out.insert(out.end(), {o + float(sa) * axes[a], o + float(sb) * axes[b]});
 }
 
-void add_polygon(LineBatch& lines, const glm::mat4& w, const glm::vec3* points, int n, const glm::vec4& color) {
+void polygon(Segments& out, const glm::mat4& w, const glm::vec3* points, int n) {
     for (int i = 0; i < n; ++i)
-        lines.add(glm::vec3(w * glm::vec4(points[i], 1.0f)), glm::vec3(w * glm::vec4(points[(i + 1) % n], 1.0f)), color);
+        out.insert(out.end(), {glm::vec3(w * glm::vec4(points[i], 1.0f)), glm::vec3(w * glm::vec4(points[(i + 1) % n], 1.0f))});
 }
 
 }  // namespace
 
-void add_control_curve(LineBatch& lines, const RigControl& c, const glm::mat4& w, const glm::vec4& color) {
+void control_curve_segments(const RigControl& c, const glm::mat4& w, std::vector<glm::vec3>& out) {
     const glm::vec3 o(w[3]);
     const glm::vec3 x = glm::normalize(glm::vec3(w[0])), y = glm::normalize(glm::vec3(w[1])), z = glm::normalize(glm::vec3(w[2]));
     const float r = c.size;
     switch (c.shape) {
-        case ControlShape::Circle: lines.add_circle(o, y, z, r, color, 32); break;  // around the bone (X)
-        case ControlShape::Box: add_box(lines, w, r, color); break;
-        case ControlShape::Diamond: add_diamond(lines, w, r, color); break;
+        case ControlShape::Circle: circle(out, o, y, z, r, 32); break;  // around the bone (X)
+        case ControlShape::Box: box(out, w, r); break;
+        case ControlShape::Diamond: diamond(out, w, r); break;
         case ControlShape::Square: {  // flat on the ground plane of its frame
             const glm::vec3 p[4] = {{-r, 0, -r}, {r, 0, -r}, {r, 0, r}, {-r, 0, r}};
-            add_polygon(lines, w, p, 4, color);
+            polygon(out, w, p, 4);
             break;
         }
-        case ControlShape::BodyOutline: lines.add_circle(o, glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), r, color, 48); break;
+        case ControlShape::BodyOutline: circle(out, o, glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), r, 48); break;
         case ControlShape::Arrows: {  // four arrows: translate
             for (const glm::vec3& d : {x, -x, z, -z}) {
                 const glm::vec3 tip = o + d * r, side = glm::cross(d, y) * (0.3f * r);
-                lines.add(o, tip, color);
-                lines.add(tip, tip - d * (0.3f * r) + side, color);
-                lines.add(tip, tip - d * (0.3f * r) - side, color);
+                out.insert(out.end(), {o, tip, tip, tip - d * (0.3f * r) + side, tip, tip - d * (0.3f * r) - side});
             }
             break;
         }
@@ -76,16 +85,24 @@ void add_control_curve(LineBatch& lines, const RigControl& c, const glm::mat4& w
                 const float a = 2.0f * float(M_PI) * i / 24.0f, rr = (i % 2) ? r : r * 0.75f;
                 p[i] = glm::vec3(std::cos(a) * rr, std::sin(a) * rr, 0.0f);
             }
-            add_polygon(lines, w, p, 24, color);
+            polygon(out, w, p, 24);
             break;
         }
     }
 }
 
-void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, int selected) {
+void add_control_curve(LineBatch& lines, const RigControl& c, const glm::mat4& w, const glm::vec4& color) {
+    static thread_local std::vector<glm::vec3> segments;  // reused: no allocation per frame
+    segments.clear();
+    control_curve_segments(c, w, segments);
+    for (size_t i = 0; i + 1 < segments.size(); i += 2) lines.add(segments[i], segments[i + 1], color);
+}
+
+void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, const std::vector<int>& selected) {
     for (size_t i = 0; i < rig.controls.size(); ++i) {
         const RigControl& c = rig.controls[i];
-        add_control_curve(lines, c, state.world[c.node], control_color(c, int(i) == selected));
+        const bool is_selected = std::find(selected.begin(), selected.end(), int(i)) != selected.end();
+        add_control_curve(lines, c, state.world[c.node], control_color(c, is_selected));
     }
 }
 

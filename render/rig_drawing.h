@@ -4,6 +4,8 @@
 #include "core/rig/rig.h"
 #include "render/line_batch.h"
 
+#include <vector>
+
 namespace rs {
 
 namespace control_colors {
@@ -17,8 +19,10 @@ inline constexpr glm::vec4 bone{0.75f, 0.80f, 0.85f, 1.0f};
 glm::vec4 control_color(const RigControl& control, bool selected);
 
 void add_bones(LineBatch& lines, const Rig& rig, const RigState& state);
-// One control's curve at its evaluated world transform.
+// One control's curve at its evaluated world transform, as pairs of segment end points (the
+// same lines are drawn and picked).
+void control_curve_segments(const RigControl& control, const glm::mat4& world, std::vector<glm::vec3>& out);
 void add_control_curve(LineBatch& lines, const RigControl& control, const glm::mat4& world, const glm::vec4& color);
-void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, int selected_control);
+void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, const std::vector<int>& selected);
 
 }  // namespace rs

@@ -75,14 +75,25 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
 
     if (o.rig && o.rig_state) {
         glClear(GL_DEPTH_BUFFER_BIT);  // controls and bones always over the body, as in every DCC
-        draw_rig(*o.rig, *o.rig_state, view_proj, o.selected_control);
+        static const std::vector<int> none;
+        draw_rig(*o.rig, *o.rig_state, view_proj, o.selected_controls ? *o.selected_controls : none);
     } else if (o.show_widgets) {
         if (o.xray) glClear(GL_DEPTH_BUFFER_BIT);  // widgets over the body, still sorted among themselves
         draw_widgets(widgets, bounds, camera, view_proj, o.selected_widget);
     }
+    if (o.overlay && !o.overlay->empty()) draw_overlay(*o.overlay, view_proj);
 }
 
-void SceneRenderer::draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, int selected) {
+void SceneRenderer::draw_overlay(const std::vector<OverlayLine>& overlay, const glm::mat4& view_proj) {
+    glClear(GL_DEPTH_BUFFER_BIT);  // handles over the controls, as in every DCC
+    batch_.clear();
+    for (const OverlayLine& l : overlay) batch_.add(l.a, l.b, l.color);
+    lines_.use();
+    lines_.set(l_view_proj_, view_proj);
+    batch_.draw();
+}
+
+void SceneRenderer::draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected) {
     batch_.clear();
     add_bones(batch_, rig, state);
     add_controls(batch_, rig, state, selected);

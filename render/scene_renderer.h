@@ -11,10 +11,17 @@
 
 namespace rs {
 
+// A line drawn over everything (manipulator handles).
+struct OverlayLine {
+    glm::vec3 a, b;
+    glm::vec4 color;
+};
+
 struct DrawOptions {
     const Rig* rig = nullptr;            // when set: bones and control curves instead of widgets
     const RigState* rig_state = nullptr;
-    int selected_control = -1;
+    const std::vector<int>* selected_controls = nullptr;
+    const std::vector<OverlayLine>* overlay = nullptr;
     const std::vector<glm::mat4>* skin_matrices = nullptr;  // per joint: GPU-skin the mesh
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
@@ -43,7 +50,8 @@ public:
               const DrawOptions& options);
 
 private:
-    void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, int selected);
+    void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected);
+    void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);
     void draw_grid(const Bounds& bounds, const glm::mat4& view_proj);
     void draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
                       const glm::mat4& view_proj, int selected);

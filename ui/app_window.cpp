@@ -2,9 +2,17 @@
 
 #include "render/gl.h"
 #include "render/gl_context.h"
+#if __has_include("render/pose_thumbnail.h")  // TEMP until the thumbnail lands
+#include "render/pose_thumbnail.h"
+#define HAVE_THUMB 1
+#endif
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
 #include "ui/panels.h"
+#include "ui/picker_panel.h"
+#include "ui/rig_panels.h"
+#include "ui/test_hooks.h"
+#include "ui/thumbnail_textures.h"
 #include "ui/viewport_input.h"
 
 #include <GLFW/glfw3.h>
@@ -50,11 +58,49 @@ void update_title(GLFWwindow* window, const Editor& editor, std::string& shown) 
     shown = title;
 }
 
+// The manipulator's handle tips on screen, for GUI tests: "MODE x0 y0 x1 y1 x2 y2".
+void hook_manipulator(const Editor& editor, const Manipulator& m, int width, int height) {
+    if (!test_hooks_enabled()) return;
+    std::string value = "none";
+    const auto handles = m.handles(editor, editor.camera, height);
+    if (!handles.empty()) {
+        value = m.shown_mode(editor) == ManipulatorMode::Translate ? "translate" : "rotate";
+        for (int k = 0; k < 3; ++k) {  // translate: 70% along the shaft; rotate: a point on the ring
+            const auto& seg = handles[k].segments;
+            const glm::vec3 p = m.shown_mode(editor) == ManipulatorMode::Translate ? glm::mix(seg[0], seg[1], 0.7f) : seg[0];
+            const glm::vec3 s = editor.camera.project(p, width, height);
+            char xy[48];
+            std::snprintf(xy, sizeof xy, " %.1f %.1f", s.x, s.y);
+            value += xy;
+        }
+    }
+    test_hook("manipulator", value);
+}
+
+// The pose library's Save: the thumbnail is rendered off-screen here, where GL is current.
+void save_requested_pose(Editor& editor, ViewportState& state) {
+    if (!state.request_save_pose || !editor.rig) return;
+    std::string png;
+#ifdef HAVE_THUMB
+    if (editor.weights) {
+        try {
+            png = render_pose_thumbnail(editor.scene, *editor.rig, editor.pose, *editor.weights, 128);
+        } catch (const std::exception& e) {
+            editor.messages.push_back(std::string("thumbnail: ") + e.what());
+        }
+    }
+#endif
+    editor.add_library_pose(*state.request_save_pose, std::move(png));
+    state.request_save_pose.reset();
+}
+
 // The frame loop; everything holding GL or ImGui state lives here so it is released while
 // the window (and its context) still exists.
 void run_loop(GLFWwindow* window, Editor& editor) {
     ImGuiSession imgui(window);
     SceneRenderer renderer;
+    ThumbnailTextures thumbnails;
+    std::vector<OverlayLine> overlay;
     ViewportInput input;
     ViewportState state;
     const bool test_hooks = std::getenv("RIGSTUDIO_TEST_HOOKS") != nullptr;
@@ -80,8 +126,11 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         editor.poll_weights();
         draw_main_menu(editor, state);
         draw_widget_panel(editor);
+        draw_rig_side_panel(editor, state, thumbnails);
+        draw_picker(editor, &state.show_picker);
         draw_status_bar(editor);
         draw_file_dialogs(editor, state);
+        save_requested_pose(editor, state);
 
         if (editor.mesh_changed) {
             renderer.set_mesh(editor.scene.mesh);
@@ -105,7 +154,10 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         if (editor.rig_mode && editor.rig) {
             draw.rig = &*editor.rig;
             draw.rig_state = &editor.rig_state;
-            draw.selected_control = editor.selected_control;
+            draw.selected_controls = &editor.control_selection;
+            input.manipulator.overlay(editor, editor.camera, height, overlay);
+            draw.overlay = &overlay;
+            hook_manipulator(editor, input.manipulator, width, height);
             if (editor.weights && !editor.dual_quaternion) draw.skin_matrices = &editor.skin_matrices;  // GPU LBS
         }
         renderer.draw(editor.scene.project.widgets, editor.scene.bounds, editor.camera, width, height, draw);

@@ -35,6 +35,8 @@ bool Editor::open(const std::string& path, const OpenOptions& options) {
     history_.clear();
     rig.reset();
     rig_mode = false;
+    selected_control = -1;
+    control_selection.clear();
     guide_context_ = make_guide_context(scene.mesh);
     defaults_ = default_widgets(scene);
     checks_dirty_ = true;
@@ -43,6 +45,8 @@ bool Editor::open(const std::string& path, const OpenOptions& options) {
     frame_all();
     report("Opened " + path + " (" + std::to_string(scene.mesh.vertex_count()) + " vertices, template " +
            scene.project.template_name + ")");
+    // A project saved while posing reopens posed: the rig is rebuilt and given its pose.
+    if (!scene.project.pose.controls.empty() && build_rig()) dirty = false;
     return true;
 }
 
@@ -60,6 +64,7 @@ bool Editor::save() {
 bool Editor::save_as(const std::string& path) {
     std::string target = path;
     if (!is_project_path(target)) target += ".rig.json";
+    capture_project_pose();
     try {
         save_project(scene.project, target);
     } catch (const std::exception& e) {
@@ -84,6 +89,7 @@ void Editor::autosave() {
     if (autosaved_) return;
     try {
         fs::create_directories(fs::path(autosave_path()).parent_path());
+        capture_project_pose();
         save_project(scene.project, autosave_path());
         autosaved_ = true;
     } catch (const std::exception& e) {
@@ -150,6 +156,14 @@ void Editor::add_part(const std::string& part_template, const std::string& paren
 }
 
 void Editor::undo() {
+    if (rig_mode && rig) {
+        end_pose_edit();
+        if (pose_history_.undo(pose)) {
+            pose_changed();
+            report("Undo");
+        }
+        return;
+    }
     end_edit();
     checks_dirty_ = true;
     if (history_.undo(scene.project.widgets)) {
@@ -161,6 +175,14 @@ void Editor::undo() {
 }
 
 void Editor::redo() {
+    if (rig_mode && rig) {
+        end_pose_edit();
+        if (pose_history_.redo(pose)) {
+            pose_changed();
+            report("Redo");
+        }
+        return;
+    }
     end_edit();
     checks_dirty_ = true;
     if (history_.redo(scene.project.widgets)) {
@@ -174,8 +196,15 @@ void Editor::redo() {
 bool Editor::build_rig() {
     try {
         RigBuildOutput out = build_scene_rig(scene);
+        // The pose carries over to the new rig by control names (from the project on first build).
+        const NamedPose kept = rig ? capture_pose(*rig, pose) : scene.project.pose;
         rig = std::move(out.result.rig);
-        pose = rest_pose(*rig);
+        pose = pose_from_names(kept);
+        pose_history_.clear();
+        pose_edit_start_.reset();
+        pick_walk_table = make_pick_walk_table(*rig);
+        ++rig_generation;
+        control_selection.clear();
         rig_state.resize(*rig);
         inverse_bind = inverse_bind_matrices(rig->skeleton);
         rig_mode = true;
@@ -291,9 +320,11 @@ void Editor::update_checks() {
 void Editor::frame_all() { camera.frame(scene.bounds); }
 
 void Editor::frame_selected() {
-    if (selected < 0) return frame_all();
+    const bool control = rig_mode && rig && selected_control >= 0;
+    if (!control && selected < 0) return frame_all();
     const glm::vec3 s = scene.bounds.size();
-    camera.target = scene.project.widgets.widgets[selected].position;
+    camera.target = control ? glm::vec3(rig_state.world[rig->controls[selected_control].node][3])
+                            : scene.project.widgets.widgets[selected].position;
     camera.distance = std::max({s.x, s.y, s.z}) * 0.6f;
 }
 

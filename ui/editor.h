@@ -1,6 +1,7 @@
 // The widget-fitting editor: the open scene, the selection, the camera and undo, and every
 // command the panels, keys and mouse issue. No ImGui here: panels call these.
 #pragma once
+#include "core/pose/pick_walk.h"
 #include "core/project/scene.h"
 #include "core/rig/guide_checks.h"
 #include "core/rig/rig.h"
@@ -16,6 +17,8 @@
 #include <string>
 
 namespace rs {
+
+enum class SelectMode { Replace, Add, Toggle };  // click, Shift+click, Ctrl+click
 
 class Editor {
 public:
@@ -48,7 +51,10 @@ public:
     std::unique_ptr<WeightsJob> weights_job;
     std::optional<SkinWeights> weights;  // for the rig's skeleton joints (bone index = joint)
     bool weights_changed = false;        // the renderer must upload them
-    int selected_control = -1;           // in rig mode
+    int selected_control = -1;           // in rig mode: the active (last selected) control
+    std::vector<int> control_selection;  // every selected control; the active one last
+    PickWalkTable pick_walk_table;       // per built rig
+    int rig_generation = 0;              // counts builds: panels cache per-rig layouts by it
     int heat_joint = -1;                 // joint whose weights are shown as a heat map
     bool heat_changed = false;
     std::vector<glm::mat4> skin_matrices;  // per joint, this frame
@@ -83,8 +89,26 @@ public:
     void mirror_now(Side from);
     void set_mirror(bool enabled);
     void add_part(const std::string& part_template, const std::string& parent, const std::string& tag);
-    void undo();
+    void undo();  // the pose in rig mode, the widgets otherwise
     void redo();
+
+    // ---- posing (editor_pose.cpp) ----
+    void select_control(int control, SelectMode mode = SelectMode::Replace);  // -1 with Replace clears
+    void walk(WalkDirection direction);  // pick-walk from the active control (arrow keys)
+    // A drag or a field edit is one undo step however many changes it makes.
+    void begin_pose_edit();
+    void end_pose_edit();
+    void set_pose(const RigPose& next, const std::string& what);  // one step, reported
+    void reset_selected_controls();
+    void reset_all_controls();
+    bool switch_ikfk();           // the active control's limb to the other mode, matched
+    void mirror_current_pose();
+    void apply_library_pose(int index, bool mirrored, float weight);
+    void add_library_pose(const std::string& name, std::string thumbnail_png);
+    void delete_library_pose(int index);
+    bool import_poses(const std::string& path);  // a pose file, or another character's project (transferred)
+    bool export_pose(const std::string& path);   // the current pose as a pose file
+    const RigModule* active_limb() const;        // the limb module of the active control, if any
 
     void frame_all();
     void frame_selected();
@@ -92,7 +116,11 @@ public:
 
 private:
     void report(const std::string& message, bool error = false);
+    void capture_project_pose();                 // the current pose into the project, by name
+    RigPose pose_from_names(const NamedPose& named);  // what of it the rig has (skipped names reported)
     UndoStack history_;
+    PoseHistory pose_history_;
+    std::optional<RigPose> pose_edit_start_;
     std::optional<GuideContext> guide_context_;  // per mesh
     WidgetSet defaults_;                         // the template as placed: its bend directions
     bool checks_dirty_ = true;

@@ -1,6 +1,7 @@
 #include "ui/panels.h"
 
 #include "core/names.h"
+#include "ui/rig_panels.h"
 
 #include <imgui.h>
 
@@ -28,7 +29,18 @@ void draw_main_menu(Editor& editor, ViewportState& state) {
         if (ImGui::MenuItem("Mirror right to left")) editor.mirror_now(Side::Right);
         ImGui::EndMenu();
     }
+    if (editor.rig_mode && editor.rig && ImGui::BeginMenu("Pose")) {
+        if (ImGui::MenuItem("Reset selected", "R")) editor.reset_selected_controls();
+        if (ImGui::MenuItem("Reset all", "Shift+R")) editor.reset_all_controls();
+        if (ImGui::MenuItem("Mirror pose", "M")) editor.mirror_current_pose();
+        if (ImGui::MenuItem("Switch IK/FK (matched)", "K")) editor.switch_ikfk();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Import pose or project...")) state.request_import_pose = true;
+        if (ImGui::MenuItem("Export pose...")) state.request_export_pose = true;
+        ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Picker", nullptr, &state.show_picker);
         ImGui::MenuItem("X-ray", "X", &editor.scene.project.options.xray);
         if (ImGui::MenuItem("Front", "1")) editor.set_view(View::Front);
         if (ImGui::MenuItem("Side", "3")) editor.set_view(View::Side);
@@ -148,59 +160,11 @@ void draw_weights_status(Editor& editor) {
     }
 }
 
-// A minimal channel box for the selected control: rotate, translate and its attributes.
-void draw_channels(Editor& editor) {
-    const Rig& rig = *editor.rig;
-    if (editor.selected_control < 0) return;
-    const RigControl& c = rig.controls[editor.selected_control];
-    ImGui::Text("%s (%s)", c.name.c_str(), c.kind.c_str());
-    ControlChannels& ch = editor.pose.channels[editor.selected_control];
-    bool changed = false;
-    if (c.rotate) changed |= ImGui::DragFloat3("rotate", &ch.rotate.x, 0.5f, -360.0f, 360.0f, "%.1f");
-    if (c.translate) changed |= ImGui::DragFloat3("translate", &ch.translate.x, rig.height * 0.002f, 0.0f, 0.0f, "%.3f");
-    for (int a : c.attributes) {
-        const RigAttribute& at = rig.attributes[a];
-        float& v = editor.pose.attributes[a];
-        if (at.unit == AttributeUnit::Choice) {
-            int choice = int(v);
-            std::string items;
-            for (const std::string& name : at.choices) items += name + '\0';
-            if (ImGui::Combo(at.name.c_str(), &choice, items.c_str())) {
-                v = float(choice);
-                changed = true;
-            }
-        } else if (at.unit == AttributeUnit::Toggle) {
-            bool on = v > 0.5f;
-            if (ImGui::Checkbox(at.name.c_str(), &on)) {
-                v = on ? 1.0f : 0.0f;
-                changed = true;
-            }
-        } else {
-            changed |= ImGui::SliderFloat(at.name.c_str(), &v, at.min, at.max, "%.1f");
-        }
-    }
-    if (changed) editor.pose_changed();
-}
-
 void draw_rig_summary(Editor& editor) {
     const Rig& rig = *editor.rig;
     ImGui::Text("Rig: %zu joints, %zu controls", rig.skeleton.joints.size(), rig.controls.size());
     draw_weights_status(editor);
-    ImGui::BeginChild("modules", ImVec2(0, -240), true);
-    for (const RigModule& m : rig.modules) {
-        if (!ImGui::TreeNode(m.name.c_str())) continue;
-        for (int c : m.controls)
-            if (ImGui::Selectable((rig.controls[c].name + "##c").c_str(), editor.selected_control == c)) editor.selected_control = c;
-        for (size_t j = 0; j < rig.skeleton.joints.size(); ++j)
-            if (rig.skeleton.joints[j].module == m.name &&
-                ImGui::Selectable((rig.skeleton.joints[j].name + "  (weights)").c_str(), editor.heat_joint == int(j))) {
-                editor.heat_joint = editor.heat_joint == int(j) ? -1 : int(j);  // click again: heat map off
-                editor.heat_changed = true;
-            }
-        ImGui::TreePop();
-    }
-    ImGui::EndChild();
-    draw_channels(editor);
+    draw_outliner(editor);
 }
 
 }  // namespace
@@ -264,7 +228,11 @@ bool path_dialog(const char* title, bool& request, char* buffer, size_t size, co
 }  // namespace
 
 void draw_file_dialogs(Editor& editor, ViewportState& state) {
-    static char save_path[1024], open_path[1024];
+    static char save_path[1024], open_path[1024], pose_in[1024], pose_out[1024];
+    if (path_dialog("Import a pose file, or another character's project", state.request_import_pose, pose_in, sizeof pose_in, ""))
+        editor.import_poses(pose_in);
+    if (path_dialog("Export the pose as", state.request_export_pose, pose_out, sizeof pose_out, "pose.json"))
+        editor.export_pose(pose_out);
     if (path_dialog("Save project as", state.request_save_as, save_path, sizeof save_path, editor.suggested_save_path()))
         editor.save_as(save_path);
     if (path_dialog("Open mesh or project", state.request_open, open_path, sizeof open_path, editor.scene.project.mesh_path))

@@ -12,31 +12,11 @@ bool same_widgets(const WidgetSet& a, const WidgetSet& b) {
     return true;
 }
 
-void UndoStack::push(const WidgetSet& before, const WidgetSet& after) {
-    if (same_widgets(before, after)) return;
-    undo_.push_back({before, after});
-    redo_.clear();
-}
-
-bool UndoStack::undo(WidgetSet& current) {
-    if (undo_.empty()) return false;
-    current = undo_.back().before;
-    redo_.push_back(std::move(undo_.back()));
-    undo_.pop_back();
+bool same_pose(const RigPose& a, const RigPose& b) {
+    if (a.channels.size() != b.channels.size() || a.attributes != b.attributes) return false;
+    for (size_t i = 0; i < a.channels.size(); ++i)
+        if (a.channels[i].translate != b.channels[i].translate || a.channels[i].rotate != b.channels[i].rotate) return false;
     return true;
-}
-
-bool UndoStack::redo(WidgetSet& current) {
-    if (redo_.empty()) return false;
-    current = redo_.back().after;
-    undo_.push_back(std::move(redo_.back()));
-    redo_.pop_back();
-    return true;
-}
-
-void UndoStack::clear() {
-    undo_.clear();
-    redo_.clear();
 }
 
 }  // namespace rs

@@ -1,29 +1,53 @@
-// Undo and redo of widget edits. Each step stores the whole widget set before and after
-// (a few hundred widgets: small), which makes every step exact and every kind of edit
-// (moves, mirror-now, added parts) undoable the same way.
+// Undo and redo as whole-state snapshots: each step stores the state before and after. The
+// widgets (a few hundred) and a pose (a few hundred channels) are small, which makes every step
+// exact and every kind of edit (drags, mirror-now, added parts, pose library) undoable the
+// same way. One history for the widgets and one for the pose of the built rig.
 #pragma once
+#include "core/rig/rig.h"
 #include "core/widgets/widget_set.h"
 
 #include <vector>
 
 namespace rs {
 
-class UndoStack {
+bool same_widgets(const WidgetSet& a, const WidgetSet& b);  // names, parents and exact positions
+bool same_pose(const RigPose& a, const RigPose& b);         // exact channels and attributes
+
+inline bool same_state(const WidgetSet& a, const WidgetSet& b) { return same_widgets(a, b); }
+inline bool same_state(const RigPose& a, const RigPose& b) { return same_pose(a, b); }
+
+template <class State>
+class History {
 public:
-    void push(const WidgetSet& before, const WidgetSet& after);  // no-op when nothing changed
+    void push(const State& before, const State& after) {  // no-op when nothing changed
+        if (same_state(before, after)) return;
+        undo_.push_back({before, after});
+        redo_.clear();
+    }
     bool can_undo() const { return !undo_.empty(); }
     bool can_redo() const { return !redo_.empty(); }
-    bool undo(WidgetSet& current);  // restores the state before the last step
-    bool redo(WidgetSet& current);
-    void clear();
+    bool undo(State& current) { return step(undo_, redo_, current, &Step::before); }  // the state before the last step
+    bool redo(State& current) { return step(redo_, undo_, current, &Step::after); }
+    void clear() {
+        undo_.clear();
+        redo_.clear();
+    }
 
 private:
     struct Step {
-        WidgetSet before, after;
+        State before, after;
     };
+    static bool step(std::vector<Step>& from, std::vector<Step>& to, State& current, State Step::*which) {
+        if (from.empty()) return false;
+        current = from.back().*which;
+        to.push_back(std::move(from.back()));
+        from.pop_back();
+        return true;
+    }
     std::vector<Step> undo_, redo_;
 };
 
-bool same_widgets(const WidgetSet& a, const WidgetSet& b);  // names, parents and exact positions
+using UndoStack = History<WidgetSet>;
+using PoseHistory = History<RigPose>;
 
 }  // namespace rs

@@ -1,5 +1,6 @@
 #include "ui/viewport_input.h"
 
+#include "ui/control_picking.h"
 #include "ui/widget_picking.h"
 
 #include <GLFW/glfw3.h>
@@ -26,7 +27,12 @@ void ViewportInput::handle_mouse(Editor& editor, int width, int height) {
             if (ImGui::IsMouseClicked(0)) drag_ = Drag::Orbit;
             else if (ImGui::IsMouseClicked(2)) drag_ = Drag::Pan;
             else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Zoom;
-        } else if (ImGui::IsMouseClicked(0) && !editor.rig_mode) {
+        } else if (editor.rig_mode && editor.rig) {
+            if (!manipulator.dragging()) manipulator.hot_axis = manipulator.hit(editor, editor.camera, mouse, width, height);
+            if (ImGui::IsMouseClicked(0)) click_rig(editor, mouse, width, height);
+            else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Orbit;
+            else if (ImGui::IsMouseClicked(2)) drag_ = Drag::Pan;
+        } else if (ImGui::IsMouseClicked(0)) {
             editor.selected = pick_widget(widgets, editor.scene.bounds, editor.camera, mouse, width, height);
             if (editor.selected >= 0) {
                 drag_ = Drag::Widget;
@@ -50,6 +56,9 @@ void ViewportInput::handle_mouse(Editor& editor, int width, int height) {
             if (delta != glm::vec2(0.0f) || snap) editor.move_widget(editor.selected, p);
             break;
         }
+        case Drag::Manipulator:
+            if (delta != glm::vec2(0.0f)) manipulator.drag(editor, editor.camera, mouse, width, height);
+            break;
         case Drag::Orbit: editor.camera.orbit(-delta.x * 0.008f, delta.y * 0.008f); break;
         case Drag::Pan: editor.camera.pan(delta.x, delta.y, height); break;
         case Drag::Zoom: editor.camera.zoom(std::exp(-(delta.x + delta.y) * 0.005f)); break;
@@ -57,8 +66,50 @@ void ViewportInput::handle_mouse(Editor& editor, int width, int height) {
     }
     if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
         if (drag_ == Drag::Widget) editor.end_edit();
+        if (drag_ == Drag::Manipulator) manipulator.end_drag(editor);
         drag_ = Drag::None;
     }
+}
+
+// A click on a handle starts a drag; on a control selects it (Shift adds, Ctrl toggles); on
+// empty space clears the selection (unless Shift or Ctrl is held).
+void ViewportInput::click_rig(Editor& editor, glm::vec2 mouse, int width, int height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.KeyShift && !io.KeyCtrl && manipulator.begin_drag(editor, editor.camera, mouse, width, height)) {
+        drag_ = Drag::Manipulator;
+        return;
+    }
+    const int c = pick_control(*editor.rig, editor.rig_state, editor.camera, mouse, width, height);
+    const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
+    if (c >= 0 || mode == SelectMode::Replace) editor.select_control(c, mode);
+}
+
+void ViewportInput::set_mode(Editor& editor, ManipulatorMode mode) {
+    if (manipulator.mode == mode && mode != ManipulatorMode::Select)  // the same key again: local <-> world
+        manipulator.space = manipulator.space == ManipulatorSpace::Local ? ManipulatorSpace::World : ManipulatorSpace::Local;
+    manipulator.mode = mode;
+    const char* names[] = {"Select", "Translate", "Rotate"};
+    editor.status = std::string(names[int(mode)]) +
+                    (mode == ManipulatorMode::Select ? "" : manipulator.space == ManipulatorSpace::Local ? " (local axes)" : " (world axes)");
+}
+
+// Rig mode: W translate, E rotate, Q select (the key again switches local and world axes);
+// arrows pick-walk; K switches IK/FK matched; R resets the selection (Shift: every control);
+// M mirrors the pose; Escape clears the selection.
+void ViewportInput::handle_rig_keys(Editor& editor) {
+    const ImGuiIO& io = ImGui::GetIO();
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (pressed(GLFW_KEY_W)) set_mode(editor, ManipulatorMode::Translate);
+    if (pressed(GLFW_KEY_E)) set_mode(editor, ManipulatorMode::Rotate);
+    if (pressed(GLFW_KEY_Q)) set_mode(editor, ManipulatorMode::Select);
+    if (ImGui::IsKeyPressed(GLFW_KEY_UP)) editor.walk(WalkDirection::Up);  // these repeat when held
+    if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) editor.walk(WalkDirection::Down);
+    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) editor.walk(WalkDirection::Left);
+    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) editor.walk(WalkDirection::Right);
+    if (pressed(GLFW_KEY_K)) editor.switch_ikfk();
+    if (pressed(GLFW_KEY_R)) io.KeyShift ? editor.reset_all_controls() : editor.reset_selected_controls();
+    if (pressed(GLFW_KEY_M)) editor.mirror_current_pose();
+    if (pressed(GLFW_KEY_ESCAPE)) editor.select_control(-1);
 }
 
 void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
@@ -81,8 +132,12 @@ void ViewportInput::handle_keys(Editor& editor, ViewportState& state) {
     if (pressed(GLFW_KEY_7) || pressed(GLFW_KEY_KP_7)) editor.set_view(View::Top);
     if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_KP_5)) editor.set_view(View::Persp);
     if (pressed(GLFW_KEY_X)) editor.scene.project.options.xray = !editor.scene.project.options.xray;
-    if (pressed(GLFW_KEY_M)) editor.mirror_now(Side::Left);
-    if (pressed(GLFW_KEY_ESCAPE)) editor.selected = -1;
+    if (editor.rig_mode && editor.rig) {
+        handle_rig_keys(editor);
+    } else {
+        if (pressed(GLFW_KEY_M)) editor.mirror_now(Side::Left);
+        if (pressed(GLFW_KEY_ESCAPE)) editor.selected = -1;
+    }
     if (pressed(GLFW_KEY_B)) editor.build_rig();
     if (pressed(GLFW_KEY_TAB)) {
         if (editor.rig_mode) editor.edit_widgets();

@@ -20,7 +20,9 @@ TEST(CliBuild, ReportHasJointsControlsModulesChecksTimings) {
     for (const auto& jt : j["joints"]) {
         joints.insert(jt["name"].get<std::string>());
         ASSERT_EQ(jt["position"].size(), 3u);
-        if (!jt["parent"].is_null()) EXPECT_TRUE(joints.count(jt["parent"].get<std::string>())) << "parents come first";
+        if (!jt["parent"].is_null()) {
+            EXPECT_TRUE(joints.count(jt["parent"].get<std::string>())) << "parents come first";
+        }
     }
     EXPECT_TRUE(joints.count("L_forearmTwist1_jnt"));
     std::set<std::string> kinds, modules;

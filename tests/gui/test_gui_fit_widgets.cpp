@@ -117,9 +117,10 @@ TEST(GuiFitWidgets, DragLeftWidgetSaveAndMirror) {
     EXPECT_EQ(q, glm::vec3(-p.x, p.y, p.z));
     // Nothing else moved.
     for (size_t k = 0; k < saved_project.widgets.size(); ++k)
-        if (int(k) != i && int(k) != partner)
+        if (int(k) != i && int(k) != partner) {
             EXPECT_EQ(saved_project.widgets.widgets[k].position, original.project.widgets.widgets[k].position)
                 << saved_project.widgets.widgets[k].def.name;
+        }
 }
 
 // Build Rig from the keyboard, back to the widgets with Tab, rebuild with the button.

@@ -1,0 +1,183 @@
+// A user posing (real X input from xdotool under Xvfb): build the rig, pick the left foot's
+// IK control in the picker, drag it up with the translate manipulator, set foot roll in the
+// channel box, save; the saved pose and the joints it gives are checked. A click on a control
+// curve in the viewport selects it and a click on empty space clears the selection.
+#include "core/pose/named_pose.h"
+#include "core/project/project.h"
+#include "core/project/scene.h"
+#include "core/rig/scene_rig.h"
+#include "render/camera.h"
+#include "render/rig_drawing.h"
+#include "support/app_process.h"
+#include "support/test_support.h"
+
+#include <filesystem>
+#include <sstream>
+
+using namespace rs;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kW = 1280, kH = 800;
+
+struct Session {
+    test::AppProcess app;
+    std::string window;
+    Session(const std::string& mesh, const std::string& dir)
+        : app({mesh, "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"}) {}
+
+    bool start() {
+        if (!app.wait_for("rigstudio: ready")) return false;
+        window = test::xdotool("search --sync --limit 1 --name 'RigStudio'");
+        test::xdotool("windowfocus --sync " + window);  // keys go to the focused window (XTEST)
+        return !window.empty();
+    }
+    // Keys are held for a couple of frames, as a person's are (ImGui samples key state per frame).
+    void press(const std::string& keys) {
+        test::xdotool("keydown " + keys);
+        app.wait_frames();
+        test::xdotool("keyup " + keys);
+        app.wait_frames();
+    }
+    void move(glm::vec2 p) {
+        test::xdotool("mousemove --window " + window + " " + std::to_string(int(std::lround(p.x))) + " " + std::to_string(int(std::lround(p.y))));
+        app.wait_frames();
+    }
+    void click(glm::vec2 p, const std::string& modifier = "") {
+        move(p);
+        if (!modifier.empty()) test::xdotool("keydown " + modifier);
+        app.wait_frames();
+        test::xdotool("mousedown 1");
+        app.wait_frames();
+        test::xdotool("mouseup 1");
+        app.wait_frames();
+        if (!modifier.empty()) test::xdotool("keyup " + modifier);
+        app.wait_frames();
+    }
+    // The latest "hook KEY VALUE" the app printed, as numbers.
+    std::vector<float> hook(const std::string& key) {
+        app.wait_frames();
+        const std::string prefix = "hook " + key + " ";
+        for (auto it = app.lines().rbegin(); it != app.lines().rend(); ++it)
+            if (it->rfind(prefix, 0) == 0) {
+                std::istringstream in(it->substr(prefix.size()));
+                std::vector<float> v;
+                std::string word;
+                while (in >> word)
+                    if (std::isdigit(word[0]) || word[0] == '-') v.push_back(std::stof(word));
+                return v;
+            }
+        return {};
+    }
+    void quit() {
+        test::xdotool("keydown ctrl+q");  // the app quits while the keys are down
+        EXPECT_EQ(app.wait_exit(), 0);
+        test::xdotool("keyup ctrl+q");
+    }
+};
+
+glm::vec3 joint(const Rig& rig, const RigState& s, const char* name) { return glm::vec3(joint_world(rig, s, rig.skeleton.find(name))[3]); }
+
+}  // namespace
+
+TEST(GuiPose, PickDragFootRollAndSave) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/hero.glb";
+    fs::copy_file(bundled_sample("biped"), mesh);
+    Session s(mesh, dir);
+    ASSERT_TRUE(s.start()) << "the app never said it was ready";
+
+    s.press("b");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
+    // The picker's button for the left foot's IK control.
+    const std::vector<float> button = s.hook("picker:L_legIk_ctrl");
+    ASSERT_EQ(button.size(), 2u) << "the picker did not show the control";
+    s.click({button[0], button[1]});
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+
+    // W: the translate manipulator; drag its Y arrow up by 90 pixels.
+    s.move({kW / 2.0f, 60.0f});
+    s.press("w");
+    const std::vector<float> handles = s.hook("manipulator translate");
+    ASSERT_EQ(handles.size(), 6u) << "no translate manipulator";
+    const glm::vec2 grab(handles[2], handles[3]);
+    s.move(grab);
+    test::xdotool("mousedown 1");
+    s.app.wait_frames();
+    for (int i = 1; i <= 9; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
+    test::xdotool("mouseup 1");
+    s.app.wait_frames();
+
+    // Foot roll in the channel box: Ctrl+click the slider to type a value.
+    const std::vector<float> roll = s.hook("field:footRoll");
+    ASSERT_EQ(roll.size(), 2u);
+    s.click({roll[0], roll[1]}, "ctrl");
+    test::xdotool("type --delay 50 30");
+    s.app.wait_frames();
+    s.press("Return");
+
+    s.move({kW / 2.0f, 60.0f});
+    s.press("ctrl+s");  // a new project: Save As offers MESH_STEM.rig.json; Enter accepts
+    s.press("Return");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved ").has_value());
+    s.quit();
+
+    // The saved pose: the foot went straight up along its Y, with 30 degrees of roll.
+    const Project project = load_project(dir + "/hero.rig.json");
+    ASSERT_EQ(project.pose.controls.count("L_legIk_ctrl"), 1u);
+    const NamedControlPose& foot = project.pose.controls.at("L_legIk_ctrl");
+    EXPECT_EQ(foot.attributes.at("footRoll"), 30.0f);
+    EXPECT_EQ(project.pose.controls.size(), 1u);
+    const Scene scene = open_scene(dir + "/hero.rig.json");
+    const Rig rig = build_scene_rig(scene).result.rig;
+    EXPECT_GT(foot.translate.y, 0.03f * rig.height);
+    EXPECT_LT(std::fabs(foot.translate.x) + std::fabs(foot.translate.z), 1e-3f * foot.translate.y);
+    // 90 pixels at the foot's depth in the app's default camera.
+    Camera camera;
+    camera.set_view(View::Persp);
+    camera.frame(scene.bounds);
+    RigState rest, posed;
+    rest.resize(rig);
+    posed.resize(rig);
+    evaluate(rig, rest_pose(rig), rest);
+    evaluate(rig, resolve_pose(rig, project.pose, "saved"), posed);
+    const glm::vec3 ball_rest = joint(rig, rest, "L_ball_jnt");
+    const float up = 90.0f * camera.pixel_size_at(glm::vec3(rest.world[rig.controls[rig.find_control("L_legIk_ctrl")].node][3]), kH);
+    EXPECT_NEAR(foot.translate.y, up, 0.1f * up);
+    // Rolling onto the ball lifts the heel about the ball: the ball rose with the control,
+    // the ankle rose more; the right leg stayed.
+    const glm::vec3 ball = joint(rig, posed, "L_ball_jnt");
+    EXPECT_NEAR(ball.y - ball_rest.y, foot.translate.y, 2e-3f * rig.height);
+    EXPECT_GT(joint(rig, posed, "L_ankle_jnt").y - joint(rig, rest, "L_ankle_jnt").y, foot.translate.y + 0.01f * rig.height);
+    EXPECT_LT(glm::length(joint(rig, posed, "R_ankle_jnt") - joint(rig, rest, "R_ankle_jnt")), 1e-6f);
+}
+
+TEST(GuiPose, ClickingACurveInTheViewportSelectsIt) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    Session s(bundled_sample("biped"), dir);
+    ASSERT_TRUE(s.start());
+    s.press("b");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
+    // Where the app draws the left hand's IK box: its rest curve in the app's default camera.
+    const Scene scene = open_scene(bundled_sample("biped"));
+    const Rig rig = build_scene_rig(scene).result.rig;
+    RigState rest;
+    rest.resize(rig);
+    evaluate(rig, rest_pose(rig), rest);
+    Camera camera;
+    camera.set_view(View::Persp);
+    camera.frame(scene.bounds);
+    const RigControl& hand = rig.controls[rig.find_control("L_armIk_ctrl")];
+    std::vector<glm::vec3> segments;
+    control_curve_segments(hand, rest.world[hand.node], segments);
+    const glm::vec2 at(camera.project(glm::mix(segments[0], segments[1], 0.5f), kW, kH));
+    s.click(at);
+    EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selected L_armIk_ctrl").has_value());
+    s.click({kW - 320.0f, kH - 60.0f});  // empty space near the bottom right of the viewport
+    EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selection cleared").has_value());
+    s.quit();
+}

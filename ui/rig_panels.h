@@ -1,0 +1,16 @@
+// The rig-mode panels: the outliner (modules and their controls), the channel box (the active
+// control's channels and attributes, within their ranges, and the matched IK/FK switch) and
+// the pose library (thumbnails; apply, apply mirrored, blend in, save, import, export).
+#pragma once
+#include "ui/editor.h"
+#include "ui/thumbnail_textures.h"
+#include "ui/viewport_input.h"
+
+namespace rs {
+
+inline constexpr float kRigPanelWidth = 300.0f;  // the channel box and poses, on the right
+
+void draw_outliner(Editor& editor);
+void draw_rig_side_panel(Editor& editor, ViewportState& state, ThumbnailTextures& thumbnails);
+
+}  // namespace rs
