@@ -24,8 +24,8 @@ endfunction()
 rs_test(core rs_core GLOBS core/*.cpp)
 # Editor logic (undo, picking, dragging, saving, background weights) without a window.
 rs_test(ui rs_ui GLOBS ui/*.cpp)
-# GL tests: the real binary renders off-screen under Xvfb; pixels are checked.
-rs_test(gl rs_render GLOBS gl/*.cpp NEEDS_APP)
+# GL tests under Xvfb: the real binary or the renderer in-process draws off-screen; pixels are checked.
+rs_test(gl rs_ui GLOBS gl/*.cpp NEEDS_APP)
 # End-to-end tests of the command line and GUI tests driving the window with xdotool.
 rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp)
 
