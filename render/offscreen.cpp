@@ -38,13 +38,15 @@ Image render_offscreen(SceneRenderer& renderer, const WidgetSet& widgets, const 
     return image;
 }
 
-void save_png(const Image& image, const std::string& path) {
+std::string encode_png(const Image& image) {
     std::string bytes;
     auto append = [](void* ctx, void* data, int size) {
         static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), size_t(size));
     };
     stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(), image.width * 4);
-    write_file_atomic(path, bytes);
+    return bytes;
 }
+
+void save_png(const Image& image, const std::string& path) { write_file_atomic(path, encode_png(image)); }
 
 }  // namespace rs

@@ -16,6 +16,9 @@ struct Image {
 Image render_offscreen(SceneRenderer& renderer, const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
                        int width, int height, const DrawOptions& options);
 
+// The image as PNG file bytes (for thumbnails kept inside a project).
+std::string encode_png(const Image& image);
+
 // Writes a PNG atomically; throws InputError naming the path on failure.
 void save_png(const Image& image, const std::string& path);
 
