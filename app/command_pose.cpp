@@ -1,6 +1,7 @@
 // rigstudio pose (see command_pose.h). The pose file is blended in from the project's current
 // pose (--blend PERCENT, default 100), mirrored first with --mirror, and stored by name as
-// the project's current pose. Bad input writes nothing.
+// the project's current pose; --add-to-library NAME also keeps it in the pose library, with a
+// thumbnail when a display is available. Bad input writes nothing.
 #include "app/command_pose.h"
 
 #include "app/commands.h"
@@ -8,6 +9,11 @@
 #include "core/io/input_error.h"
 #include "core/pose/pose_ops.h"
 #include "core/rig/scene_rig.h"
+#include "core/skin/rig_binding.h"
+#include "render/gl_context.h"
+#include "render/pose_thumbnail.h"
+
+#include <GLFW/glfw3.h>
 
 #include <cmath>
 #include <cstdio>
@@ -38,14 +44,39 @@ size_t attribute_count(const NamedPose& pose) {
     return n;
 }
 
+// A thumbnail rendered off-screen, or "" with a note on stderr when there is no display.
+std::string thumbnail(const Scene& scene, const Rig& rig, const NamedPose& pose, const std::string& name) {
+    std::string png;
+    try {
+        GLFWwindow* window = create_gl_window(64, 64, "rigstudio pose", false);
+        png = render_pose_thumbnail(scene, rig, resolve_pose(rig, pose, name), bind_skin(scene.mesh, rig.skeleton));
+        glfwDestroyWindow(window);
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "rigstudio: note: pose '%s' saved without a thumbnail (%s)\n", name.c_str(), e.what());
+    }
+    glfwTerminate();
+    return png;
+}
+
+// Adds the pose to the library, replacing an entry of the same name.
+void add_to_library(Project& project, LibraryPose entry) {
+    for (LibraryPose& p : project.library)
+        if (p.name == entry.name) {
+            p = std::move(entry);
+            return;
+        }
+    project.library.push_back(std::move(entry));
+}
+
 }  // namespace
 
 int command_pose(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"--pose", "--out", "--blend"};
+    std::set<std::string> valued = {"--pose", "--out", "--blend", "--add-to-library"};
     valued.insert(kOpenOptions.begin(), kOpenOptions.end());
     const Args args = parse_args(argv, valued, {"--mirror"});
     if (args.positional.size() != 1) throw UsageError("pose needs one FILE (a project or a mesh)");
     if (!args.has("--pose") || !args.has("--out")) throw UsageError("pose needs --pose POSE.json and --out POSED.rig.json");
+    if (args.has("--add-to-library") && args.get("--add-to-library").empty()) throw UsageError("--add-to-library needs a NAME");
     ApplyPoseOptions apply;
     apply.weight = blend_weight(args);
     apply.mirror = args.has("--mirror");
@@ -56,10 +87,16 @@ int command_pose(const std::vector<std::string>& argv) {
         const RigPose current = resolve_pose(rig, scene.project.pose, file);
         const NamedPose named = read_pose_file(args.get("--pose"));
         scene.project.pose = capture_pose(rig, apply_named_pose(rig, current, named, apply, args.get("--pose")));
+        if (args.has("--add-to-library")) {
+            const std::string name = args.get("--add-to-library");
+            add_to_library(scene.project, {name, scene.project.pose, thumbnail(scene, rig, scene.project.pose, name)});
+        }
         save_project(scene.project, args.get("--out"));
-        std::printf("posed %zu controls (%zu attributes) of %s%s at %g%%: wrote %s\n", scene.project.pose.controls.size(),
+        std::printf("posed %zu controls (%zu attributes) of %s%s at %g%%: wrote %s", scene.project.pose.controls.size(),
                     attribute_count(scene.project.pose), file.c_str(), apply.mirror ? " mirrored" : "", apply.weight * 100.0f,
                     args.get("--out").c_str());
+        if (args.has("--add-to-library")) std::printf(" (pose library: %zu poses)", scene.project.library.size());
+        std::printf("\n");
     } catch (const BuildError& e) {
         std::fprintf(stderr, "rigstudio: %s: %s\n", file.c_str(), e.what());
         return 1;

@@ -3,10 +3,12 @@
 // puts them: the raised left foot IK lifts the left foot, --mirror lifts the right one,
 // --blend goes part of the way from the project's current pose. Bad pose files exit 1 with
 // one line naming the problem, and write nothing.
+#include "core/project/project.h"
 #include "core/project/scene.h"
 #include "core/rig/scene_rig.h"
 #include "support/test_support.h"
 
+#include <cstdlib>
 #include <filesystem>
 
 using namespace rs;
@@ -124,4 +126,39 @@ TEST(CliPose, BadPoseFilesExitOneNamingTheProblemAndWriteNothing) {
         EXPECT_FALSE(std::filesystem::exists(dir + "/o.rig.json")) << text;
     }
     EXPECT_EQ(test::run_rigstudio("pose " + quoted(project) + " --out " + quoted(dir + "/o.rig.json")).exit_code, 2);
+}
+
+TEST(CliPose, AddToLibraryKeepsThePoseWithAThumbnail) {
+    const std::string dir = test::temp_dir();
+    const std::string project = biped_project(dir);
+    test::write_file(dir + "/up.json", kFootUp);
+    const std::string args = "pose " + quoted(project) + " --pose " + quoted(dir + "/up.json") + " --add-to-library 'foot up'";
+    const auto r = test::run_rigstudio(args + " --out " + quoted(dir + "/l.rig.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("(pose library: 1 poses)"), std::string::npos) << r.out;
+    const Project p = load_project(dir + "/l.rig.json");
+    ASSERT_EQ(p.library.size(), 1u);
+    EXPECT_EQ(p.library[0].name, "foot up");
+    EXPECT_EQ(p.library[0].pose.controls.at("L_legIk_ctrl").translate, glm::vec3(0.0f, 0.1f, 0.0f));
+    EXPECT_EQ(p.library[0].thumbnail_png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << r.err;
+
+    // Again on the output, under the same name: replaced, not added.
+    const auto again = test::run_rigstudio("pose " + quoted(dir + "/l.rig.json") + " --pose " + quoted(dir + "/up.json") +
+                                           " --mirror --add-to-library 'foot up' --out " + quoted(dir + "/l2.rig.json"));
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    const Project p2 = load_project(dir + "/l2.rig.json");
+    ASSERT_EQ(p2.library.size(), 1u);
+    EXPECT_EQ(p2.library[0].pose.controls.count("R_legIk_ctrl"), 1u);
+
+    // Without a display: the pose is kept without a thumbnail, and a note says so.
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display ? display : "";
+    unsetenv("DISPLAY");
+    const auto headless = test::run_rigstudio(args + " --out " + quoted(dir + "/h.rig.json"));
+    if (display) setenv("DISPLAY", saved.c_str(), 1);
+    ASSERT_EQ(headless.exit_code, 0) << headless.err;
+    EXPECT_NE(headless.err.find("saved without a thumbnail"), std::string::npos) << headless.err;
+    const Project h = load_project(dir + "/h.rig.json");
+    ASSERT_EQ(h.library.size(), 1u);
+    EXPECT_TRUE(h.library[0].thumbnail_png.empty());
 }
