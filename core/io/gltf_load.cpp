@@ -1,7 +1,11 @@
 // glTF 2.0 reader: every triangle primitive of every mesh node in the default scene, with the
 // node world transforms applied. A skinned file comes in its bind pose (its mesh node's world
-// transform applied, as the files in shared/assets are authored); its skin is set aside.
+// transform applied, as the files in shared/assets are authored); its skin is set aside, and
+// read_gltf_skin reads it back (joints, inverse binds, weights in the same vertex order).
+// read_gltf_project_extras reads a RigStudio export's project from asset.extras.rigstudio.
+#include "core/io/gltf_skin.h"
 #include "core/io/input_error.h"
+#include "core/io/json_util.h"
 #include "core/io/mesh_load.h"
 
 #include <tiny_gltf.h>
@@ -10,7 +14,11 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <array>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <functional>
 
 namespace rs {
 
@@ -102,18 +110,36 @@ struct GltfReader {
     const tinygltf::Model& model;
     const std::string& path;
     Mesh mesh;
+    int skin = -1;                  // with `weights`: the skin whose weights are read too
+    SkinWeights* weights = nullptr;  // read_gltf_skin's output, one entry per vertex read
 
-    void read_primitive(const tinygltf::Primitive& prim, const glm::mat4& world) {
+    // Primitives of one node that share their vertex accessors (as RigStudio's exports and many
+    // tools write them) share their vertices: (node, POSITION, NORMAL, TEXCOORD_0, JOINTS_0) -> base.
+    std::map<std::array<int, 5>, uint32_t> shared_vertices{};
+
+    int attribute(const tinygltf::Primitive& prim, const char* name) const {
+        const auto it = prim.attributes.find(name);
+        return it == prim.attributes.end() ? -1 : it->second;
+    }
+
+    void read_primitive(const tinygltf::Primitive& prim, const glm::mat4& world, int node_skin, int node_index) {
         if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) return;  // points/lines/strips: not a surface we rig
         const auto pos_it = prim.attributes.find("POSITION");
         if (pos_it == prim.attributes.end()) return;
         AccessorReader pos(model, pos_it->second, path);
-        const uint32_t base = uint32_t(mesh.positions.size());
-        const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
-        for (size_t i = 0; i < pos.count(); ++i)
-            mesh.positions.push_back(glm::vec3(world * glm::vec4(pos.get(i, 0), pos.get(i, 1), pos.get(i, 2), 1.0f)));
-        read_normals(prim, normal_matrix, base, pos.count());
-        read_uvs(prim, base, pos.count());
+        const std::array<int, 5> key{node_index, pos_it->second, attribute(prim, "NORMAL"), attribute(prim, "TEXCOORD_0"),
+                                     attribute(prim, "JOINTS_0")};
+        const auto known = shared_vertices.find(key);
+        const uint32_t base = known != shared_vertices.end() ? known->second : uint32_t(mesh.positions.size());
+        if (known == shared_vertices.end()) {
+            shared_vertices.emplace(key, base);
+            const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
+            for (size_t i = 0; i < pos.count(); ++i)
+                mesh.positions.push_back(glm::vec3(world * glm::vec4(pos.get(i, 0), pos.get(i, 1), pos.get(i, 2), 1.0f)));
+            read_normals(prim, normal_matrix, base, pos.count());
+            read_uvs(prim, base, pos.count());
+            if (weights) read_weights(prim, node_skin == skin, pos.count());
+        }
         Primitive out{uint32_t(mesh.indices.size()), 0, prim.material};
         const bool flip = glm::determinant(glm::mat3(world)) < 0.0f;  // mirrored node: keep CCW outward
         if (prim.indices >= 0) {
@@ -147,6 +173,26 @@ struct GltfReader {
         }
     }
 
+    // JOINTS_n/WEIGHTS_n into the weights' slots 4n..4n+3; zero weights when not skinned by `skin`.
+    void read_weights(const tinygltf::Primitive& prim, bool skinned, size_t count) {
+        const size_t base = weights->bones.size() / size_t(weights->slots);
+        weights->bones.resize((base + count) * weights->slots, 0);
+        weights->weights.resize((base + count) * weights->slots, 0.0f);
+        for (int set = 0; skinned && set * 4 < weights->slots; ++set) {
+            const auto j = prim.attributes.find("JOINTS_" + std::to_string(set));
+            const auto w = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+            if (j == prim.attributes.end() || w == prim.attributes.end()) continue;
+            AccessorReader joints(model, j->second, path), values(model, w->second, path);
+            if (joints.count() != count || values.count() != count) throw InputError(path, "JOINTS or WEIGHTS count differs from POSITION count");
+            for (size_t i = 0; i < count; ++i)
+                for (int k = 0; k < 4; ++k) {
+                    const size_t slot = (base + i) * weights->slots + set * 4 + k;
+                    weights->bones[slot] = uint16_t(joints.get(i, k));
+                    weights->weights[slot] = values.get(i, k);
+                }
+        }
+    }
+
     void read_uvs(const tinygltf::Primitive& prim, uint32_t base, size_t count) {
         const auto it = prim.attributes.find("TEXCOORD_0");
         mesh.uvs.resize(base, glm::vec2(0.0f));
@@ -162,7 +208,7 @@ struct GltfReader {
         const glm::mat4 world = parent * local_matrix(node);
         if (node.mesh >= 0) {
             if (node.mesh >= int(model.meshes.size())) throw InputError(path, "node " + std::to_string(node_index) + " uses a mesh that does not exist");
-            for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) read_primitive(prim, world);
+            for (const tinygltf::Primitive& prim : model.meshes[node.mesh].primitives) read_primitive(prim, world, node.skin, node_index);
         }
         for (int child : node.children) visit(child, world, depth + 1);
     }
@@ -184,9 +230,7 @@ struct GltfReader {
     bool missing_normals = false;
 };
 
-}  // namespace
-
-Mesh read_gltf(const std::string& path) {
+tinygltf::Model load_model(const std::string& path) {
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keep_encoded_image, nullptr);
     tinygltf::Model model;
@@ -195,9 +239,12 @@ Mesh read_gltf(const std::string& path) {
     const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw InputError(path, "not a readable glTF file (" + one_line(err.empty() ? "unknown error" : err) + ")");
+    return model;
+}
 
-    GltfReader reader{model, path, {}};
-    reader.read_materials();
+// Visits the default scene (or every root node) in order, as read_gltf and read_gltf_skin do.
+void read_scene(GltfReader& reader) {
+    const tinygltf::Model& model = reader.model;
     std::vector<int> roots;
     if (!model.scenes.empty()) {
         const int scene = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
@@ -212,10 +259,152 @@ Mesh read_gltf(const std::string& path) {
             if (!is_child[i]) roots.push_back(i);
     }
     for (int root : roots) reader.visit(root, glm::mat4(1.0f), 0);
+}
+
+}  // namespace
+
+Mesh read_gltf(const std::string& path) {
+    const tinygltf::Model model = load_model(path);
+    GltfReader reader{model, path, {}};
+    reader.read_materials();
+    read_scene(reader);
     if (reader.missing_normals) reader.mesh.normals.clear();
     for (Primitive& p : reader.mesh.primitives)
         if (p.material >= int(reader.mesh.materials.size())) p.material = -1;
     return std::move(reader.mesh);
+}
+
+// ---- reading a skin back ----------------------------------------------------------------------
+
+glm::mat4 GltfJointPose::matrix() const {
+    return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
+}
+
+namespace {
+
+GltfJointPose node_pose(const tinygltf::Node& node) {
+    GltfJointPose p;
+    if (node.matrix.size() == 16) {  // T * R * S from the matrix's columns
+        const glm::mat4 m = local_matrix(node);
+        p.translation = glm::vec3(m[3]);
+        for (int c = 0; c < 3; ++c) p.scale[c] = glm::length(glm::vec3(m[c]));
+        const glm::mat3 r(glm::vec3(m[0]) / p.scale[0], glm::vec3(m[1]) / p.scale[1], glm::vec3(m[2]) / p.scale[2]);
+        p.rotation = glm::normalize(glm::quat_cast(r));
+        return p;
+    }
+    if (node.translation.size() == 3) p.translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+    if (node.rotation.size() == 4)
+        p.rotation = glm::quat(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
+    if (node.scale.size() == 3) p.scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
+    return p;
+}
+
+// Every animation's first key per animated joint; other joints keep their node's transform.
+std::vector<GltfClip> read_clips(const tinygltf::Model& model, const std::vector<int>& joint_of_node, const GltfSkin& skin,
+                                 const std::string& path) {
+    std::vector<GltfClip> clips;
+    for (const tinygltf::Animation& anim : model.animations) {
+        GltfClip clip{anim.name, skin.nodes};
+        for (const tinygltf::AnimationChannel& ch : anim.channels) {
+            if (ch.target_node < 0 || ch.target_node >= int(joint_of_node.size()) || joint_of_node[ch.target_node] < 0) continue;
+            if (ch.sampler < 0 || ch.sampler >= int(anim.samplers.size())) throw InputError(path, "animation '" + anim.name + "' has a channel without a sampler");
+            AccessorReader out(model, anim.samplers[ch.sampler].output, path);
+            if (out.count() == 0) continue;
+            GltfJointPose& p = clip.joints[joint_of_node[ch.target_node]];
+            if (ch.target_path == "translation") p.translation = glm::vec3(out.get(0, 0), out.get(0, 1), out.get(0, 2));
+            else if (ch.target_path == "rotation") p.rotation = glm::quat(out.get(0, 3), out.get(0, 0), out.get(0, 1), out.get(0, 2));
+            else if (ch.target_path == "scale") p.scale = glm::vec3(out.get(0, 0), out.get(0, 1), out.get(0, 2));
+        }
+        clips.push_back(std::move(clip));
+    }
+    return clips;
+}
+
+}  // namespace
+
+GltfSkin read_gltf_skin(const std::string& path) {
+    const tinygltf::Model model = load_model(path);
+    if (model.skins.empty()) throw InputError(path, "the file has no skin");
+    const tinygltf::Skin& skin = model.skins[0];
+    const int node_count = int(model.nodes.size());
+    std::vector<int> joint_of_node(node_count, -1), parent_of_node(node_count, -1);
+    for (int n = 0; n < node_count; ++n)
+        for (int c : model.nodes[n].children)
+            if (c >= 0 && c < node_count) parent_of_node[c] = n;
+    GltfSkin out;
+    for (size_t j = 0; j < skin.joints.size(); ++j) {
+        const int node = skin.joints[j];
+        if (node < 0 || node >= node_count) throw InputError(path, "skin joint " + std::to_string(j) + " is not a node");
+        joint_of_node[node] = int(j);
+    }
+    for (int node : skin.joints) {
+        out.names.push_back(model.nodes[node].name);
+        out.parents.push_back(parent_of_node[node] >= 0 ? joint_of_node[parent_of_node[node]] : -1);
+        out.nodes.push_back(node_pose(model.nodes[node]));
+    }
+    out.inverse_bind.assign(skin.joints.size(), glm::mat4(1.0f));
+    if (skin.inverseBindMatrices >= 0) {
+        AccessorReader ibm(model, skin.inverseBindMatrices, path);
+        if (ibm.count() < skin.joints.size() || ibm.components() != 16) throw InputError(path, "the skin's inverse bind matrices do not match its joints");
+        for (size_t j = 0; j < skin.joints.size(); ++j)
+            for (int c = 0; c < 16; ++c) out.inverse_bind[j][c / 4][c % 4] = ibm.get(j, c);
+    }
+    out.skeleton = skin.skeleton >= 0 && skin.skeleton < node_count ? joint_of_node[skin.skeleton] : -1;
+
+    out.weights.slots = 4;  // 8 when the skin's meshes carry a second set
+    for (const tinygltf::Node& n : model.nodes)
+        if (n.skin == 0 && n.mesh >= 0 && n.mesh < int(model.meshes.size()))
+            for (const tinygltf::Primitive& prim : model.meshes[n.mesh].primitives)
+                if (prim.attributes.count("JOINTS_1")) out.weights.slots = 8;
+    GltfReader reader{model, path, {}};
+    reader.skin = 0;
+    reader.weights = &out.weights;
+    read_scene(reader);
+    out.clips = read_clips(model, joint_of_node, out, path);
+    return out;
+}
+
+std::vector<glm::mat4> gltf_joint_world(const GltfSkin& skin, const std::vector<GltfJointPose>& pose) {
+    std::vector<glm::mat4> world(skin.names.size());
+    std::vector<bool> done(world.size(), false);
+    // Parents may come after their children in a skin's list: resolve each chain on demand.
+    std::function<const glm::mat4&(int)> at = [&](int j) -> const glm::mat4& {
+        if (!done[j]) {
+            world[j] = skin.parents[j] >= 0 ? at(skin.parents[j]) * pose[j].matrix() : pose[j].matrix();
+            done[j] = true;
+        }
+        return world[j];
+    };
+    for (size_t j = 0; j < world.size(); ++j) at(int(j));
+    return world;
+}
+
+// ---- a RigStudio export's project ------------------------------------------------------------
+
+std::string read_gltf_project_extras(const std::string& path) {
+    const auto ends_with = [&](const char* e) { return path.size() >= std::strlen(e) && path.compare(path.size() - std::strlen(e), std::strlen(e), e) == 0; };
+    if (!ends_with(".glb") && !ends_with(".gltf") && !ends_with(".GLB") && !ends_with(".GLTF")) return "";
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "";
+    std::string text;
+    char header[20];
+    if (in.read(header, 20) && std::memcmp(header, "glTF", 4) == 0) {  // GLB: only the JSON chunk
+        uint32_t length = 0, type = 0;
+        std::memcpy(&length, header + 12, 4);
+        std::memcpy(&type, header + 16, 4);
+        if (type != 0x4E4F534Au || length > (1u << 30)) return "";
+        text.resize(length);
+        if (!in.read(text.data(), std::streamsize(length))) return "";
+    } else {
+        in.clear();
+        in.seekg(0);
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const json j = json::parse(text, nullptr, false);
+    if (!j.is_object() || !j.contains("asset") || !j["asset"].is_object()) return "";
+    const json& asset = j["asset"];
+    if (!asset.contains("extras") || !asset["extras"].is_object() || !asset["extras"].contains("rigstudio")) return "";
+    return asset["extras"]["rigstudio"].dump();
 }
 
 }  // namespace rs

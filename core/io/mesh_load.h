@@ -15,6 +15,10 @@ Mesh load_mesh(const std::string& path, const Axes& axes = {});
 Mesh read_gltf(const std::string& path);
 Mesh read_with_openmesh(const std::string& path);
 
+// The project a RigStudio export carries (the JSON text of asset.extras.rigstudio), or "" when
+// the file has none or cannot be read (load_mesh then names the problem).
+std::string read_gltf_project_extras(const std::string& path);
+
 // Throws InputError for a mesh no tool should accept: no triangles, indices out of range,
 // NaN or infinite coordinates.
 void validate_mesh(const Mesh& mesh, const std::string& path);

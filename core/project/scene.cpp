@@ -25,6 +25,14 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         if (scene.project.mesh_path.empty()) throw InputError(path, "the project names no mesh");
         scene.mesh = load_mesh(scene.project.mesh_path, scene.project.axes);
         scene.bounds = compute_bounds(scene.mesh);
+    } else if (const std::string extras = read_gltf_project_extras(path); !extras.empty()) {
+        // A RigStudio export: the project rides in the file, whose mesh is the mesh it was made
+        // from, already in RigStudio's frame; the widgets come back instead of the template.
+        scene.project = project_from_json(extras, path);
+        scene.project.mesh_path = path;
+        scene.project.axes = options.axes.value_or(Axes{});
+        scene.mesh = load_mesh(path, scene.project.axes);
+        scene.bounds = compute_bounds(scene.mesh);
     } else {
         scene.project.mesh_path = path;
         scene.project.axes = options.axes.value_or(Axes{});
