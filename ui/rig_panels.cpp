@@ -29,54 +29,67 @@ void hook_item(const std::string& key) {
 }
 
 // One channel-box number. The widget edits a copy, so the undo step begins before the value
-// changes; a drag or a typed value is one step.
-template <class Widget>
-void pose_field(Editor& editor, float& value, Widget&& widget) {
+// changes; a drag or a typed value is one step. `apply` sets the value on every selected
+// control that has the channel, as Maya's channel box does.
+template <class Widget, class Apply>
+void pose_field(Editor& editor, float value, Widget&& widget, Apply&& apply) {
     float v = value;
     const bool changed = widget(&v);
     if (ImGui::IsItemActivated()) editor.begin_pose_edit();
     if (changed) {
-        value = v;
+        apply(v);
         editor.pose_changed();
     }
     if (ImGui::IsItemDeactivated()) editor.end_pose_edit();
 }
 
-void draw_vector(Editor& editor, const char* name, glm::vec3& v, float speed, const char* format) {
+void draw_vector(Editor& editor, const char* name, bool translate, float speed, const char* format) {
     static const char* axes[] = {" X", " Y", " Z"};
+    const Rig& rig = *editor.rig;
+    const ControlChannels& active = editor.pose.channels[editor.selected_control];
     for (int k = 0; k < 3; ++k) {
         const std::string label = std::string(name) + axes[k];
-        pose_field(editor, v[k], [&](float* x) { return ImGui::DragFloat(label.c_str(), x, speed, 0.0f, 0.0f, format); });
+        pose_field(
+            editor, translate ? active.translate[k] : active.rotate[k],
+            [&](float* x) { return ImGui::DragFloat(label.c_str(), x, speed, 0.0f, 0.0f, format); },
+            [&](float x) {
+                for (int c : editor.control_selection) {
+                    const RigControl& ctrl = rig.controls[c];
+                    if (translate && ctrl.translate) editor.pose.channels[c].translate[k] = x;
+                    if (!translate && ctrl.rotate) editor.pose.channels[c].rotate[k] = x;
+                }
+            });
         hook_item("field:" + label);
     }
 }
 
+// The attribute of that name on every selected control, set within each one's range.
+RigPose with_attribute(const Editor& editor, const std::string& name, float value) {
+    RigPose next = editor.pose;
+    for (int c : editor.control_selection) {
+        const int a = editor.rig->find_attribute(c, name);
+        if (a >= 0) next.attributes[a] = std::clamp(value, editor.rig->attributes[a].min, editor.rig->attributes[a].max);
+    }
+    return next;
+}
+
 void draw_attribute(Editor& editor, int a) {
     const RigAttribute& at = editor.rig->attributes[a];
-    float& v = editor.pose.attributes[a];
+    const float v = editor.pose.attributes[a];
     if (at.unit == AttributeUnit::Choice) {
         int choice = int(v);
         std::string items;
         for (const std::string& name : at.choices) items += name + '\0';
-        if (ImGui::Combo(at.name.c_str(), &choice, items.c_str())) {
-            RigPose next = editor.pose;
-            next.attributes[a] = float(choice);
-            editor.set_pose(next, at.name + " = " + at.choices[choice]);
-        }
+        if (ImGui::Combo(at.name.c_str(), &choice, items.c_str()))
+            editor.set_pose(with_attribute(editor, at.name, float(choice)), at.name + " = " + at.choices[choice]);
     } else if (at.unit == AttributeUnit::Toggle) {
         bool on = v > 0.5f;
-        if (ImGui::Checkbox(at.name.c_str(), &on)) {
-            RigPose next = editor.pose;
-            next.attributes[a] = on ? 1.0f : 0.0f;
-            editor.set_pose(next, at.name + (on ? " on" : " off"));
-        }
+        if (ImGui::Checkbox(at.name.c_str(), &on)) editor.set_pose(with_attribute(editor, at.name, on ? 1.0f : 0.0f), at.name + (on ? " on" : " off"));
     } else {
         const char* format = at.unit == AttributeUnit::Percent ? "%.1f %%" : at.unit == AttributeUnit::Degrees ? "%.1f deg" : "%.3f";
-        pose_field(editor, v, [&](float* x) {
-            const bool changed = ImGui::SliderFloat(at.name.c_str(), x, at.min, at.max, format);
-            *x = std::clamp(*x, at.min, at.max);  // a typed value stays within the range
-            return changed;
-        });
+        pose_field(
+            editor, v, [&](float* x) { return ImGui::SliderFloat(at.name.c_str(), x, at.min, at.max, format); },
+            [&](float x) { editor.pose = with_attribute(editor, at.name, x); });  // typed values stay within the range
     }
     hook_item("field:" + at.name);
 }
@@ -102,10 +115,9 @@ void draw_channel_box(Editor& editor) {
     ImGui::Text("%s", c.name.c_str());
     ImGui::TextDisabled("%s, module %s%s", c.kind.c_str(), c.module.c_str(),
                         editor.control_selection.size() > 1 ? (" (+" + std::to_string(editor.control_selection.size() - 1) + " more)").c_str() : "");
-    ControlChannels& ch = editor.pose.channels[editor.selected_control];
     ImGui::PushItemWidth(150.0f);
-    if (c.translate) draw_vector(editor, "Translate", ch.translate, rig.height * 0.002f, "%.4f");
-    if (c.rotate) draw_vector(editor, "Rotate", ch.rotate, 0.5f, "%.2f");
+    if (c.translate) draw_vector(editor, "Translate", true, rig.height * 0.002f, "%.4f");
+    if (c.rotate) draw_vector(editor, "Rotate", false, 0.5f, "%.2f");
     for (int a : c.attributes) draw_attribute(editor, a);
     ImGui::PopItemWidth();
     draw_ikfk(editor);
