@@ -29,11 +29,12 @@ rs_test(gl rs_ui GLOBS gl/*.cpp NEEDS_APP)
 # End-to-end tests of the command line and GUI tests driving the window with xdotool.
 rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp)
 
-# Benchmarks (Google Benchmark), one program per file.
+# Benchmarks (Google Benchmark), one program per file. They link rs_render (which brings
+# rs_core) so that a benchmark can draw, as interactive_bench does under xvfb-run.
 file(GLOB BENCHES CONFIGURE_DEPENDS bench/*.cpp)
 foreach(b ${BENCHES})
   get_filename_component(name ${b} NAME_WE)
   add_executable(${name} ${b})
   target_compile_definitions(${name} PRIVATE ${TEST_DEFS})
-  target_link_libraries(${name} PRIVATE rs_core benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE rs_render benchmark::benchmark_main)
 endforeach()
