@@ -1,4 +1,5 @@
 #include "app/commands.h"
+#include "app/command_export.h"
 #include "app/command_make_samples.h"
 
 #include "core/io/atomic_write.h"
@@ -153,10 +154,11 @@ int command_make_samples_cli(const std::vector<std::string>& argv) {
 
 namespace rs {
 
-// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--save P.rig.json] [--report R.json]
+// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--save P.rig.json] [--report R.json] [--out OUT.glb]
 int command_build(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--save", "--report"}), {});
+    const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out"}), {});
     if (args.positional.size() != 1) throw UsageError("build needs one FILE");
+    if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
     try {
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = open_scene(args.positional[0], open_options_from(args));
@@ -171,6 +173,9 @@ int command_build(const std::vector<std::string>& argv) {
         std::printf("built %s rig: %zu joints, %zu controls, %zu modules in %.1f ms\n", scene.project.template_name.c_str(),
                     out.result.rig.skeleton.joints.size(), out.result.rig.controls.size(), out.result.rig.modules.size(),
                     out.timings_ms.at("build"));
+        if (args.has("--out"))  // export straight after the build, in the project's pose
+            export_built_scene(scene, out.result.rig, resolve_pose(out.result.rig, scene.project.pose, args.positional[0]), {},
+                               args.get("--out"));
     } catch (const BuildError& e) {
         std::fprintf(stderr, "rigstudio: %s: %s\n", args.positional[0].c_str(), e.what());
         return 1;

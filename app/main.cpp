@@ -1,4 +1,5 @@
 // rigstudio: the GUI by default, or a headless command (render, widgets, make-samples).
+#include "app/command_export.h"
 #include "app/commands.h"
 #include "app/command_pose.h"
 
@@ -23,9 +24,15 @@ Usage:
       --pose skins the mesh on the GPU into a pose file's pose.
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
-  rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json]
+  rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json] [--out OUT.glb]
       Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
-      and into the report).
+      and into the report); --out exports the rigged character right after.
+  rigstudio export FILE --out OUT.glb|OUT.gltf [--pose POSE.json] [--rest] [--poses-as-animations]
+                   [--influences 4|8] [--report REPORT.json]
+      Builds the rig and the skin weights and writes a skinned glTF 2.0: the mesh, the deform
+      skeleton in the project's pose (or --pose, or --rest), saved poses as one-key animations,
+      and the project in the file's extras (rigstudio FILE.glb reopens it). Prints what travels,
+      what stays in RigStudio, and anything an engine would mishandle.
   rigstudio pose FILE --pose POSE.json [--mirror] [--blend PERCENT] [--add-to-library NAME]
                  --out POSED.rig.json
       Applies a pose file to a project (or a mesh) and saves it as the project's current pose:
@@ -65,6 +72,7 @@ int main(int argc, char** argv) {
         if (command == "render") return rs::command_render(rest);
         if (command == "widgets") return rs::command_widgets(rest);
         if (command == "build") return rs::command_build(rest);
+        if (command == "export") return rs::command_export(rest);
         if (command == "pose") return rs::command_pose(rest);
         if (command == "weights") return rs::command_weights(rest);
         if (command == "make-samples") return rs::command_make_samples_cli(rest);

@@ -1,0 +1,58 @@
+#include "app/command_export.h"
+
+#include "app/commands.h"
+#include "core/io/atomic_write.h"
+#include "core/io/input_error.h"
+#include "core/pose/named_pose.h"
+#include "core/rig/pose_file.h"
+#include "core/rig/scene_rig.h"
+#include "core/skin/rig_binding.h"
+
+#include <cstdio>
+
+namespace rs {
+
+ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const ExportOptions& options,
+                                const std::string& out) {
+    WeightOptions weight_options;
+    weight_options.max_influences = options.influences;
+    const SkinWeights weights = bind_skin(scene.mesh, rig.skeleton, weight_options);
+    const ExportReport report = export_scene(scene, rig, pose, weights, options, out);
+    std::printf("export report for %s:\n", out.c_str());
+    for (const std::string& line : export_report_lines(report)) std::printf("  %s\n", line.c_str());
+    std::printf("wrote %s (%zu bytes)\n", out.c_str(), report.bytes);
+    return report;
+}
+
+int command_export(const std::vector<std::string>& argv) {
+    std::set<std::string> valued = {"--pose", "--influences", "--out", "--report"};
+    valued.insert(kOpenOptions.begin(), kOpenOptions.end());
+    const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations"});
+    if (args.positional.size() != 1) throw UsageError("export needs one FILE (a project or a mesh)");
+    if (!args.has("--out")) throw UsageError("export needs --out OUT.glb or OUT.gltf");
+    if (!is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
+    const std::string influences = args.get("--influences", "4");
+    if (influences != "4" && influences != "8") throw UsageError("--influences must be 4 or 8");
+    ExportOptions options;
+    options.rest = args.has("--rest");
+    options.poses_as_animations = args.has("--poses-as-animations");
+    options.influences = std::stoi(influences);
+    const std::string& input = args.positional[0];
+    try {
+        const Scene scene = open_scene(input, open_options_from(args));
+        const Rig rig = build_scene_rig(scene).result.rig;
+        const RigPose pose = args.has("--pose") ? load_pose(rig, args.get("--pose"))
+                                                : resolve_pose(rig, scene.project.pose, input);
+        const ExportReport report = export_built_scene(scene, rig, pose, options, args.get("--out"));
+        if (args.has("--report")) write_file_atomic(args.get("--report"), export_report_json(report).dump(2) + "\n");
+    } catch (const BuildError& e) {
+        std::fprintf(stderr, "rigstudio: %s: %s\n", input.c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "rigstudio: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace rs
