@@ -65,6 +65,8 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     const bool skinned = o.skin_matrices && mesh_.has_skin() && !o.skin_matrices->empty();
     if (skinned) {
         const size_t n = std::min<size_t>(o.skin_matrices->size(), 256);
+        // Binding point 0 is context state: another renderer (a thumbnail's) may have taken it.
+        glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
         glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
         glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), o.skin_matrices->data());
     }

@@ -2,10 +2,7 @@
 
 #include "render/gl.h"
 #include "render/gl_context.h"
-#if __has_include("render/pose_thumbnail.h")  // TEMP until the thumbnail lands
 #include "render/pose_thumbnail.h"
-#define HAVE_THUMB 1
-#endif
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
 #include "ui/panels.h"
@@ -81,7 +78,6 @@ void hook_manipulator(const Editor& editor, const Manipulator& m, int width, int
 void save_requested_pose(Editor& editor, ViewportState& state) {
     if (!state.request_save_pose || !editor.rig) return;
     std::string png;
-#ifdef HAVE_THUMB
     if (editor.weights) {
         try {
             png = render_pose_thumbnail(editor.scene, *editor.rig, editor.pose, *editor.weights, 128);
@@ -89,7 +85,6 @@ void save_requested_pose(Editor& editor, ViewportState& state) {
             editor.messages.push_back(std::string("thumbnail: ") + e.what());
         }
     }
-#endif
     editor.add_library_pose(*state.request_save_pose, std::move(png));
     state.request_save_pose.reset();
 }

@@ -20,8 +20,9 @@ bool is_selected(const Editor& editor, int control) {
     return std::find(editor.control_selection.begin(), editor.control_selection.end(), control) != editor.control_selection.end();
 }
 
-void hook_item(const std::string& key) {
+void hook_item(std::string key) {
     if (!test_hooks_enabled()) return;
+    key.erase(std::remove(key.begin(), key.end(), ' '), key.end());  // one word: "field:RotateZ"
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     char at[48];
     std::snprintf(at, sizeof at, "%.1f %.1f", 0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
@@ -137,14 +138,15 @@ void draw_library_entry(Editor& editor, int i, float blend, ThumbnailTextures& t
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::Text("%s", p.name.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("x")) editor.delete_library_pose(i);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete this pose");
     if (ImGui::SmallButton("Apply")) editor.apply_library_pose(i, false, 1.0f);
     hook_item("pose:" + p.name);
     ImGui::SameLine();
     if (ImGui::SmallButton("Mirrored")) editor.apply_library_pose(i, true, 1.0f);
     ImGui::SameLine();
     if (ImGui::SmallButton("Blend")) editor.apply_library_pose(i, false, blend / 100.0f);
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Delete")) editor.delete_library_pose(i);
     ImGui::EndGroup();
     ImGui::PopID();
 }
@@ -156,6 +158,7 @@ void draw_pose_library(Editor& editor, ViewportState& state, ThumbnailTextures& 
     ImGui::InputText("##posename", name, sizeof name);
     ImGui::SameLine();
     if (ImGui::Button("Save pose")) state.request_save_pose = name;
+    hook_item("button:SavePose");
     if (ImGui::Button("Mirror pose (M)")) editor.mirror_current_pose();
     ImGui::SameLine();
     if (ImGui::Button("Import...")) state.request_import_pose = true;

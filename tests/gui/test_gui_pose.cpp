@@ -11,6 +11,8 @@
 #include "support/app_process.h"
 #include "support/test_support.h"
 
+#include <stb_image.h>
+
 #include <filesystem>
 #include <sstream>
 
@@ -119,6 +121,12 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     s.app.wait_frames();
     s.press("Return");
 
+    // Into the pose library, with a thumbnail.
+    const std::vector<float> save_pose = s.hook("button:SavePose");
+    ASSERT_EQ(save_pose.size(), 2u);
+    s.click({save_pose[0], save_pose[1]});
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved pose 'pose' to the library").has_value());
+
     s.move({kW / 2.0f, 60.0f});
     s.press("ctrl+s");  // a new project: Save As offers MESH_STEM.rig.json; Enter accepts
     s.press("Return");
@@ -131,6 +139,13 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     const NamedControlPose& foot = project.pose.controls.at("L_legIk_ctrl");
     EXPECT_EQ(foot.attributes.at("footRoll"), 30.0f);
     EXPECT_EQ(project.pose.controls.size(), 1u);
+    ASSERT_EQ(project.library.size(), 1u);
+    EXPECT_EQ(project.library[0].pose.controls.at("L_legIk_ctrl").attributes.at("footRoll"), 30.0f);
+    int tw = 0, th = 0, channels = 0;
+    const auto* png = reinterpret_cast<const unsigned char*>(project.library[0].thumbnail_png.data());
+    ASSERT_TRUE(stbi_info_from_memory(png, int(project.library[0].thumbnail_png.size()), &tw, &th, &channels));
+    EXPECT_EQ(tw, 128);
+    EXPECT_EQ(th, 128);
     const Scene scene = open_scene(dir + "/hero.rig.json");
     const Rig rig = build_scene_rig(scene).result.rig;
     EXPECT_GT(foot.translate.y, 0.03f * rig.height);
