@@ -7,6 +7,8 @@
 #include "core/skin/skinning.h"
 #include "render/offscreen.h"
 
+#include <stdexcept>
+
 namespace rs {
 namespace {
 
@@ -31,6 +33,9 @@ std::string render_pose_thumbnail(const Scene& scene, const Rig& rig, const RigP
     skinning_matrices(world, inverse_bind, matrices);
 
     const Mesh& mesh = scene.mesh;
+    if (weights.vertex_count() != mesh.vertex_count())
+        throw std::invalid_argument("skin weights for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
+                                    std::to_string(mesh.vertex_count()));
     std::vector<glm::vec3> positions(mesh.positions.size()), normals(mesh.normals.size());
     skin_linear(weights, matrices, mesh.positions, mesh.normals, positions, normals);
 

@@ -11,7 +11,8 @@
 namespace rs {
 
 // PNG bytes of a size x size image. Needs a current GL 3.3 context (create_gl_window hidden);
-// `weights` bind the scene's mesh to the rig's skeleton (bind_skin), bone index = joint index.
+// `weights` bind the scene's mesh to the rig's skeleton (bind_skin), bone index = joint index;
+// weights for another vertex count are std::invalid_argument.
 std::string render_pose_thumbnail(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
                                   int size = 128);
 

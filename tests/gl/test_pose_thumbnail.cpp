@@ -88,5 +88,6 @@ TEST(PoseThumbnail, RaisedArmIsDrawnWhereThePosePutsIt) {
     EXPECT_GT(differs_from_background(rest.at(rest_here.x, rest_here.y)), 30) << "the forearm at rest";
     EXPECT_GT(differs_from_background(posed.at(posed_here.x, posed_here.y)), 30) << "the raised forearm";
     EXPECT_LT(differs_from_background(posed.at(posed_was.x, posed_was.y)), 12) << "skin left where the forearm was";
+    EXPECT_THROW(render_pose_thumbnail(scene, rig, raised, SkinWeights{}), std::invalid_argument);
     glfwDestroyWindow(window);
 }
