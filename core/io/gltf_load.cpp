@@ -202,7 +202,7 @@ struct GltfReader {
     }
 
     void visit(int node_index, const glm::mat4& parent, int depth) {
-        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > 256)
+        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > int(model.nodes.size()))  // a longer path repeats a node
             throw InputError(path, "node " + std::to_string(node_index) + " is out of range or the node tree has a cycle");
         const tinygltf::Node& node = model.nodes[node_index];
         const glm::mat4 world = parent * local_matrix(node);

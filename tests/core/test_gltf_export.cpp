@@ -12,6 +12,7 @@
 #include "core/rig/scene_rig.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
+#include "support/gltf_validator.h"
 #include "support/test_support.h"
 
 #include <tiny_gltf.h>
@@ -425,4 +426,45 @@ TEST(GltfExport, FailuresLeaveNoFileBehind) {
     size_t files = 0;
     for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();
     EXPECT_EQ(files, 1u);  // only old.glb
+}
+
+TEST(GltfExport, MoreThan256JointsUseUnsignedShortsAndAreFlagged) {
+    // A chain of 300 joints along X and a strip of quads skinned one vertex pair per joint.
+    Rig rig;
+    const int n = 300;
+    for (int j = 0; j < n; ++j) {
+        Joint joint;
+        joint.name = "C_chain" + std::to_string(j) + "_jnt";
+        joint.parent = j - 1;
+        joint.rest = glm::translate(glm::mat4(1.0f), glm::vec3(0.01f * j, 0.0f, 0.0f));
+        rig.skeleton.joints.push_back(joint);
+    }
+    Scene scene;
+    scene.project.template_name = "chain";
+    for (int j = 0; j < n; ++j) {
+        scene.mesh.positions.push_back({0.01f * j, 0.0f, 0.0f});
+        scene.mesh.positions.push_back({0.01f * j, 0.01f, 0.0f});
+    }
+    for (uint32_t j = 0; j + 1 < uint32_t(n); ++j)
+        scene.mesh.indices.insert(scene.mesh.indices.end(), {2 * j, 2 * j + 2, 2 * j + 1, 2 * j + 1, 2 * j + 2, 2 * j + 3});
+    scene.mesh.normals.assign(scene.mesh.positions.size(), glm::vec3(0, 0, 1));
+    SkinWeights w;
+    w.slots = 4;
+    for (int v = 0; v < 2 * n; ++v) {
+        w.bones.insert(w.bones.end(), {uint16_t(v / 2), 0, 0, 0});
+        w.weights.insert(w.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+    }
+    ExportOptions options;
+    options.rest = true;
+    const std::string out = test::temp_dir() + "/chain.glb";
+    const ExportReport report = export_scene(scene, rig, rest_pose(rig), w, options, out);
+    ASSERT_EQ(report.flags.size(), 1u);
+    EXPECT_EQ(report.flags[0].find("300 joints: more than 256"), 0u) << report.flags[0];
+    const tinygltf::Model m = load_raw(out);
+    EXPECT_EQ(m.accessors[m.meshes[0].primitives[0].attributes.at("JOINTS_0")].componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    const GltfSkin skin = read_gltf_skin(out);
+    ASSERT_EQ(skin.weights.vertex_count(), size_t(2 * n));
+    for (int v = 0; v < 2 * n; ++v) ASSERT_EQ(skin.weights.bones[v * 4], v / 2);
+    EXPECT_LT(max_distance(file_skinned(out), scene.mesh.positions), 1e-5f);
+    RS_EXPECT_VALID_GLTF(out);
 }
