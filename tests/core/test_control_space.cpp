@@ -68,3 +68,26 @@ TEST(ControlSpace, RotateDragTurnsTheControlAboutTheWorldAxis) {
         }
     }
 }
+
+// IK controls mirror by orientation: translate Y lifts a foot on both sides, and
+// the mirrored pose of a lift keeps Y and Z and negates X. Rotations of the feet's pivots
+// (roll, bank) still mirror with the same numbers.
+TEST(ControlSpace, IkControlsMirrorByOrientation) {
+    for (const char* sample : {"biped", "quadruped"}) {
+        Posed p(sample);
+        p.pose = rest_pose(p.rig);
+        evaluate(p.rig, p.pose, p.state);
+        for (const RigControl& c : p.rig.controls) {
+            if (c.kind != "ik" || c.side != Side::Right) continue;
+            const glm::mat3 r(p.state.world[c.node]);
+            const glm::mat3 l(p.state.world[p.rig.controls[p.rig.find_control("L" + c.name.substr(1))].node]);
+            // The right frame is the left one reflected (M L M): Y and Z mirror, X flips back.
+            const glm::mat3 m(glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
+            const glm::mat3 expected = m * l * m;
+            for (int k = 0; k < 3; ++k) EXPECT_LT(glm::length(r[k] - expected[k]), 1e-4f) << sample << " " << c.name << " axis " << k;
+            if (c.module.find("eg") != std::string::npos) {  // feet: Y up (hands keep the wrist's frame)
+                EXPECT_GT(r[1].y, 0.99f) << c.name << ": translate Y must point up";
+            }
+        }
+    }
+}

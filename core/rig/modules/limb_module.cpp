@@ -52,15 +52,27 @@ glm::mat4 foot_frame(glm::vec3 heel_to_toe, Side side, const glm::vec3& at) {
     return frame_at(glm::mat4(f), at);
 }
 
+// IK controls are moved more than turned, so they mirror by orientation, not behaviour: the
+// right one is the left one's mirror image with its X flipped back (M F M), which from the
+// behaviour-mirrored frame -M F is a half turn about its own X (Y and Z negated). Translate Y
+// then lifts a foot or a hand on both sides, and the manipulator's arrows point alike; the
+// pivots below keep the behaviour frames, so roll, bank and pivot numbers still mirror.
+glm::mat4 ik_control_frame(glm::mat4 frame, Side side) {
+    if (side != Side::Right) return frame;
+    frame[1] = -frame[1];
+    frame[2] = -frame[2];
+    return frame;
+}
+
 struct LimbBuild {
     RigBuilder& b;
     ModuleContext& ctx;
     const std::string& module;
     std::string type;
-    LimbJoints j;
+    LimbJoints j{};
     Side side = Side::Left;
     float sign = 1.0f;
-    std::string prefix;  // "L_arm"
+    std::string prefix{};  // "L_arm"
     int settings = -1;   // control carrying the switches
     int ikfk = -1, stretch = -1, lock = -1, orient = -1;
 
@@ -167,7 +179,7 @@ struct LimbBuild {
         s.translate = true;
         s.order = RotateOrder::ZXY;  // yaw (Y) last: turning the foot never gimbals its roll
         const glm::vec3 ctrl_at = hind ? P(ball) : P(j.end);
-        const int ik = ctrl(type + "Ik", ctx.root_node, frame_at(frame, ctrl_at), s);
+        const int ik = ctrl(type + "Ik", ctx.root_node, frame_at(ik_control_frame(frame, side), ctrl_at), s);
         const int ik_node = b.node_of_control(ik);
         b.fk(ik_node);
         const int roll = b.add_attribute(ik, "footRoll", AttributeUnit::Degrees, -180, 180, 0);
@@ -220,7 +232,7 @@ struct LimbBuild {
         s.size = ctx.size(0.05f);
         s.translate = true;
         s.order = RotateOrder::ZXY;
-        const int ik = ctrl(type + "Ik", ctx.root_node, J(j.end).rest, s);
+        const int ik = ctrl(type + "Ik", ctx.root_node, ik_control_frame(J(j.end).rest, side), s);
         b.fk(b.node_of_control(ik));
         ik_control = ik;
         return b.node_of_control(ik);
@@ -311,7 +323,7 @@ struct LimbBuild {
 }  // namespace
 
 void build_limb_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
-    LimbBuild limb{b, ctx, module, module_type(module), {}};
+    LimbBuild limb{b, ctx, module, module_type(module)};
     if (!classify(ctx, ctx.joints_of(module), limb.j)) return build_fk_chain_module(b, ctx, module);
     limb.build();
 }
