@@ -6,6 +6,9 @@
 #include "ui/editor.h"
 #include "ui/export_panel.h"
 
+#include <imgui.h>
+#include <imgui_internal.h>
+
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -65,4 +68,33 @@ TEST(ExportPanel, AFailedExportWritesNothingAndSaysWhy) {
     EXPECT_TRUE(e.status_is_error);
     EXPECT_NE(e.status.find(choices.path), std::string::npos) << e.status;
     EXPECT_FALSE(fs::exists(fs::path(choices.path).parent_path()));
+}
+
+TEST(ExportPanel, TheMenuItemOpensTheWindowAndItDrawsHeadless) {
+    Editor e;
+    ASSERT_TRUE(e.open(bundled_sample("quadruped"))) << e.status;
+    ASSERT_TRUE(e.build_rig());
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 800);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    // A click (press, release) on the menu item, then frames of the window.
+    for (int frame = 0; frame < 8; ++frame) {
+        io.MousePos = ImVec2(30, 30);
+        io.MouseDown[0] = frame == 2;
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::Begin("File");
+        draw_export_menu_items(e);
+        ImGui::End();
+        draw_export_window(e);
+        ImGui::Render();
+    }
+    const ImGuiWindow* window = ImGui::FindWindowByName("Export glTF");
+    ASSERT_NE(window, nullptr);
+    EXPECT_TRUE(window->Active);
+    ImGui::DestroyContext();
 }
