@@ -76,6 +76,7 @@ TEST(ExportPanel, TheMenuItemOpensTheWindowAndItDrawsHeadless) {
     ASSERT_TRUE(e.build_rig());
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini from a test
     io.DisplaySize = ImVec2(1280, 800);
     io.DeltaTime = 1.0f / 60.0f;
     unsigned char* pixels;
