@@ -6,7 +6,6 @@
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
 #include "ui/panels.h"
-#include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
@@ -120,9 +119,8 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         editor.update_checks();
         editor.poll_weights();
         draw_main_menu(editor, state);
-        draw_widget_panel(editor);
+        draw_widget_panel(editor, state);
         draw_rig_side_panel(editor, state, thumbnails);
-        draw_picker(editor, &state.show_picker);
         draw_status_bar(editor);
         draw_file_dialogs(editor, state);
         save_requested_pose(editor, state);

@@ -1,6 +1,7 @@
 #include "ui/panels.h"
 
 #include "core/names.h"
+#include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
 
 #include <imgui.h>
@@ -160,16 +161,21 @@ void draw_weights_status(Editor& editor) {
     }
 }
 
-void draw_rig_summary(Editor& editor) {
+void draw_rig_summary(Editor& editor, bool show_picker) {
     const Rig& rig = *editor.rig;
     ImGui::Text("Rig: %zu joints, %zu controls", rig.skeleton.joints.size(), rig.controls.size());
     draw_weights_status(editor);
-    draw_outliner(editor);
+    draw_outliner(editor, show_picker ? 0.4f : 1.0f);
+    if (!show_picker) return;
+    ImGui::TextDisabled("PICKER");
+    ImGui::BeginChild("picker", ImVec2(0, 0), true);
+    draw_picker(editor);
+    ImGui::EndChild();
 }
 
 }  // namespace
 
-void draw_widget_panel(Editor& editor) {
+void draw_widget_panel(Editor& editor, const ViewportState& state) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y));
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y - 26.0f));
@@ -177,7 +183,7 @@ void draw_widget_panel(Editor& editor) {
     if (editor.rig_mode && editor.rig) {
         if (ImGui::Button("Edit Widgets (Tab)", ImVec2(-1, 0))) editor.edit_widgets();
         if (ImGui::Button("Rebuild Rig (B)", ImVec2(-1, 0))) editor.build_rig();
-        draw_rig_summary(editor);
+        draw_rig_summary(editor, state.show_picker);
         ImGui::End();
         return;
     }

@@ -38,23 +38,18 @@ struct PickerCache {
 
 }  // namespace
 
-void draw_picker(Editor& editor, bool* open) {
-    if (!editor.rig || !editor.rig_mode || !*open) return;
+void draw_picker(Editor& editor) {
+    if (!editor.rig) return;
     static PickerCache cache;
     if (cache.generation != editor.rig_generation) {
         cache.layout = make_picker_layout(*editor.rig);
         cache.generation = editor.rig_generation;
     }
     const PickerLayout& layout = cache.layout;
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + 320.0f, vp->WorkPos.y + vp->WorkSize.y - 440.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(270.0f, 400.0f), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Picker", open)) {
-        ImGui::End();
-        return;
-    }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float scale = std::max(0.2f, std::min(avail.x / layout.canvas.x, avail.y / layout.canvas.y));
+    // Centred in the space it has.
+    ImGui::SetCursorPosX(ImGui::GetCursorPosX() + std::max(0.0f, 0.5f * (avail.x - layout.canvas.x * scale)));
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("##bodymap", ImVec2(layout.canvas.x * scale, layout.canvas.y * scale));
     const bool hovered = ImGui::IsItemHovered();
@@ -86,7 +81,6 @@ void draw_picker(Editor& editor, bool* open) {
         }
     }
     if (under >= 0) ImGui::SetTooltip("%s", rig.controls[under].name.c_str());
-    ImGui::End();
 }
 
 }  // namespace rs

@@ -1,12 +1,12 @@
-// The character picker window (as in the paper's GUI): the body map of picker_layout.h drawn
+// The character picker (as in the paper's GUI): the body map of picker_layout.h drawn
 // with one button per control, coloured by side as in the viewport (left blue, right red,
 // centre yellow), the selection white. Click selects, Shift+click adds, Ctrl+click toggles,
-// a click on the background clears.
+// a click on the background clears. Drawn into the current window, filling its space.
 #pragma once
 #include "ui/editor.h"
 
 namespace rs {
 
-void draw_picker(Editor& editor, bool* open);
+void draw_picker(Editor& editor);
 
 }  // namespace rs

@@ -175,10 +175,10 @@ void draw_pose_library(Editor& editor, ViewportState& state, ThumbnailTextures& 
 
 }  // namespace
 
-void draw_outliner(Editor& editor) {
+void draw_outliner(Editor& editor, float height_fraction) {
     const Rig& rig = *editor.rig;
     ImGui::TextDisabled("OUTLINER");
-    ImGui::BeginChild("outliner", ImVec2(0, 0), true);
+    ImGui::BeginChild("outliner", ImVec2(0, height_fraction < 1.0f ? ImGui::GetContentRegionAvail().y * height_fraction : 0.0f), true);
     for (const RigModule& m : rig.modules) {
         if (!ImGui::TreeNodeEx(m.name.c_str(), m.type == "root" || m.type == "spine" ? ImGuiTreeNodeFlags_DefaultOpen : 0)) continue;
         for (int c : m.controls)

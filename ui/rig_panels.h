@@ -10,7 +10,7 @@ namespace rs {
 
 inline constexpr float kRigPanelWidth = 300.0f;  // the channel box and poses, on the right
 
-void draw_outliner(Editor& editor);
+void draw_outliner(Editor& editor, float height_fraction);  // of the space left in the window
 void draw_rig_side_panel(Editor& editor, ViewportState& state, ThumbnailTextures& thumbnails);
 
 }  // namespace rs
