@@ -1,7 +1,8 @@
 // A user posing (real X input from xdotool under Xvfb): build the rig, pick the left foot's
 // IK control in the picker, drag it up with the translate manipulator, set foot roll in the
 // channel box, save; the saved pose and the joints it gives are checked. A click on a control
-// curve in the viewport selects it and a click on empty space clears the selection.
+// curve in the viewport selects it, the arrow keys pick-walk, and a click on empty space
+// clears the selection.
 #include "core/pose/named_pose.h"
 #include "core/project/project.h"
 #include "core/project/scene.h"
@@ -192,6 +193,12 @@ TEST(GuiPose, ClickingACurveInTheViewportSelectsIt) {
     const glm::vec2 at(camera.project(glm::mix(segments[0], segments[1], 0.5f), kW, kH));
     s.click(at);
     EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selected L_armIk_ctrl").has_value());
+    // The arrow keys pick-walk: Right to the mirror side, Down and Up along the chain.
+    s.press("Right");
+    EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selected R_armIk_ctrl").has_value());
+    s.press("Up");
+    const std::string up = "rigstudio: selected " + rig.controls[rig.controls[rig.find_control("R_armIk_ctrl")].pick_parent].name;
+    EXPECT_TRUE(s.app.seen_or_wait(up).has_value()) << up;
     s.click({kW - 320.0f, kH - 60.0f});  // empty space near the bottom right of the viewport
     EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selection cleared").has_value());
     s.quit();
