@@ -104,16 +104,25 @@ struct Viewport {
     }
 };
 
-void run(benchmark::State& bench, const std::string& sample, bool gpu_skin) {
+enum class Part { Update, DrawOnly, NoDraw };
+
+// Part::Update is the whole interactive update; DrawOnly redraws an unchanged pose (GPU
+// skinning) and NoDraw evaluates and skins on the CPU without drawing: the breakdown.
+void run(benchmark::State& bench, const std::string& sample, bool gpu_skin, Part part = Part::Update) {
     GLFWwindow* window = create_gl_window(64, 64, "interactive bench", false);
     {
         Viewport v(sample);
         int step = 0;
         const auto t0 = std::chrono::steady_clock::now();
+        v.evaluate_pose(step);
         for (auto _ : bench) {
-            v.evaluate_pose(step++);
+            if (part != Part::DrawOnly) v.evaluate_pose(step++);
             if (!gpu_skin) {
                 skin_linear(v.weights, v.skin, v.scene.mesh.positions, v.scene.mesh.normals, v.positions, v.normals);
+                if (part == Part::NoDraw) {
+                    benchmark::DoNotOptimize(v.positions.data());
+                    continue;
+                }
                 v.renderer->set_vertices(v.positions, v.normals);
             }
             v.draw(gpu_skin);
@@ -129,6 +138,8 @@ void run(benchmark::State& bench, const std::string& sample, bool gpu_skin) {
 
 void BM_InteractiveUpdateGpuSkin(benchmark::State& s, const char* sample) { run(s, sample, true); }
 void BM_InteractiveUpdateCpuSkin(benchmark::State& s, const char* sample) { run(s, sample, false); }
+void BM_DrawOnly(benchmark::State& s, const char* sample) { run(s, sample, true, Part::DrawOnly); }
+void BM_EvaluateAndCpuSkinOnly(benchmark::State& s, const char* sample) { run(s, sample, false, Part::NoDraw); }
 
 }  // namespace
 
@@ -136,3 +147,5 @@ BENCHMARK_CAPTURE(BM_InteractiveUpdateGpuSkin, biped, "biped")->Unit(benchmark::
 BENCHMARK_CAPTURE(BM_InteractiveUpdateGpuSkin, quadruped, "quadruped")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_InteractiveUpdateCpuSkin, biped, "biped")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_InteractiveUpdateCpuSkin, quadruped, "quadruped")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_DrawOnly, biped, "biped")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_EvaluateAndCpuSkinOnly, biped, "biped")->Unit(benchmark::kMillisecond)->UseRealTime();
