@@ -5,6 +5,7 @@
 #include "render/pose_thumbnail.h"
 #include "render/scene_renderer.h"
 #include "ui/editor.h"
+#include "ui/export_panel.h"
 #include "ui/panels.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
@@ -123,6 +124,7 @@ void run_loop(GLFWwindow* window, Editor& editor) {
         draw_rig_side_panel(editor, state, thumbnails);
         draw_status_bar(editor);
         draw_file_dialogs(editor, state);
+        draw_export_window(editor);
         save_requested_pose(editor, state);
 
         if (editor.mesh_changed) {

@@ -1,5 +1,7 @@
 #include "ui/export_panel.h"
 
+#include "ui/test_hooks.h"
+
 #include "core/rig/scene_rig.h"
 #include "core/skin/rig_binding.h"
 
@@ -153,7 +155,9 @@ void draw_report(const ExportReport& report) {
 }  // namespace
 
 void draw_export_menu_items(Editor& editor) {
-    if (ImGui::MenuItem("Export glTF...")) {
+    const bool clicked = ImGui::MenuItem("Export glTF...");
+    test_hook_item("menu:ExportglTF");
+    if (clicked) {
         ExportWindow& w = window_state();
         w.open = true;
         w.key.clear();
@@ -191,7 +195,9 @@ void draw_export_window(Editor& editor) {
     ImGui::Separator();
     const bool can = editor.rig.has_value() && is_export_path(w.path);
     if (!can) ImGui::BeginDisabled();
-    if (ImGui::Button("Export")) {
+    const bool export_clicked = ImGui::Button("Export");
+    test_hook_item("button:Export");
+    if (export_clicked) {
         w.written = export_editor(editor, choices_of(w));
         w.key.clear();  // the weights may have been bound meanwhile
     }

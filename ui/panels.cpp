@@ -1,8 +1,10 @@
 #include "ui/panels.h"
 
 #include "core/names.h"
+#include "ui/export_panel.h"
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
+#include "ui/test_hooks.h"
 
 #include <imgui.h>
 
@@ -14,10 +16,14 @@ namespace rs {
 
 void draw_main_menu(Editor& editor, ViewportState& state) {
     if (!ImGui::BeginMainMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
+    const bool file_open = ImGui::BeginMenu("File");
+    test_hook_item("menu:File");
+    if (file_open) {
         if (ImGui::MenuItem("Open...", "Ctrl+O")) state.request_open = true;
         if (ImGui::MenuItem("Save", "Ctrl+S") && !editor.save()) state.request_save_as = true;
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) state.request_save_as = true;
+        ImGui::Separator();
+        draw_export_menu_items(editor);
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) state.request_quit = true;
         ImGui::EndMenu();

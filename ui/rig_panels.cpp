@@ -20,14 +20,6 @@ bool is_selected(const Editor& editor, int control) {
     return std::find(editor.control_selection.begin(), editor.control_selection.end(), control) != editor.control_selection.end();
 }
 
-void hook_item(std::string key) {
-    if (!test_hooks_enabled()) return;
-    key.erase(std::remove(key.begin(), key.end(), ' '), key.end());  // one word: "field:RotateZ"
-    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    char at[48];
-    std::snprintf(at, sizeof at, "%.1f %.1f", 0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
-    test_hook(key, at);
-}
 
 // One channel-box number. The widget edits a copy, so the undo step begins before the value
 // changes; a drag or a typed value is one step. `apply` sets the value on every selected
@@ -60,7 +52,7 @@ void draw_vector(Editor& editor, const char* name, bool translate, float speed, 
                     if (!translate && ctrl.rotate) editor.pose.channels[c].rotate[k] = x;
                 }
             });
-        hook_item("field:" + label);
+        test_hook_item("field:" + label);
     }
 }
 
@@ -92,7 +84,7 @@ void draw_attribute(Editor& editor, int a) {
             editor, v, [&](float* x) { return ImGui::SliderFloat(at.name.c_str(), x, at.min, at.max, format); },
             [&](float x) { editor.pose = with_attribute(editor, at.name, x); });  // typed values stay within the range
     }
-    hook_item("field:" + at.name);
+    test_hook_item("field:" + at.name);
 }
 
 void draw_ikfk(Editor& editor) {
@@ -142,7 +134,7 @@ void draw_library_entry(Editor& editor, int i, float blend, ThumbnailTextures& t
     if (ImGui::SmallButton("x")) editor.delete_library_pose(i);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete this pose");
     if (ImGui::SmallButton("Apply")) editor.apply_library_pose(i, false, 1.0f);
-    hook_item("pose:" + p.name);
+    test_hook_item("pose:" + p.name);
     ImGui::SameLine();
     if (ImGui::SmallButton("Mirrored")) editor.apply_library_pose(i, true, 1.0f);
     ImGui::SameLine();
@@ -158,7 +150,7 @@ void draw_pose_library(Editor& editor, ViewportState& state, ThumbnailTextures& 
     ImGui::InputText("##posename", name, sizeof name);
     ImGui::SameLine();
     if (ImGui::Button("Save pose")) state.request_save_pose = name;
-    hook_item("button:SavePose");
+    test_hook_item("button:SavePose");
     if (ImGui::Button("Mirror pose (M)")) editor.mirror_current_pose();
     ImGui::SameLine();
     if (ImGui::Button("Import...")) state.request_import_pose = true;

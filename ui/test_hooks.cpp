@@ -1,5 +1,8 @@
 #include "ui/test_hooks.h"
 
+#include <imgui.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -18,6 +21,15 @@ void test_hook(const std::string& key, const std::string& value) {
     if (last == value) return;
     last = value;
     std::printf("hook %s %s\n", key.c_str(), value.c_str());
+}
+
+void test_hook_item(std::string key) {
+    if (!test_hooks_enabled()) return;
+    key.erase(std::remove(key.begin(), key.end(), ' '), key.end());  // one word: "field:RotateZ"
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    char at[48];
+    std::snprintf(at, sizeof at, "%.1f %.1f", 0.5f * (a.x + b.x), 0.5f * (a.y + b.y));
+    test_hook(key, at);
 }
 
 }  // namespace rs

@@ -8,5 +8,7 @@ namespace rs {
 
 bool test_hooks_enabled();
 void test_hook(const std::string& key, const std::string& value);
+// The centre of the last ImGui item, as "hook KEY x y" (spaces are taken out of the key).
+void test_hook_item(std::string key);
 
 }  // namespace rs

@@ -44,7 +44,7 @@ int RigBuilder::add_attribute(int control, const std::string& name, AttributeUni
 }
 
 RigModule& RigBuilder::begin_module(const std::string& name, const std::string& type, Side side) {
-    rig_.modules.push_back({name, type, side, {}});
+    rig_.modules.push_back({name, type, side, {}, {}});
     return rig_.modules.back();
 }
 
