@@ -14,13 +14,23 @@ float distance2(glm::vec3 a, glm::vec3 b) { return glm::dot(a - b, a - b); }
 
 bool same_module(const Rig& rig, int a, int b) { return rig.controls[a].module == rig.controls[b].module; }
 
+bool same_side(const Rig& rig, int a, int b) { return rig.controls[a].side == rig.controls[b].side; }
+
+// Whether the chain goes on below k on its own side (the hips' children are the legs: the
+// centre line ends there).
+bool continues(const Rig& rig, int k, const std::vector<std::vector<int>>& children) {
+    for (int g : children[k])
+        if (same_side(rig, k, g)) return true;
+    return false;
+}
+
 // The child that continues the chain (pick_walk.h, Down).
 int down_of(const Rig& rig, int c, const std::vector<std::vector<int>>& children) {
     int best = c;
-    std::tuple<int, float, int> best_key{4, 0.0f, 0};
+    std::tuple<int, float, int> best_key{8, 0.0f, 0};
     for (int k : children[c]) {
-        const bool leaf = children[k].empty();
-        const int rank = same_module(rig, c, k) ? (leaf ? 2 : 0) : (leaf ? 3 : 1);
+        const bool leaf = !continues(rig, k, children);
+        const int rank = (same_side(rig, c, k) ? 0 : 4) + (same_module(rig, c, k) ? (leaf ? 2 : 0) : (leaf ? 3 : 1));
         const std::tuple<int, float, int> key{rank, distance2(rest_position(rig, c), rest_position(rig, k)), k};
         if (key < best_key) best_key = key, best = k;
     }
@@ -35,7 +45,7 @@ std::vector<int> sibling_ring(const Rig& rig, int c, const std::vector<std::vect
     std::vector<int> ring;
     for (int k : children[parent]) {
         const bool member = centre ? rig.controls[k].side == Side::Center
-                                   : same_module(rig, c, k) && same_module(rig, c, parent);
+                                   : same_module(rig, c, k) && same_module(rig, c, parent) && rig.controls[k].kind == rig.controls[c].kind;
         if (member) ring.push_back(k);
     }
     return ring;

@@ -2,17 +2,19 @@
 //
 //   Up     the control's pick parent (RigControl::pick_parent); the root stays.
 //   Down   the child that continues the chain. The children are the controls whose pick
-//          parent is this one; the first by (1) same module and not a leaf, (2) not a leaf,
-//          (3) same module, (4) any; then nearest in rest position; then build order.
-//          So root -> body, shoulder FK -> elbow FK -> wrist FK -> hand, chest -> neck.
+//          parent is this one; on the control's own side first, then by (1) same module and
+//          not a leaf, (2) not a leaf, (3) same module, (4) any, where a leaf has no child on
+//          its own side; then nearest in rest position; then build order. So root -> body ->
+//          spine FK, chest -> neck (not a clavicle), clavicle -> shoulder FK -> elbow FK ->
+//          wrist FK -> hand, hip FK -> knee FK.
 //   Left / Right
 //          - a sided control whose pick parent is in its own module and which has siblings
-//            there (the fingers under the hand control) cycles through those siblings in
-//            build order (the template's anatomical order: thumb, index, middle, ...);
+//            of its own kind there (the fingers under the hand control) cycles through those
+//            siblings in build order (the template's anatomical order: thumb, index, ...);
 //            Right is the next one, Left the previous one, wrapping around;
-//          - any other sided control (a module's top controls: arm IK, pole, clavicle,
-//            shoulder FK, hand; and single-child chain links such as the elbow FK) goes to its
-//            mirror partner, L_armIk_ctrl <-> R_armIk_ctrl, with either key;
+//          - any other sided control (a limb's IK, pole, settings, clavicle and FK controls,
+//            the hand; single-child chain links such as the elbow FK) goes to its mirror
+//            partner, L_armIk_ctrl <-> R_armIk_ctrl, with either key;
 //          - a centre control cycles through the centre controls sharing its pick parent
 //            (hips, chest, spine FK under the body) in build order.
 //   A walk with nowhere to go returns the control itself, so the selection never empties.

@@ -40,18 +40,28 @@ void build_passive(RigBuilder& b, ModuleContext& ctx, const std::string& module)
     }
 }
 
+// The control that animates a node: its own, or for a joint's DEF node the control named
+// after the joint (C_chest_jnt -> C_chest_ctrl), which moves it through a mechanism.
+int animating_control(const Rig& rig, int node) {
+    if (rig.nodes[node].control >= 0) return rig.nodes[node].control;
+    if (rig.nodes[node].layer != Layer::Def) return -1;
+    return rig.find_control(with_kind(rig.nodes[node].name, NodeKind::Control));
+}
+
 // Pick-walk (Up) goes to the control the modules named; any control left without one walks
-// to the nearest control above it in the node hierarchy, so every control but the root has a
-// parent to walk to.
+// to the nearest control above it in the node hierarchy (a clavicle to the chest, an ear to
+// the head), so every control but the root has a parent to walk to.
 void complete_pick_parents(Rig& rig) {
     for (size_t c = 0; c < rig.controls.size(); ++c) {
         RigControl& ctrl = rig.controls[c];
         if (ctrl.pick_parent >= 0) continue;
-        for (int n = rig.nodes[ctrl.node].parent; n >= 0; n = rig.nodes[n].parent)
-            if (rig.nodes[n].control >= 0 && rig.nodes[n].control != int(c)) {
-                ctrl.pick_parent = rig.nodes[n].control;
+        for (int n = rig.nodes[ctrl.node].parent; n >= 0; n = rig.nodes[n].parent) {
+            const int above = animating_control(rig, n);
+            if (above >= 0 && above != int(c)) {
+                ctrl.pick_parent = above;
                 break;
             }
+        }
     }
 }
 

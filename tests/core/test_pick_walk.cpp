@@ -61,6 +61,11 @@ TEST(PickWalk, DownFollowsTheChains) {
     EXPECT_EQ(walk(biped, b, "C_root_ctrl", kDown, 6),
               (Names{"C_body_ctrl", "C_spine1Fk_ctrl", "C_spine2Fk_ctrl", "C_spine3Fk_ctrl", "C_chestFk_ctrl", "C_chestFk_ctrl"}));
     EXPECT_EQ(walk(biped, b, "C_chest_ctrl", kDown, 3), (Names{"C_neck_ctrl", "C_head_ctrl", "C_jaw_ctrl"}));
+    // A limb hangs from what carries it and walks down from its top control.
+    EXPECT_EQ(walk(biped, b, "L_clavicle_ctrl", kUp, 1), (Names{"C_chest_ctrl"}));
+    EXPECT_EQ(walk(biped, b, "L_clavicle_ctrl", kDown, 2), (Names{"L_shoulderFk_ctrl", "L_elbowFk_ctrl"}));
+    EXPECT_EQ(walk(biped, b, "L_armIk_ctrl", kUp, 2), (Names{"L_clavicle_ctrl", "C_chest_ctrl"}));
+    EXPECT_EQ(walk(biped, b, "R_legIk_ctrl", kUp, 3), (Names{"R_hipFk_ctrl", "C_hips_ctrl", "C_body_ctrl"}));
     EXPECT_EQ(walk(biped, b, "L_shoulderFk_ctrl", kDown, 6),
               (Names{"L_elbowFk_ctrl", "L_wristFk_ctrl", "L_hand_ctrl", "L_ring1_ctrl", "L_ring2_ctrl", "L_ring3_ctrl"}));
     EXPECT_EQ(walk(biped, b, "R_hipFk_ctrl", kDown, 4), (Names{"R_kneeFk_ctrl", "R_ankleFk_ctrl", "R_ballFk_ctrl", "R_ballFk_ctrl"}));
@@ -121,7 +126,8 @@ TEST(PickWalk, LeftRightCrossToTheMirrorSideOrCycleSiblings) {
 }
 
 // The walk is mirror-symmetric: from the mirror control every key leads to the mirror of
-// where it leads from the control.
+// where it leads from the control. (A centre control whose only children are sided, like the
+// hips above the legs, goes Down to the left one: the one case that cannot be symmetric.)
 TEST(PickWalk, WalksAreMirrorSymmetric) {
     for (const char* sample : {"biped", "quadruped"}) {
         const Rig rig = sample_rig(sample);
@@ -129,9 +135,14 @@ TEST(PickWalk, WalksAreMirrorSymmetric) {
         for (int c = 0; c < int(rig.controls.size()); ++c) {
             const int m = rig.find_control(mirror_name(rig.controls[c].name));
             ASSERT_GE(m, 0) << rig.controls[c].name;
-            for (WalkDirection d : {kUp, kDown, kLeft, kRight})
+            for (WalkDirection d : {kUp, kDown, kLeft, kRight}) {
+                if (c == m && rig.controls[pick_walk(t, c, d)].side != Side::Center) {
+                    EXPECT_EQ(rig.controls[pick_walk(t, c, d)].side, Side::Left) << rig.controls[c].name;
+                    continue;
+                }
                 EXPECT_EQ(rig.controls[pick_walk(t, m, d)].name, mirror_name(rig.controls[pick_walk(t, c, d)].name))
                     << sample << ": " << rig.controls[c].name << " direction " << int(d);
+            }
         }
     }
 }

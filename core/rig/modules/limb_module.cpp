@@ -74,6 +74,7 @@ struct LimbBuild {
     float sign = 1.0f;
     std::string prefix{};  // "L_arm"
     int settings = -1;   // control carrying the switches
+    int top = -1;        // the limb's top control (clavicle, scapula or upper FK): pick-walk hub
     int ikfk = -1, stretch = -1, lock = -1, orient = -1;
 
     const Joint& J(int i) const { return ctx.skeleton.joints[i]; }
@@ -90,6 +91,7 @@ struct LimbBuild {
         if (j.girdle < 0) return;
         ControlSpec s = fk_spec("", ctx.size(0.05f), -1);
         const int c = ctrl(name_part(J(j.girdle).name), ctx.parent_node(j.girdle), J(j.girdle).rest, s);
+        top = c;
         b.fk(b.node_of_control(c));
         add_deform_follow(b, ctx, j.girdle, b.node_of_control(c));
     }
@@ -120,7 +122,7 @@ struct LimbBuild {
         st.offsets[1] = glm::inverse(b.rig().nodes[ctx.body_node].rest) * J(j.upper).rest;
         b.add_step(st);
         std::array<int, 4> fk{-1, -1, -1, -1};
-        int node = space, pick = -1;
+        int node = space, pick = top;  // the upper FK walks up to the clavicle, if any
         const int chain[4] = {j.upper, j.lower, j.end, j.ball};
         for (int k = 0; k < 4 && chain[k] >= 0; ++k) {
             ControlSpec s = fk_spec("", ctx.size(k == 0 ? 0.06f : 0.045f), pick);
@@ -130,6 +132,7 @@ struct LimbBuild {
             b.fk(node);
             fk[k] = node;
             pick = c;
+            if (top < 0) top = c;
         }
         return fk;
     }
@@ -298,6 +301,9 @@ struct LimbBuild {
         const int settings_node = b.node_of_control(settings);
         b.add_step(FollowStep{settings_node, ctx.joint_node[j.end],
                               glm::inverse(J(j.end).rest) * b.rig().nodes[settings_node].rest});
+        // The limb's other controls walk up to its top one, so Up and Down stay in the limb;
+        // the top one walks up to what the limb hangs from (chest, hips).
+        for (int c : {settings, roles.pole_control, ik_control}) b.rig().controls[c].pick_parent = top;
     }
 
     // Two twist joints on the forearm take 1/3 and 2/3 of the wrist's twist about the bone, so
