@@ -3,6 +3,7 @@
 #include "core/export/export_skeleton.h"
 #include "core/export/export_weights.h"
 #include "core/export/gltf_builder.h"
+#include "core/export/gltf_mesh.h"
 #include "core/io/atomic_write.h"
 #include "core/io/input_error.h"
 #include "core/pose/named_pose.h"
@@ -164,39 +165,6 @@ ExportContent prepare(const Scene& scene, const Rig& rig, const RigPose& pose, c
 
 std::vector<double> dvec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-std::string image_mime(const Texture& t) {
-    if (!t.mime_type.empty()) return t.mime_type;
-    const auto& b = t.encoded;
-    if (b.size() > 4 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') return "image/png";
-    if (b.size() > 3 && b[0] == 0xFF && b[1] == 0xD8) return "image/jpeg";
-    return "";
-}
-
-void add_materials(GltfBuilder& gltf, const Mesh& mesh) {
-    tinygltf::Model& model = gltf.model();
-    for (const Texture& t : mesh.textures) {
-        tinygltf::Image image;
-        image.name = t.name;
-        image.mimeType = image_mime(t);
-        image.bufferView = gltf.add_view(t.encoded.data(), t.encoded.size(), 0);
-        model.images.push_back(image);
-        tinygltf::Texture texture;
-        texture.source = int(model.images.size()) - 1;
-        model.textures.push_back(texture);
-    }
-    for (const Material& m : mesh.materials) {
-        tinygltf::Material mat;
-        mat.name = m.name;
-        const glm::vec4 c = m.base_color;
-        mat.pbrMetallicRoughness.baseColorFactor = {double(c.r), double(c.g), double(c.b), double(c.a)};
-        mat.pbrMetallicRoughness.metallicFactor = 0.0;  // characters are dielectric
-        mat.pbrMetallicRoughness.roughnessFactor = 0.8;
-        mat.pbrMetallicRoughness.baseColorTexture.index = m.base_color_texture;
-        if (c.a < 1.0f) mat.alphaMode = "BLEND";
-        model.materials.push_back(mat);
-    }
-}
-
 // JOINTS_n / WEIGHTS_n for slots 4n..4n+3: joints as unsigned bytes up to 256 joints, else
 // unsigned shorts; weights as floats.
 void add_skin_attributes(GltfBuilder& gltf, const SkinWeights& w, size_t joint_count, std::map<std::string, int>& attributes) {
@@ -220,57 +188,10 @@ void add_skin_attributes(GltfBuilder& gltf, const SkinWeights& w, size_t joint_c
     }
 }
 
-// Unit normals (the validator requires them): a zero or broken one becomes +Y.
-std::vector<glm::vec3> unit_normals(const std::vector<glm::vec3>& normals) {
-    std::vector<glm::vec3> out;
-    out.reserve(normals.size());
-    for (const glm::vec3& n : normals) {
-        const double len = glm::length(glm::dvec3(n));
-        out.push_back(len > 1e-12 && std::isfinite(len) ? glm::vec3(glm::dvec3(n) / len) : glm::vec3(0, 1, 0));
-    }
-    return out;
-}
-
 void add_mesh(GltfBuilder& gltf, const Mesh& mesh, const ExportContent& c) {
-    std::map<std::string, int> attributes;
-    attributes["POSITION"] = gltf.add_array(mesh.positions, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-    const Bounds box = compute_bounds(mesh);
-    tinygltf::Accessor& position = gltf.model().accessors.back();
-    position.minValues = dvec(glm::dvec3(box.min));
-    position.maxValues = dvec(glm::dvec3(box.max));
-    if (!mesh.normals.empty())
-        attributes["NORMAL"] = gltf.add_array(unit_normals(mesh.normals), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER);
-    if (!mesh.uvs.empty())
-        attributes["TEXCOORD_0"] = gltf.add_array(mesh.uvs, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, TINYGLTF_TARGET_ARRAY_BUFFER);
-    add_skin_attributes(gltf, c.weights.weights, c.skeleton.joints.size(), attributes);
-
-    // Indices in one view; uint16 holds at most 65535 vertices (glTF reserves 65535 for restart).
-    int index_view, index_type;
-    size_t index_size;
-    if (mesh.positions.size() <= 65535) {
-        const std::vector<uint16_t> small(mesh.indices.begin(), mesh.indices.end());
-        index_view = gltf.add_view(small.data(), small.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        index_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-        index_size = 2;
-    } else {
-        index_view = gltf.add_view(mesh.indices.data(), mesh.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        index_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-        index_size = 4;
-    }
-    std::vector<Primitive> prims = mesh.primitives;
-    if (prims.empty()) prims.push_back({0, uint32_t(mesh.indices.size()), -1});
-    tinygltf::Mesh out;
-    out.name = gltf.model().nodes[0].name;
-    for (const Primitive& p : prims) {
-        if (p.index_count == 0) continue;  // an empty primitive is invalid glTF
-        tinygltf::Primitive prim;
-        prim.attributes = attributes;
-        prim.indices = gltf.add_accessor(index_view, p.first_index * index_size, index_type, TINYGLTF_TYPE_SCALAR, p.index_count);
-        prim.material = p.material;
-        prim.mode = TINYGLTF_MODE_TRIANGLES;
-        out.primitives.push_back(prim);
-    }
-    gltf.model().meshes.push_back(out);
+    std::map<std::string, int> skin;
+    add_skin_attributes(gltf, c.weights.weights, c.skeleton.joints.size(), skin);
+    add_gltf_mesh(gltf, mesh, gltf.model().nodes[0].name, skin);
 }
 
 void set_transform(tinygltf::Node& node, const JointTransform& t) {
@@ -356,7 +277,6 @@ tinygltf::Model build_model(const Scene& scene, const ExportContent& c) {
     body.mesh = 0;
     model.nodes.push_back(body);
     add_mesh(gltf, scene.mesh, c);
-    add_materials(gltf, scene.mesh);
     add_skeleton(gltf, c);
     add_animations(gltf, c);
 
