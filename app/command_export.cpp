@@ -38,21 +38,14 @@ int command_export(const std::vector<std::string>& argv) {
     options.poses_as_animations = args.has("--poses-as-animations");
     options.influences = std::stoi(influences);
     const std::string& input = args.positional[0];
-    try {
+    return run_reporting_errors(input, [&] {
         const Scene scene = open_scene(input, open_options_from(args));
         const Rig rig = build_scene_rig(scene).result.rig;
         const RigPose pose = args.has("--pose") ? load_pose(rig, args.get("--pose"))
                                                 : resolve_pose(rig, scene.project.pose, input);
         const ExportReport report = export_built_scene(scene, rig, pose, options, args.get("--out"));
         if (args.has("--report")) write_file_atomic(args.get("--report"), export_report_json(report).dump(2) + "\n");
-    } catch (const BuildError& e) {
-        std::fprintf(stderr, "rigstudio: %s: %s\n", input.c_str(), e.what());
-        return 1;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rigstudio: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    });
 }
 
 }  // namespace rs

@@ -81,7 +81,7 @@ int command_pose(const std::vector<std::string>& argv) {
     apply.weight = blend_weight(args);
     apply.mirror = args.has("--mirror");
     const std::string& file = args.positional[0];
-    try {
+    return run_reporting_errors(file, [&] {
         Scene scene = open_scene(file, open_options_from(args));
         const Rig rig = build_scene_rig(scene).result.rig;
         const RigPose current = resolve_pose(rig, scene.project.pose, file);
@@ -97,14 +97,7 @@ int command_pose(const std::vector<std::string>& argv) {
                     args.get("--out").c_str());
         if (args.has("--add-to-library")) std::printf(" (pose library: %zu poses)", scene.project.library.size());
         std::printf("\n");
-    } catch (const BuildError& e) {
-        std::fprintf(stderr, "rigstudio: %s: %s\n", file.c_str(), e.what());
-        return 1;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "rigstudio: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    });
 }
 
 }  // namespace rs

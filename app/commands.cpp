@@ -42,6 +42,18 @@ int report_error(const std::exception& e) {
 
 }  // namespace
 
+int run_reporting_errors(const std::string& input, const std::function<void()>& work) {
+    try {
+        work();
+    } catch (const BuildError& e) {
+        std::fprintf(stderr, "rigstudio: %s: %s\n", input.c_str(), e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        return report_error(e);
+    }
+    return 0;
+}
+
 OpenOptions open_options_from(const Args& args) {
     OpenOptions o;
     if (args.has("--template")) o.template_name = args.get("--template");
@@ -159,7 +171,7 @@ int command_build(const std::vector<std::string>& argv) {
     const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out"}), {});
     if (args.positional.size() != 1) throw UsageError("build needs one FILE");
     if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
-    try {
+    return run_reporting_errors(args.positional[0], [&] {
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = open_scene(args.positional[0], open_options_from(args));
         const double load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -176,13 +188,7 @@ int command_build(const std::vector<std::string>& argv) {
         if (args.has("--out"))  // export straight after the build, in the project's pose
             export_built_scene(scene, out.result.rig, resolve_pose(out.result.rig, scene.project.pose, args.positional[0]), {},
                                args.get("--out"));
-    } catch (const BuildError& e) {
-        std::fprintf(stderr, "rigstudio: %s: %s\n", args.positional[0].c_str(), e.what());
-        return 1;
-    } catch (const std::exception& e) {
-        return report_error(e);
-    }
-    return 0;
+    });
 }
 
 }  // namespace rs

@@ -3,6 +3,7 @@
 #include "app/args.h"
 #include "core/project/scene.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ int command_make_samples_cli(const std::vector<std::string>& argv);
 extern const std::set<std::string> kOpenOptions;
 
 OpenOptions open_options_from(const Args& args);
+
+// Runs a command's work: any error becomes one line on stderr and exit status 1 (a build
+// error is prefixed with the input file, as every other error names its file); else 0.
+int run_reporting_errors(const std::string& input, const std::function<void()>& work);
 
 // The first positional argument, or the bundled quadruped sample when there is none.
 std::string input_file(const Args& args);
