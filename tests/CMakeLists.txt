@@ -27,7 +27,7 @@ rs_test(ui rs_ui GLOBS ui/*.cpp)
 # GL tests under Xvfb: the real binary or the renderer in-process draws off-screen; pixels are checked.
 rs_test(gl rs_ui GLOBS gl/*.cpp NEEDS_APP)
 # End-to-end tests of the command line and GUI tests driving the window with xdotool.
-rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp)
+rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp support/gui_session.cpp)
 
 # Benchmarks (Google Benchmark), one program per file. They link rs_render (which brings
 # rs_core) so that a benchmark can draw, as interactive_bench does under xvfb-run.

@@ -102,10 +102,12 @@ void ViewportInput::handle_rig_keys(Editor& editor) {
     if (pressed(GLFW_KEY_W)) set_mode(editor, ManipulatorMode::Translate);
     if (pressed(GLFW_KEY_E)) set_mode(editor, ManipulatorMode::Rotate);
     if (pressed(GLFW_KEY_Q)) set_mode(editor, ManipulatorMode::Select);
-    if (ImGui::IsKeyPressed(GLFW_KEY_UP)) editor.walk(WalkDirection::Up);  // these repeat when held
-    if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) editor.walk(WalkDirection::Down);
-    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) editor.walk(WalkDirection::Left);
-    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) editor.walk(WalkDirection::Right);
+    // One step per press: the loop sleeps up to a quarter second between frames while nothing
+    // happens, so a key repeat would overshoot on a slow tap.
+    if (pressed(GLFW_KEY_UP)) editor.walk(WalkDirection::Up);
+    if (pressed(GLFW_KEY_DOWN)) editor.walk(WalkDirection::Down);
+    if (pressed(GLFW_KEY_LEFT)) editor.walk(WalkDirection::Left);
+    if (pressed(GLFW_KEY_RIGHT)) editor.walk(WalkDirection::Right);
     if (pressed(GLFW_KEY_K)) editor.switch_ikfk();
     if (pressed(GLFW_KEY_R)) io.KeyShift ? editor.reset_all_controls() : editor.reset_selected_controls();
     if (pressed(GLFW_KEY_M)) editor.mirror_current_pose();

@@ -4,82 +4,43 @@
 #include "core/io/gltf_skin.h"
 #include "core/project/scene.h"
 #include "core/rig/scene_rig.h"
-#include "support/app_process.h"
+#include "support/gui_session.h"
 #include "support/gltf_validator.h"
 #include "support/test_support.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 
 using namespace rs;
 namespace fs = std::filesystem;
-
-namespace {
-
-struct Ui {
-    test::AppProcess& app;
-    std::string window;
-    void press(const std::string& keys) {
-        test::xdotool("keydown " + keys);
-        app.wait_frames();
-        test::xdotool("keyup " + keys);
-        app.wait_frames();
-    }
-    // Clicks the centre of what the app reported as "hook KEY x y" (the latest report).
-    bool click(const std::string& key, const std::string& modifier = "") {
-        app.wait_frames();
-        const std::string prefix = "hook " + key + " ";
-        const auto& lines = app.lines();
-        const auto it = std::find_if(lines.rbegin(), lines.rend(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; });
-        if (it == lines.rend()) return false;
-        float x = 0, y = 0;
-        std::istringstream(it->substr(prefix.size())) >> x >> y;
-        test::xdotool("mousemove --window " + window + " " + std::to_string(int(x)) + " " + std::to_string(int(y)));
-        app.wait_frames();
-        if (!modifier.empty()) test::xdotool("keydown " + modifier);
-        test::xdotool("mousedown 1");
-        app.wait_frames();
-        test::xdotool("mouseup 1");
-        app.wait_frames();
-        if (!modifier.empty()) test::xdotool("keyup " + modifier);
-        app.wait_frames();
-        return true;
-    }
-};
-
-}  // namespace
 
 TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
     const std::string mesh = dir + "/hero.glb";
     fs::copy_file(bundled_sample("biped"), mesh);
-    test::AppProcess app({mesh, "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"});
-    ASSERT_TRUE(app.wait_for("rigstudio: ready").has_value());
-    Ui ui{app, test::xdotool("search --sync --limit 1 --name 'RigStudio'")};
-    test::xdotool("windowfocus --sync " + ui.window);
+    test::GuiSession ui(mesh, dir);
+    ASSERT_TRUE(ui.start());
+    test::AppProcess& app = ui.app;
     ui.press("b");
     ASSERT_TRUE(app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
 
     // The left foot up by 0.1 m, typed into the channel box.
-    ASSERT_TRUE(ui.click("picker:L_legIk_ctrl"));
+    ASSERT_TRUE(ui.click_hook("picker:L_legIk_ctrl"));
     ASSERT_TRUE(app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
-    ASSERT_TRUE(ui.click("field:TranslateY", "ctrl"));
+    ASSERT_TRUE(ui.click_hook("field:TranslateY", "ctrl"));
     test::xdotool("type --delay 50 0.1");
     app.wait_frames();
     ui.press("Return");
 
-    ASSERT_TRUE(ui.click("menu:File"));
-    ASSERT_TRUE(ui.click("menu:ExportglTF")) << "no Export item in the File menu";
-    ASSERT_TRUE(ui.click("button:Export")) << "no export window";
+    ASSERT_TRUE(ui.click_hook("menu:File"));
+    ASSERT_TRUE(ui.click_hook("menu:ExportglTF")) << "no Export item in the File menu";
+    ASSERT_TRUE(ui.click_hook("button:Export")) << "no export window";
     const auto done = app.seen_or_wait("rigstudio: exported ");
     ASSERT_TRUE(done.has_value());
     const std::string out = dir + "/hero_rigged.glb";
     EXPECT_EQ(done->rfind("rigstudio: exported " + out, 0), 0u) << *done;
-    test::xdotool("keydown ctrl+q");
-    EXPECT_EQ(app.wait_exit(), 0);
-    test::xdotool("keyup ctrl+q");
+    ui.quit();
 
     const test::ValidatorResult v = test::validate_gltf(out);
     ASSERT_TRUE(v.ran) << v.problem;

@@ -9,13 +9,12 @@
 #include "core/rig/scene_rig.h"
 #include "render/camera.h"
 #include "render/rig_drawing.h"
-#include "support/app_process.h"
+#include "support/gui_session.h"
 #include "support/test_support.h"
 
 #include <stb_image.h>
 
 #include <filesystem>
-#include <sstream>
 
 using namespace rs;
 namespace fs = std::filesystem;
@@ -23,62 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kW = 1280, kH = 800;
-
-struct Session {
-    test::AppProcess app;
-    std::string window;
-    Session(const std::string& mesh, const std::string& dir)
-        : app({mesh, "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"}) {}
-
-    bool start() {
-        if (!app.wait_for("rigstudio: ready")) return false;
-        window = test::xdotool("search --sync --limit 1 --name 'RigStudio'");
-        test::xdotool("windowfocus --sync " + window);  // keys go to the focused window (XTEST)
-        return !window.empty();
-    }
-    // Keys are held for a couple of frames, as a person's are (ImGui samples key state per frame).
-    void press(const std::string& keys) {
-        test::xdotool("keydown " + keys);
-        app.wait_frames();
-        test::xdotool("keyup " + keys);
-        app.wait_frames();
-    }
-    void move(glm::vec2 p) {
-        test::xdotool("mousemove --window " + window + " " + std::to_string(int(std::lround(p.x))) + " " + std::to_string(int(std::lround(p.y))));
-        app.wait_frames();
-    }
-    void click(glm::vec2 p, const std::string& modifier = "") {
-        move(p);
-        if (!modifier.empty()) test::xdotool("keydown " + modifier);
-        app.wait_frames();
-        test::xdotool("mousedown 1");
-        app.wait_frames();
-        test::xdotool("mouseup 1");
-        app.wait_frames();
-        if (!modifier.empty()) test::xdotool("keyup " + modifier);
-        app.wait_frames();
-    }
-    // The latest "hook KEY VALUE" the app printed, as numbers.
-    std::vector<float> hook(const std::string& key) {
-        app.wait_frames();
-        const std::string prefix = "hook " + key + " ";
-        for (auto it = app.lines().rbegin(); it != app.lines().rend(); ++it)
-            if (it->rfind(prefix, 0) == 0) {
-                std::istringstream in(it->substr(prefix.size()));
-                std::vector<float> v;
-                std::string word;
-                while (in >> word)
-                    if (std::isdigit(word[0]) || word[0] == '-') v.push_back(std::stof(word));
-                return v;
-            }
-        return {};
-    }
-    void quit() {
-        test::xdotool("keydown ctrl+q");  // the app quits while the keys are down
-        EXPECT_EQ(app.wait_exit(), 0);
-        test::xdotool("keyup ctrl+q");
-    }
-};
 
 glm::vec3 joint(const Rig& rig, const RigState& s, const char* name) { return glm::vec3(joint_world(rig, s, rig.skeleton.find(name))[3]); }
 
@@ -89,7 +32,7 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     const std::string dir = test::temp_dir();
     const std::string mesh = dir + "/hero.glb";
     fs::copy_file(bundled_sample("biped"), mesh);
-    Session s(mesh, dir);
+    test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
 
     s.press("b");
@@ -174,7 +117,7 @@ TEST(GuiPose, PickDragFootRollAndSave) {
 TEST(GuiPose, ClickingACurveInTheViewportSelectsIt) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    Session s(bundled_sample("biped"), dir);
+    test::GuiSession s(bundled_sample("biped"), dir);
     ASSERT_TRUE(s.start());
     s.press("b");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());

@@ -1,0 +1,31 @@
+// The app under Xvfb driven as a user drives it (xdotool), for GUI tests: keys held across
+// frames (ImGui samples key state once a frame), mouse moves and clicks that wait for the app
+// to draw, and the positions it reports with RIGSTUDIO_TEST_HOOKS ("hook KEY x y").
+#pragma once
+#include "support/app_process.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rs::test {
+
+class GuiSession {
+public:
+    // Starts the app on `file` at 1280x800 with its state (autosave) under `dir`.
+    GuiSession(const std::string& file, const std::string& dir);
+    bool start();  // waits for "rigstudio: ready" and focuses the window
+
+    void press(const std::string& keys);
+    void move(glm::vec2 p);
+    void click(glm::vec2 p, const std::string& modifier = "");
+    bool click_hook(const std::string& key, const std::string& modifier = "");  // false if never reported
+    std::vector<float> hook(const std::string& key);  // the latest report's numbers
+    void quit();  // Ctrl+Q; expects exit status 0
+
+    AppProcess app;
+    std::string window;
+};
+
+}  // namespace rs::test
