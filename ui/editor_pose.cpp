@@ -2,8 +2,6 @@
 // switching, mirroring and the pose library.
 #include "ui/editor.h"
 
-#include "core/io/atomic_write.h"
-#include "core/io/json_util.h"
 #include "core/pose/pose_ops.h"
 #include "core/pose/pose_transfer.h"
 #include "core/rig/ikfk_match.h"
@@ -19,12 +17,11 @@ namespace rs {
 void Editor::select_control(int control, SelectMode mode) {
     if (!rig || control >= int(rig->controls.size())) return;
     std::vector<int>& sel = control_selection;
-    const auto at = std::find(sel.begin(), sel.end(), control);
+    const bool was_selected = std::find(sel.begin(), sel.end(), control) != sel.end();
     if (mode == SelectMode::Replace) sel.clear();
-    if (control >= 0) {
-        if (at != sel.end() && mode != SelectMode::Replace) sel.erase(at);
-        if (mode != SelectMode::Toggle || at == control_selection.end()) sel.push_back(control);  // last is active
-    }
+    else sel.erase(std::remove(sel.begin(), sel.end(), control), sel.end());
+    // The last is the active control; Ctrl+click on a selected control deselects it.
+    if (control >= 0 && !(mode == SelectMode::Toggle && was_selected)) sel.push_back(control);
     selected_control = sel.empty() ? -1 : sel.back();
     if (selected_control >= 0) status = "Selected " + rig->controls[selected_control].name;
     messages.push_back(selected_control >= 0 ? "selected " + rig->controls[selected_control].name : "selection cleared");

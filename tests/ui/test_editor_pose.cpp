@@ -293,3 +293,38 @@ TEST(PickerLayout, EveryControlHasItsOwnButtonLaidOutByAnatomy) {
         }
     }
 }
+
+// Import... with another character's project: its current pose and library arrive by control
+// names, rotations as they are, translations scaled by the characters' heights.
+TEST(EditorPose, ImportingAProjectTransfersItsPoses) {
+    RS_REQUIRE_SHARED_ASSET(cesium, "CesiumMan.glb");
+    Posing from("biped");
+    const int foot = from.control("L_legIk_ctrl"), head = from.control("C_head_ctrl");
+    RigPose posed = from.e.pose;
+    posed.channels[foot].translate = {0.0f, 0.2f, 0.0f};
+    posed.channels[head].rotate = {0.0f, 35.0f, 0.0f};
+    from.e.set_pose(posed, "pose");
+    from.e.add_library_pose("look", "");
+    const std::string path = test::temp_dir() + "/hero.rig.json";
+    ASSERT_TRUE(from.e.save_as(path));
+
+    Editor to;
+    OpenOptions biped;
+    biped.template_name = "biped";
+    ASSERT_TRUE(to.open(cesium, biped)) << to.status;
+    ASSERT_TRUE(to.build_rig());
+    to.weights_job.reset();
+    ASSERT_TRUE(to.import_poses(path)) << to.status;
+    ASSERT_EQ(to.scene.project.library.size(), 2u);  // the current pose, then the library's
+    EXPECT_EQ(to.scene.project.library[0].name, "current (hero)");
+    EXPECT_EQ(to.scene.project.library[1].name, "look (hero)");
+    const float scale = to.rig->height / from.e.rig->height;
+    const NamedControlPose& f = to.scene.project.library[1].pose.controls.at("L_legIk_ctrl");
+    EXPECT_NEAR(f.translate.y, 0.2f * scale, 1e-6f);
+    EXPECT_EQ(to.scene.project.library[1].pose.controls.at("C_head_ctrl").rotate, glm::vec3(0.0f, 35.0f, 0.0f));
+    to.apply_library_pose(1, false, 1.0f);
+    EXPECT_EQ(to.pose.channels[to.rig->find_control("C_head_ctrl")].rotate, glm::vec3(0.0f, 35.0f, 0.0f));
+    EXPECT_FALSE(to.import_poses(test::temp_dir() + "/missing.json"));  // reported, nothing added
+    EXPECT_EQ(to.scene.project.library.size(), 2u);
+    EXPECT_TRUE(to.status_is_error);
+}
