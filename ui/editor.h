@@ -103,7 +103,9 @@ public:
     void reset_all_controls();
     bool switch_ikfk();           // the active control's limb to the other mode, matched
     void mirror_current_pose();
-    void apply_library_pose(int index, bool mirrored, float weight);
+    // Blends the library pose in by `weight` (0..1), mirrored if asked; with `selected_only`
+    // only the selected controls take it (a hand pose on one hand).
+    void apply_library_pose(int index, bool mirrored, float weight, bool selected_only = false);
     void add_library_pose(const std::string& name, std::string thumbnail_png);
     void delete_library_pose(int index);
     bool import_poses(const std::string& path);  // a pose file, or another character's project (transferred)

@@ -111,14 +111,22 @@ RigPose Editor::pose_from_names(const NamedPose& named) {
     return resolve_pose(*rig, known, "pose");
 }
 
-void Editor::apply_library_pose(int index, bool mirrored, float weight) {
+void Editor::apply_library_pose(int index, bool mirrored, float weight, bool selected_only) {
     if (!rig || index < 0 || index >= int(scene.project.library.size())) return;
+    if (selected_only && control_selection.empty()) return report("Select the controls that should take the pose", true);
     const LibraryPose& entry = scene.project.library[index];
     RigPose target = pose_from_names(entry.pose);
     if (mirrored) target = mirror_pose(*rig, target);
-    const RigPose next = blend_poses(*rig, pose, target, weight);
+    const RigPose blended = blend_poses(*rig, pose, target, weight);
+    RigPose next = selected_only ? pose : blended;
+    if (selected_only)
+        for (int c : control_selection) {
+            next.channels[c] = blended.channels[c];
+            for (int a : rig->controls[c].attributes) next.attributes[a] = blended.attributes[a];
+        }
     set_pose(next, "Applied pose '" + entry.name + "'" + (mirrored ? " mirrored" : "") +
-                       (weight < 1.0f ? " at " + std::to_string(int(weight * 100.0f + 0.5f)) + "%" : ""));
+                       (weight < 1.0f ? " at " + std::to_string(int(weight * 100.0f + 0.5f)) + "%" : "") +
+                       (selected_only ? " to " + std::to_string(control_selection.size()) + " control(s)" : ""));
 }
 
 void Editor::add_library_pose(const std::string& name, std::string thumbnail_png) {

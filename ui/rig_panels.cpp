@@ -119,7 +119,7 @@ void draw_channel_box(Editor& editor) {
     if (ImGui::Button("Reset all (Shift+R)")) editor.reset_all_controls();
 }
 
-void draw_library_entry(Editor& editor, int i, float blend, ThumbnailTextures& thumbnails) {
+void draw_library_entry(Editor& editor, int i, float blend, bool selected_only, ThumbnailTextures& thumbnails) {
     const LibraryPose& p = editor.scene.project.library[i];
     ImGui::PushID(i);
     if (const GLuint tex = thumbnails.texture(p.thumbnail_png)) {
@@ -133,12 +133,12 @@ void draw_library_entry(Editor& editor, int i, float blend, ThumbnailTextures& t
     ImGui::SameLine();
     if (ImGui::SmallButton("x")) editor.delete_library_pose(i);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete this pose");
-    if (ImGui::SmallButton("Apply")) editor.apply_library_pose(i, false, 1.0f);
+    if (ImGui::SmallButton("Apply")) editor.apply_library_pose(i, false, 1.0f, selected_only);
     test_hook_item("pose:" + p.name);
     ImGui::SameLine();
-    if (ImGui::SmallButton("Mirrored")) editor.apply_library_pose(i, true, 1.0f);
+    if (ImGui::SmallButton("Mirrored")) editor.apply_library_pose(i, true, 1.0f, selected_only);
     ImGui::SameLine();
-    if (ImGui::SmallButton("Blend")) editor.apply_library_pose(i, false, blend / 100.0f);
+    if (ImGui::SmallButton("Blend")) editor.apply_library_pose(i, false, blend / 100.0f, selected_only);
     ImGui::EndGroup();
     ImGui::PopID();
 }
@@ -159,8 +159,11 @@ void draw_pose_library(Editor& editor, ViewportState& state, ThumbnailTextures& 
     static float blend = 50.0f;
     ImGui::SetNextItemWidth(150.0f);
     ImGui::SliderFloat("blend", &blend, 0.0f, 100.0f, "%.0f %%");
+    static bool selected_only = false;
+    ImGui::Checkbox("Selected controls only", &selected_only);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Apply a pose to the selection only: a hand pose on one hand.");
     ImGui::BeginChild("library", ImVec2(0, 0), true);
-    for (int i = 0; i < int(editor.scene.project.library.size()); ++i) draw_library_entry(editor, i, blend, thumbnails);
+    for (int i = 0; i < int(editor.scene.project.library.size()); ++i) draw_library_entry(editor, i, blend, selected_only, thumbnails);
     if (editor.scene.project.library.empty()) ImGui::TextDisabled("No saved poses yet.");
     ImGui::EndChild();
 }

@@ -328,3 +328,27 @@ TEST(EditorPose, ImportingAProjectTransfersItsPoses) {
     EXPECT_EQ(to.scene.project.library.size(), 2u);
     EXPECT_TRUE(to.status_is_error);
 }
+
+// A library pose applied to the selected controls only: a left-hand curl, mirrored onto the
+// selected right hand, leaves everything else as it was.
+TEST(EditorPose, ALibraryPoseCanGoToTheSelectedControlsOnly) {
+    Posing p("biped");
+    const int hand = p.control("L_hand_ctrl"), right_hand = p.control("R_hand_ctrl"), head = p.control("C_head_ctrl");
+    const int curl = p.e.rig->find_attribute(hand, "curl");
+    ASSERT_GE(curl, 0);
+    RigPose fist = p.e.pose;
+    fist.attributes[curl] = 80.0f;
+    fist.channels[head].rotate = {0.0f, 20.0f, 0.0f};
+    p.e.set_pose(fist, "fist");
+    p.e.add_library_pose("fist", "");
+    p.e.reset_all_controls();
+    p.e.select_control(right_hand);
+    p.e.apply_library_pose(0, true, 1.0f, true);
+    EXPECT_EQ(p.e.pose.attributes[p.e.rig->find_attribute(right_hand, "curl")], 80.0f);
+    EXPECT_EQ(p.e.pose.attributes[curl], 0.0f);  // the left hand is not selected
+    EXPECT_EQ(p.e.pose.channels[head].rotate, glm::vec3(0.0f));
+    p.e.select_control(-1);
+    p.e.apply_library_pose(0, false, 1.0f, true);  // nothing selected: nothing happens, and it says so
+    EXPECT_TRUE(p.e.status_is_error);
+    EXPECT_EQ(p.e.pose.attributes[curl], 0.0f);
+}
