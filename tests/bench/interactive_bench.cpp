@@ -10,6 +10,7 @@
 #include "core/skin/skinning.h"
 #include "render/gl.h"
 #include "render/gl_context.h"
+#include "render/offscreen.h"
 #include "render/scene_renderer.h"
 
 #include <GLFW/glfw3.h>
@@ -24,29 +25,6 @@ namespace {
 
 constexpr int kWidth = 1280, kHeight = 800;
 
-// A colour and depth framebuffer of the viewport's size, bound for drawing.
-struct Framebuffer {
-    GLuint fbo = 0, color = 0, depth = 0;
-    Framebuffer() {
-        glGenFramebuffers(1, &fbo);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        glGenRenderbuffers(1, &color);
-        glBindRenderbuffer(GL_RENDERBUFFER, color);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kWidth, kHeight);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-        glGenRenderbuffers(1, &depth);
-        glBindRenderbuffer(GL_RENDERBUFFER, depth);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, kWidth, kHeight);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    }
-    ~Framebuffer() {
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glDeleteRenderbuffers(1, &color);
-        glDeleteRenderbuffers(1, &depth);
-        glDeleteFramebuffers(1, &fbo);
-    }
-};
-
 // Everything the viewport holds for one character, made once per benchmark.
 struct Viewport {
     Scene scene;
@@ -58,7 +36,7 @@ struct Viewport {
     RigPose pose;
     Camera camera;
     std::unique_ptr<SceneRenderer> renderer;
-    std::unique_ptr<Framebuffer> framebuffer;
+    std::unique_ptr<OffscreenTarget> framebuffer;
     int foot = -1, shoulder = -1;
 
     explicit Viewport(const std::string& sample) : scene(open_scene(bundled_sample(sample))) {
@@ -76,7 +54,7 @@ struct Viewport {
         renderer = std::make_unique<SceneRenderer>();
         renderer->set_mesh(scene.mesh);
         renderer->set_skin(weights);
-        framebuffer = std::make_unique<Framebuffer>();
+        framebuffer = std::make_unique<OffscreenTarget>(kWidth, kHeight);
         for (const RigControl& c : rig.controls) {
             if (c.kind == "ik" && foot < 0) foot = rig.find_control(c.name);
             if (c.kind == "fk" && c.side == Side::Left && shoulder < 0 && c.name.find("shoulder") != std::string::npos)
