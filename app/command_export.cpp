@@ -1,11 +1,11 @@
 #include "app/command_export.h"
 
-#include "app/commands.h"
-#include "core/io/atomic_write.h"
-#include "core/io/input_error.h"
+#include "app/command_common.h"
+#include "core/base/atomic_write.h"
+#include "core/base/input_error.h"
 #include "core/pose/named_pose.h"
-#include "core/rig/pose_file.h"
-#include "core/rig/scene_rig.h"
+#include "core/pose/pose_file.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 
 #include <cstdio>

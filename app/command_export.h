@@ -1,7 +1,7 @@
-// rigstudio export: a rigged glTF 2.0 of a mesh or project, built headless (see core/io/gltf_export.h).
+// rigstudio export: a rigged glTF 2.0 of a mesh or project, built headless (see core/export/gltf_export.h).
 #pragma once
-#include "core/io/gltf_export.h"
 #include "core/project/scene.h"
+#include "core/project/scene_export.h"
 #include "core/rig/rig.h"
 
 #include <string>

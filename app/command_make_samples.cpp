@@ -1,6 +1,8 @@
 #include "app/command_make_samples.h"
 
-#include "core/io/gltf_save.h"
+#include "app/command_common.h"
+
+#include "core/export/gltf_save.h"
 #include "core/sample/sample_characters.h"
 
 #include <cstdio>
@@ -28,6 +30,13 @@ int run_make_samples(const std::string& out_dir) {
         std::fprintf(stderr, "rigstudio make-samples: %s\n", e.what());
         return 1;
     }
+}
+
+int command_make_samples_cli(const std::vector<std::string>& argv) {
+    const Args args = parse_args(argv, {"--out"}, {});
+    if (!args.positional.empty()) throw UsageError("make-samples takes no FILE");
+    if (!args.has("--out")) throw UsageError("make-samples needs --out DIR");
+    return run_make_samples(args.get("--out"));
 }
 
 }  // namespace rs

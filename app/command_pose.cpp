@@ -4,11 +4,11 @@
 // thumbnail when a display is available. Bad input writes nothing.
 #include "app/command_pose.h"
 
-#include "app/commands.h"
-#include "core/io/atomic_write.h"
-#include "core/io/input_error.h"
+#include "app/command_common.h"
+#include "core/base/atomic_write.h"
+#include "core/base/input_error.h"
 #include "core/pose/pose_ops.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 #include "render/gl_context.h"
 #include "render/pose_thumbnail.h"

@@ -1,7 +1,13 @@
 // rigstudio: the GUI by default, or a headless command (render, widgets, make-samples).
+#include "app/args.h"
+#include "app/command_build.h"
 #include "app/command_export.h"
-#include "app/commands.h"
+#include "app/command_gui.h"
+#include "app/command_make_samples.h"
 #include "app/command_pose.h"
+#include "app/command_render.h"
+#include "app/command_weights.h"
+#include "app/command_widgets.h"
 
 #include <cstdio>
 #include <cstring>

@@ -1,6 +1,6 @@
 #include "render/offscreen.h"
 
-#include "core/io/atomic_write.h"
+#include "core/base/atomic_write.h"
 #include "render/gl.h"
 
 #include <stb_image_write.h>

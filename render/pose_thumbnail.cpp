@@ -3,6 +3,7 @@
 // in the picture.
 #include "render/pose_thumbnail.h"
 
+#include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
 #include "render/offscreen.h"

@@ -1,9 +1,11 @@
 #include "ui/editor.h"
 
-#include "core/io/input_error.h"
-#include "core/rig/scene_rig.h"
+#include "core/base/input_error.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
+#include "core/widgets/add_part.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -2,12 +2,12 @@
 // switching, mirroring and the pose library.
 #include "ui/editor.h"
 
+#include "core/pose/pose_file.h"
 #include "core/pose/pose_ops.h"
 #include "core/pose/pose_transfer.h"
+#include "core/project/scene_rig.h"
 #include "core/rig/ikfk_match.h"
 #include "core/rig/mirror_pose.h"
-#include "core/rig/pose_file.h"
-#include "core/rig/scene_rig.h"
 
 #include <algorithm>
 #include <filesystem>

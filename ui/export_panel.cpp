@@ -2,7 +2,7 @@
 
 #include "ui/test_hooks.h"
 
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 
 #include <imgui.h>

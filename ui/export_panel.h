@@ -3,7 +3,7 @@
 // RigStudio, and an Export button. Thin over core's plan_export and export_scene; the functions
 // below the drawing ones hold the logic, so tests can run it without a window.
 #pragma once
-#include "core/io/gltf_export.h"
+#include "core/project/scene_export.h"
 #include "ui/editor.h"
 
 #include <optional>

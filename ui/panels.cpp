@@ -1,6 +1,7 @@
 #include "ui/panels.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
+#include "core/widgets/add_part.h"
 #include "ui/export_panel.h"
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"

@@ -2,7 +2,7 @@
 // an engine would mishandle. Made before writing (the app shows it next to the Export button)
 // and printed by `rigstudio export`.
 #pragma once
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 
 #include <cstddef>
 #include <string>

@@ -1,7 +1,7 @@
 // Filling a tinygltf::Model with binary data: one buffer (a GLB's BIN chunk, or a .gltf's data
 // URI) holding every array in its own 4-byte aligned buffer view, and accessors into them.
 #pragma once
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 
 #include <tiny_gltf.h>
 

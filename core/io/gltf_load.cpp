@@ -3,9 +3,9 @@
 // transform applied, as the files in shared/assets are authored); its skin is set aside, and
 // read_gltf_skin reads it back (joints, inverse binds, weights in the same vertex order).
 // read_gltf_project_extras reads a RigStudio export's project from asset.extras.rigstudio.
-#include "core/io/gltf_skin.h"
-#include "core/io/input_error.h"
-#include "core/io/json_util.h"
+#include "core/io/gltf_load.h"
+#include "core/base/input_error.h"
+#include "core/base/json_util.h"
 #include "core/io/mesh_load.h"
 
 #include <tiny_gltf.h>

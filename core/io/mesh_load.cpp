@@ -1,6 +1,8 @@
 #include "core/io/mesh_load.h"
+#include "core/io/gltf_load.h"
+#include "core/io/openmesh_load.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,14 +11,6 @@ namespace rs {
 // Loads, rotates into RigStudio's frame by `axes`, validates, and fills normals if missing.
 Mesh load_mesh(const std::string& path, const Axes& axes = {});
 
-// Format readers (file frame, not validated). Used by load_mesh.
-Mesh read_gltf(const std::string& path);
-Mesh read_with_openmesh(const std::string& path);
-
-// The project a RigStudio export carries (the JSON text of asset.extras.rigstudio), or "" when
-// the file has none or cannot be read (load_mesh then names the problem).
-std::string read_gltf_project_extras(const std::string& path);
-
 // Throws InputError for a mesh no tool should accept: no triangles, indices out of range,
 // NaN or infinite coordinates.
 void validate_mesh(const Mesh& mesh, const std::string& path);

@@ -1,7 +1,8 @@
 // OBJ, PLY, OFF and STL through OpenMesh's reader. OpenMesh keeps the file's vertex order
 // (vertices it must duplicate for non-manifold faces are appended) and fans polygons into
 // triangles, which is what a rigger expects from a quad mesh.
-#include "core/io/input_error.h"
+#include "core/io/openmesh_load.h"
+#include "core/base/input_error.h"
 #include "core/io/mesh_load.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>

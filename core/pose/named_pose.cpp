@@ -1,6 +1,6 @@
 #include "core/pose/named_pose.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <cmath>
 

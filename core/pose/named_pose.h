@@ -3,7 +3,7 @@
 // and attributes by name. Names, not indices, so a pose outlives rebuilds of the rig and
 // travels to another character built from the same template.
 #pragma once
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 #include "core/rig/rig.h"
 
 #include <map>
@@ -30,5 +30,12 @@ RigPose resolve_pose(const Rig& rig, const NamedPose& pose, const std::string& f
 
 // The controls and attributes that differ from rest (an empty pose is the rest pose).
 NamedPose capture_pose(const Rig& rig, const RigPose& pose);
+
+// A saved pose in the project's pose library, with a thumbnail of the character in it.
+struct LibraryPose {
+    std::string name;
+    NamedPose pose;
+    std::string thumbnail_png;  // PNG bytes (base64 in the file); may be empty
+};
 
 }  // namespace rs

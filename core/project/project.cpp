@@ -1,9 +1,9 @@
 #include "core/project/project.h"
 
-#include "core/io/atomic_write.h"
-#include "core/io/base64.h"
-#include "core/io/input_error.h"
-#include "core/io/json_util.h"
+#include "core/base/atomic_write.h"
+#include "core/base/base64.h"
+#include "core/base/input_error.h"
+#include "core/base/json_util.h"
 
 #include <filesystem>
 

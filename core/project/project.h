@@ -15,13 +15,6 @@ struct ProjectOptions {
     bool xray = true;  // see-through mesh so widgets inside the body stay visible
 };
 
-// A saved pose in the project's pose library, with a thumbnail of the character in it.
-struct LibraryPose {
-    std::string name;
-    NamedPose pose;
-    std::string thumbnail_png;  // PNG bytes (base64 in the file); may be empty
-};
-
 struct Project {
     std::string mesh_path;      // absolute (or as given); stored relative to the project file
     Axes axes;

@@ -1,8 +1,10 @@
 #include "core/project/scene.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
+#include "core/fit/place_template.h"
+#include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
-#include "core/io/widgets_file.h"
+#include "core/widgets/widgets_file.h"
 
 namespace rs {
 

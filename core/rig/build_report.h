@@ -1,7 +1,7 @@
 // The JSON report of a rig build, for scripts: template, joints, controls with their
 // attributes, modules, the guide checks, notes and timings per stage.
 #pragma once
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/guide_checks.h"
 

@@ -1,6 +1,6 @@
 #include "core/rig/build_rig.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/rig_builder.h"
 
 #include <algorithm>

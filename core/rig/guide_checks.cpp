@@ -15,7 +15,7 @@
 // as a whole: a finger is straight when its first and last bones are parallel.
 #include "core/rig/guide_checks.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,5 @@
 #include "core/rig/ikfk_match.h"
+#include "core/rig/evaluate.h"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #include "core/rig/mirror_pose.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

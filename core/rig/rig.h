@@ -166,9 +166,6 @@ struct RigState {
     void resize(const Rig& rig);
 };
 
-// Evaluates the pose into state.world (state must be resized for this rig). Deterministic.
-void evaluate(const Rig& rig, const RigPose& pose, RigState& state);
-
 // World matrices of the skeleton's joints after evaluation.
 glm::mat4 joint_world(const Rig& rig, const RigState& state, int joint);
 

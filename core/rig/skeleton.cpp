@@ -1,6 +1,6 @@
 #include "core/rig/skeleton.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
 
 #include <algorithm>
 #include <cmath>

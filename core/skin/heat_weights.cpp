@@ -69,6 +69,7 @@
 // renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
 #include "core/skin/bone_distance.h"
 #include "core/skin/cotan_laplacian.h"
+#include "core/skin/prune_weights.h"
 #include "core/skin/skin_weights.h"
 
 #include <Eigen/SparseCholesky>

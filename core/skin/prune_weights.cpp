@@ -15,6 +15,7 @@
 //  5. The kept entries are divided by their sum. Unused slots get bone 0, weight 0. With
 //     nothing positive at all, the first listed bone (or bone 0) gets 1, so the result is
 //     always a partition of unity.
+#include "core/skin/prune_weights.h"
 #include "core/skin/skin_weights.h"
 
 #include <algorithm>

@@ -1,4 +1,6 @@
 #include "core/skin/rig_binding.h"
+#include "core/skin/heat_weights.h"
+#include "core/skin/prune_weights.h"
 
 #include <algorithm>
 #include <cmath>

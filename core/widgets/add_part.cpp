@@ -5,8 +5,10 @@
 // right with the offsets mirrored (X negated), under a centre parent C_ stays C_ and L_ stays
 // L_. With mirroring on, each new side widget also gets a partner at its exact mirror image,
 // so the scene keeps the invariant live mirroring maintains.
-#include "core/io/input_error.h"
-#include "core/names.h"
+#include "core/widgets/add_part.h"
+#include "core/base/input_error.h"
+#include "core/base/names.h"
+#include "core/widgets/validate_template.h"
 #include "core/widgets/widget_set.h"
 
 #include <cctype>

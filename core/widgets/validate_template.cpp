@@ -1,8 +1,9 @@
 // Template validation: every rule a template must follow before a rig can be built from it.
 // Checked in an order where each rule may rely on the earlier ones (names before parents,
 // parents before cycles, cycles before mirror pairs).
-#include "core/io/input_error.h"
-#include "core/names.h"
+#include "core/widgets/validate_template.h"
+#include "core/base/input_error.h"
+#include "core/base/names.h"
 #include "core/widgets/widget_template.h"
 
 #include <algorithm>

@@ -52,24 +52,4 @@ glm::vec3 template_scale(const WidgetTemplate& t, const Bounds& bounds);
 // Throws InputError when the bounds cannot scale `t`: a measure used is zero, or not finite.
 void check_template_scale(const WidgetTemplate& t, const Bounds& bounds);
 
-// Places a whole-character template over the mesh bounds: relative positions scaled by the
-// template's measures, from the bounds' ground centre on the mirror plane, i.e.
-// (0, min.y, centre.z): X = 0 is the plane mirroring negates across, so pairs are placed as
-// exact mirror images and centre widgets on it. Then fits the arms to the mesh width
-// (fit_arms.h). Throws InputError for a part template or empty / non-finite bounds.
-WidgetSet place_template(const WidgetTemplate& t, const Bounds& bounds);
-
-// Adds a single-part template to a scene, attached under the widget `parent`. Names get the
-// instance tag inserted after the side prefix ("L_shoulder_wdg" -> "L_tag_shoulder_wdg") so a
-// part can be added more than once; positions are relative to the parent widget, scaled by the
-// character bounds. Part widgets take the parent's side when the parent is L_ or R_ (under a
-// right parent the part is mirrored); under a centre parent C_ widgets stay centre and L_
-// widgets stay left. With mirroring on, every new left/right widget gets a generated partner at
-// its mirror image (under the mirror of its parent). Modules are renamed the same way
-// ("L_arm" -> "L_tag_arm"). The tag is letters and digits, or empty for no tag. Throws
-// InputError, leaving the set unchanged, if the parent is missing, a name would collide, the
-// tag is malformed or the template is not a part.
-void add_part(WidgetSet& set, const WidgetTemplate& part, const std::string& parent,
-              const std::string& tag, const Bounds& bounds);
-
 }  // namespace rs

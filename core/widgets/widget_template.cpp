@@ -2,8 +2,9 @@
 // parents-first ordering. Every problem is one InputError line naming the file and the widget.
 #include "core/widgets/widget_template.h"
 
-#include "core/io/input_error.h"
-#include "core/names.h"
+#include "core/base/input_error.h"
+#include "core/base/names.h"
+#include "core/widgets/validate_template.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,21 +2,20 @@
 // mirror partners, and default positions relative to the character's bounds. Data in
 // assets/templates/*.json; see assets/templates/README.md for the format.
 #pragma once
+#include "core/base/names.h"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
 
 namespace rs {
 
-enum class Side { Center, Left, Right };
-const char* side_name(Side side);  // "C", "L", "R"
-
 // How a template's relative positions scale to the character. Each axis of a relative position
 // is multiplied by one measure of the mesh bounds.
 enum class Measure { Height, Width, Length };  // bounds size along Y, X, Z
 
 struct WidgetDef {
-    std::string name;    // e.g. "L_elbow_wdg" (see core/names.h)
+    std::string name;    // e.g. "L_elbow_wdg" (see core/base/names.h)
     std::string parent;  // empty for the template's root
     std::string module;  // the rig module it belongs to, e.g. "L_arm"
     std::string mirror;  // partner's name for L_/R_ widgets, empty for centre widgets
@@ -45,13 +44,6 @@ struct WidgetTemplate {
 // The widgets are returned parents-first (the file may list them in any order).
 WidgetTemplate load_template(const std::string& path);
 WidgetTemplate parse_template(const std::string& json_text, const std::string& file_for_errors);
-
-// Throws InputError (naming `file`) on the first problem: duplicate or empty names, a missing
-// parent, a cycle, a mirror partner that is missing or not mutual, a side that disagrees with
-// the name prefix, a left/right pair whose default positions (or parents, modules, pivot flags)
-// are not mirror images, a centre widget off the centre line, a widget on top of its parent, a
-// right widget in a part template. Every message names the offending widget.
-void validate_template(const WidgetTemplate& t, const std::string& file);
 
 // The directory holding the bundled templates ($RIGSTUDIO_ASSETS/templates when that variable
 // is set, else the source tree's assets/templates), and the path of a template by name.

@@ -5,7 +5,8 @@
 // and CPU linear blend skinning with the vertices uploaded. Goal: 60 updates per second under
 // Xvfb's software renderer (run with xvfb-run -a). The weights are computed once, outside.
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
 #include "render/gl.h"

@@ -1,8 +1,9 @@
 // Rig speed: one full evaluation of each sample's rig (every control and attribute moved),
 // and the whole build from widgets (skeleton, modules, compile; weights excluded).
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
 #include "core/rig/build_rig.h"
-#include "core/rig/scene_rig.h"
+#include "core/rig/evaluate.h"
 
 #include <benchmark/benchmark.h>
 

@@ -2,11 +2,12 @@
 // (about 53,500 vertices) with its 163-bone skeleton (Blender 3.4 takes 8.9 s on this machine;
 // goal under 1 s), the biped rig's own deform joints on that mesh, and the bundled samples.
 #include "core/io/mesh_load.h"
-#include "core/io/weights_files.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/skin/heat_weights.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skin_weights.h"
+#include "core/skin/weights_files.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>

@@ -2,7 +2,8 @@
 // exactly as dragged, for FK, IK, pivoted and space-switched controls on both sides.
 #include "core/pose/control_space.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "support/test_support.h"
 
 using namespace rs;

@@ -1,8 +1,8 @@
 // Axes, rays and the welded topology.
+#include "core/base/names.h"
 #include "core/geom/ray.h"
 #include "core/mesh/axes.h"
 #include "core/mesh/topology.h"
-#include "core/names.h"
 
 #include <gtest/gtest.h>
 #include <stdexcept>

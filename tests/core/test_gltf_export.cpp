@@ -1,15 +1,16 @@
-// glTF export round trips: RigStudio reads its own export back (core/io/gltf_skin.h) and finds
+// glTF export round trips: RigStudio reads its own export back (core/io/gltf_load.h) and finds
 // the joints, hierarchy, bind matrices, weights and poses it wrote; skinning from the file
 // matches RigStudio's own skinning; reopening restores the widgets and rebuilds the same rig;
 // and a failed export leaves no file behind.
+#include "core/base/input_error.h"
 #include "core/export/export_skeleton.h"
 #include "core/export/export_weights.h"
-#include "core/io/gltf_export.h"
-#include "core/io/gltf_skin.h"
-#include "core/io/input_error.h"
+#include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/pose/named_pose.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_export.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
 #include "support/gltf_validator.h"

@@ -1,10 +1,10 @@
 // The Khronos glTF-Validator finds no error and no warning in exports of the bundled samples
 // and of every character in ../shared/assets (rigged with the biped or quadruped template).
-#include "core/io/gltf_export.h"
-#include "core/io/gltf_skin.h"
+#include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/pose/named_pose.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_export.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 #include "support/gltf_validator.h"
 #include "support/test_support.h"

@@ -3,6 +3,7 @@
 // Timing (Release, on the shared 2-core build machine, not asserted): make_guide_context on a
 // 37k-triangle sample takes 12-20 ms, once per mesh; check_guides with that context takes about
 // 0.1 ms on the 76-widget biped and 0.04 ms on the quadruped, far under the 5 ms a drag allows.
+#include "core/fit/place_template.h"
 #include "core/geom/ray.h"
 #include "core/project/scene.h"
 #include "core/rig/guide_checks.h"

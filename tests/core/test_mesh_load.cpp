@@ -1,6 +1,6 @@
 // Loaders on real files (shared/assets) and on every kind of bad input.
-#include "core/io/input_error.h"
-#include "core/io/json_util.h"
+#include "core/base/input_error.h"
+#include "core/base/json_util.h"
 #include "core/io/mesh_load.h"
 #include "core/mesh/topology.h"
 #include "support/test_support.h"

@@ -1,11 +1,11 @@
 // Poses by name: capture -> JSON -> resolve is exact; bad poses are errors naming the problem;
 // the project keeps the current pose and the pose library (thumbnails included).
-#include "core/io/base64.h"
-#include "core/io/input_error.h"
+#include "core/base/base64.h"
+#include "core/base/input_error.h"
 #include "core/pose/named_pose.h"
+#include "core/pose/pose_file.h"
 #include "core/project/scene.h"
-#include "core/rig/pose_file.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "support/test_support.h"
 
 using namespace rs;

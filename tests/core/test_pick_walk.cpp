@@ -1,9 +1,9 @@
 // Pick-walk on both bundled samples: up reaches the root, down follows the chains, down then up
 // comes back, left/right cycle the fingers and cross to the mirror side (pick_walk.h's rules).
+#include "core/base/names.h"
 #include "core/pose/pick_walk.h"
-#include "core/names.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "support/test_support.h"
 
 #include <string>

@@ -1,10 +1,10 @@
 // Pose blending (rotations as rotations), reset, applying a named pose partially or mirrored,
 // and mirroring twice giving back the pose, on both bundled samples.
+#include "core/base/input_error.h"
 #include "core/pose/pose_ops.h"
-#include "core/io/input_error.h"
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
 #include "core/rig/mirror_pose.h"
-#include "core/rig/scene_rig.h"
 #include "support/test_support.h"
 
 #include <cmath>

@@ -3,7 +3,8 @@
 // what the target lacks is skipped and reported, attribute values clamped to its range.
 #include "core/pose/pose_transfer.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "support/test_support.h"
 
 #include <algorithm>

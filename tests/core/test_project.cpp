@@ -1,7 +1,7 @@
 // Project files: save -> load -> save is byte-identical; bad files are reported.
-#include "core/io/input_error.h"
-#include "core/io/widgets_file.h"
+#include "core/base/input_error.h"
 #include "core/project/scene.h"
+#include "core/widgets/widgets_file.h"
 #include "support/test_support.h"
 
 #include <filesystem>

@@ -1,10 +1,11 @@
 // The axial modules: spine (spline IK with stretch, FK, IK/FK switch), neck and head (spline
 // IK with twist, head spaces), hands (finger FK and driven poses), tail (FK with curl).
 // Numbers, not "it ran".
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
 #include "core/rig/build_rig.h"
-#include "core/rig/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/rig/spline_ik.h"
 #include "support/test_support.h"
 

@@ -1,11 +1,12 @@
 // The one-click rig: skeleton orientation, the limb modules (IK, stretch, lock, foot roll),
 // mirroring, IK/FK matching, removable modules, determinism. Numbers, not "it ran".
+#include "core/base/names.h"
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
 #include "core/rig/build_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/rig/ikfk_match.h"
 #include "core/rig/mirror_pose.h"
-#include "core/rig/scene_rig.h"
-#include "core/names.h"
 
 #include <set>
 #include "support/test_support.h"

@@ -1,6 +1,7 @@
 // Driven curves (finger attributes) and rotation math (Euler orders, aim frames, swing-twist,
 // transform blending).
 #include "core/rig/driven_curve.h"
+#include "core/rig/evaluate.h"
 #include "core/rig/rotation.h"
 
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,8 +1,8 @@
 // The bundled sample characters (assets/samples/*.glb): each is one closed, oriented, genus-0,
 // mirror-symmetric surface with the proportions the widget templates expect, and regenerating
 // them gives the committed meshes. Also the glb writer they are saved with.
-#include "core/io/gltf_save.h"
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
+#include "core/export/gltf_save.h"
 #include "core/sample/sample_characters.h"
 #include "support/test_support.h"
 

@@ -16,13 +16,15 @@
 #include "core/geom/bvh.h"
 #include "core/geom/ray.h"
 #include "core/io/mesh_load.h"
-#include "core/io/weights_files.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/bone_distance.h"
 #include "core/skin/cotan_laplacian.h"
+#include "core/skin/heat_weights.h"
+#include "core/skin/prune_weights.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skin_weights.h"
+#include "core/skin/weights_files.h"
 #include "support/test_support.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>

@@ -1,6 +1,6 @@
 // Skinning (LBS, DQS) and binding to the rig's skeleton (bones, twist sharing, bind matrices).
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
 

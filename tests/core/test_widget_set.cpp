@@ -1,6 +1,8 @@
 // Placing templates, live mirroring, the arm fit and attaching parts, checked in numbers.
-#include "core/io/input_error.h"
-#include "core/widgets/fit_arms.h"
+#include "core/base/input_error.h"
+#include "core/fit/fit_arms.h"
+#include "core/fit/place_template.h"
+#include "core/widgets/add_part.h"
 #include "core/widgets/widget_set.h"
 #include "support/test_support.h"
 

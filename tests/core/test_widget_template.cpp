@@ -1,7 +1,7 @@
 // Bundled templates load and validate with the expected anatomy; broken files give one-line
 // errors naming the file and the widget.
-#include "core/io/input_error.h"
-#include "core/names.h"
+#include "core/base/input_error.h"
+#include "core/base/names.h"
 #include "core/widgets/widget_template.h"
 #include "support/test_support.h"
 

@@ -1,5 +1,5 @@
 // The command line as a user or a script meets it: exit statuses, messages, output files.
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 #include "core/project/scene.h"
 #include "support/test_support.h"
 

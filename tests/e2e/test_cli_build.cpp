@@ -1,5 +1,5 @@
 // `rigstudio build`: the report scripts rely on, the saved project, and bad widgets.
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 #include "core/project/project.h"
 #include "core/project/scene.h"
 #include "support/test_support.h"

@@ -1,12 +1,12 @@
 // `rigstudio export` and `rigstudio build --out`: the file, the printed report, bad input (one
 // line naming the file, exit 1, no output file), a write failing midway, and reopening.
-#include "core/io/gltf_skin.h"
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
+#include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/pose/named_pose.h"
 #include "core/project/project.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "support/gltf_validator.h"
 #include "support/test_support.h"
 

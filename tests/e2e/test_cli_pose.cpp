@@ -5,7 +5,8 @@
 // one line naming the problem, and write nothing.
 #include "core/project/project.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "support/test_support.h"
 
 #include <cstdlib>

@@ -1,5 +1,5 @@
 // `rigstudio weights`: bring your own skeleton, get the artist-file layout back.
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene.h"
 #include "support/test_support.h"

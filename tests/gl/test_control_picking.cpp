@@ -2,7 +2,8 @@
 // pixels where a control's curve shows in its colour, picking returns that control, also
 // for controls inside the body (they are drawn and picked over it).
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"
 #include "render/rig_drawing.h"

@@ -1,7 +1,8 @@
 // Pose thumbnails: PNG bytes of the requested size, the skinned mesh in them, and a raised arm
 // drawn where the pose puts it (and gone from where it was at rest).
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/skinning.h"
 #include "render/camera.h"

@@ -1,7 +1,7 @@
 // `rigstudio render --heat JOINT`: the joint's skin weights as a heat map. Red (weight 1) on
 // the part the joint moves, blue (weight 0) far from it.
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "render/camera.h"
 #include "support/png_image.h"
 #include "support/test_support.h"

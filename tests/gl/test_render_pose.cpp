@@ -1,8 +1,9 @@
 // `rigstudio render --pose`: the mesh is skinned on the GPU into the pose. The lowered arm's
 // skin is drawn where the rig puts the forearm, and no longer where it was at rest.
+#include "core/pose/pose_file.h"
 #include "core/project/scene.h"
-#include "core/rig/pose_file.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "render/camera.h"
 #include "support/png_image.h"
 #include "support/test_support.h"

@@ -1,7 +1,8 @@
 // `rigstudio render --rig`: the built rig's control curves appear where their evaluated
 // transforms put them, in their side's colour (left blue, right red).
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "render/camera.h"
 #include "support/png_image.h"
 #include "support/test_support.h"

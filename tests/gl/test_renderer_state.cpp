@@ -2,7 +2,7 @@
 // destroying it, must not break the other's skinned mesh. The uniform buffer binding point
 // is context state, so each renderer binds its own before it draws.
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"

@@ -1,11 +1,11 @@
 // A user exporting from the app (real X input under Xvfb): pose the left foot in the channel
 // box, then File > Export glTF... > Export. The file validates clean with the Khronos
 // validator, and its joints carry the pose: the left ankle is raised as in RigStudio.
-#include "core/io/gltf_skin.h"
+#include "core/io/gltf_load.h"
 #include "core/project/scene.h"
-#include "core/rig/scene_rig.h"
-#include "support/gui_session.h"
+#include "core/project/scene_rig.h"
 #include "support/gltf_validator.h"
+#include "support/gui_session.h"
 #include "support/test_support.h"
 
 #include <algorithm>

@@ -2,6 +2,7 @@
 // dragging in the view plane or into the middle of a limb, saving, autosave, bad files.
 #include "core/geom/ray.h"
 #include "core/project/project.h"
+#include "core/widgets/add_part.h"
 #include "support/test_support.h"
 #include "ui/editor.h"
 #include "ui/widget_picking.h"

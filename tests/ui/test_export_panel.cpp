@@ -1,7 +1,7 @@
 // File > Export glTF's logic without a window: the plan says why it cannot export yet, the
 // export binds the weights itself when the background ones are not ready, writes the current
 // pose, reports to the status bar, and a failure writes nothing.
-#include "core/io/gltf_skin.h"
+#include "core/io/gltf_load.h"
 #include "support/test_support.h"
 #include "ui/editor.h"
 #include "ui/export_panel.h"

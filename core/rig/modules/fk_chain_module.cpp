@@ -1,6 +1,6 @@
 // Any chain without a dedicated module (ears, a jaw, an added part): one FK control per joint,
 // chained like the joints; tips (joints with no bone below) get no control.
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 

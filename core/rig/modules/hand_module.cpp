@@ -26,7 +26,7 @@
 // (spread and lean, then twist, then the bends), the controls' rotation order ZXY.
 // The cup rotation pivots at the wrist, so it sits on an MCH node (L_ringCup_mch) above the
 // finger's first control.
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 

@@ -5,7 +5,7 @@
 // foot (heel, toe, banks, ball) with foot roll; hind legs add a hock pivot that keeps the
 // three-segment leg's hock angle (a two-bone solve to a hock target carried by the paw);
 // arms add a twisting forearm (two twist joints sharing the wrist's twist).
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 

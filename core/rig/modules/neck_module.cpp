@@ -14,7 +14,7 @@
 //   - C_jaw_ctrl (FK, kind "fk") under the head; the head end and the jaw end are tips.
 // The spline mechanism is add_spline_ik (spine_module.cpp): curve nodes with the joints
 // hanging from them at their rest offsets, so the rest pose is the skeleton's exactly.
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 

@@ -20,8 +20,9 @@
 //   - the joints need not lie exactly on one cubic, so each joint hangs from its curve node
 //     with the rest offset between them (measured by evaluating the mechanism at rest): at rest
 //     every joint is exactly where the skeleton puts it, and under motion it rides the curve.
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/rig/rig_builder.h"
 #include "core/rig/spline_ik.h"
 

@@ -10,7 +10,7 @@
 //         by the difference between its bone's angle and its parent bone's.
 // Driven rotations sit on the FK controls' own nodes (after the channels, see DrivenStep), so
 // the controls stay zero and the animator's rotations add on top.
-#include "core/names.h"
+#include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 

@@ -1,7 +1,7 @@
-#include "core/rig/pose_file.h"
+#include "core/pose/pose_file.h"
 
-#include "core/io/atomic_write.h"
-#include "core/io/json_util.h"
+#include "core/base/atomic_write.h"
+#include "core/base/json_util.h"
 #include "core/pose/named_pose.h"
 
 namespace rs {

@@ -1,4 +1,5 @@
-// The command-line commands. Each returns the exit status: 0 success, 1 bad input, 2 bad usage.
+// What every command-line command shares: the options that open a mesh, the input file, and
+// turning errors into one line and an exit status (0 success, 1 bad input, 2 bad usage).
 #pragma once
 #include "app/args.h"
 #include "core/project/scene.h"
@@ -9,17 +10,14 @@
 
 namespace rs {
 
-int command_render(const std::vector<std::string>& argv);
-int command_widgets(const std::vector<std::string>& argv);
-int command_build(const std::vector<std::string>& argv);
-int command_weights(const std::vector<std::string>& argv);
-int command_gui(const std::vector<std::string>& argv);
-int command_make_samples_cli(const std::vector<std::string>& argv);
-
 // Options shared by every command that opens a mesh: --template, --widgets, --front, --up.
 extern const std::set<std::string> kOpenOptions;
 
 OpenOptions open_options_from(const Args& args);
+std::set<std::string> with_open_options(std::set<std::string> extra);  // extra + kOpenOptions
+
+// Prints "rigstudio: WHAT" on stderr and returns 1.
+int report_error(const std::exception& e);
 
 // Runs a command's work: any error becomes one line on stderr and exit status 1 (a build
 // error is prefixed with the input file, as every other error names its file); else 0.

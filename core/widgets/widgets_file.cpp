@@ -1,8 +1,8 @@
-#include "core/io/widgets_file.h"
+#include "core/widgets/widgets_file.h"
 
-#include "core/io/atomic_write.h"
-#include "core/io/input_error.h"
-#include "core/io/json_util.h"
+#include "core/base/atomic_write.h"
+#include "core/base/input_error.h"
+#include "core/base/json_util.h"
 
 namespace rs {
 

@@ -1,8 +1,8 @@
 // Placing a whole-character template over a mesh: relative positions times the bounds'
 // measures, from the ground centre on the mirror plane, then the anatomy fits.
-#include "core/io/input_error.h"
-#include "core/widgets/fit_arms.h"
-#include "core/widgets/widget_set.h"
+#include "core/fit/place_template.h"
+#include "core/base/input_error.h"
+#include "core/fit/fit_arms.h"
 
 #include <cmath>
 #include <sstream>

@@ -6,9 +6,9 @@
 // The arm's reach max_i x_i(a) falls as a grows from 0 (each x_i = s.x + r_i cos(a - phi_i)
 // with the arm roughly horizontal, phi_i near 0), so the angle that brings the reach to the
 // target is found by bisection on [0, kMaxAngle].
-#include "core/widgets/fit_arms.h"
+#include "core/fit/fit_arms.h"
 
-#include "core/names.h"
+#include "core/base/names.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,13 @@
-#include "core/io/gltf_export.h"
+#include "core/export/gltf_export.h"
 
+#include "core/base/atomic_write.h"
+#include "core/base/input_error.h"
 #include "core/export/export_skeleton.h"
 #include "core/export/export_weights.h"
 #include "core/export/gltf_builder.h"
 #include "core/export/gltf_mesh.h"
-#include "core/io/atomic_write.h"
-#include "core/io/input_error.h"
 #include "core/pose/named_pose.h"
+#include "core/rig/evaluate.h"
 
 #include <cmath>
 #include <cstdio>
@@ -54,28 +55,22 @@ std::vector<glm::mat4> rest_world(const Skeleton& skeleton) {
     return world;
 }
 
-void check_inputs(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
-                  const ExportOptions& options, const std::string& path) {
+void check_inputs(const ExportInput& in, const ExportOptions& options, const std::string& path) {
+    const Mesh& mesh = in.mesh;
+    const Rig& rig = in.rig;
+    const RigPose& pose = in.pose;
+    const SkinWeights& weights = in.weights;
     if (!is_export_path(path)) throw InputError(path, "an export is written as .glb or .gltf");
     if (options.influences != 4 && options.influences != 8) throw InputError(path, "influences must be 4 or 8");
-    if (weights.vertex_count() != scene.mesh.vertex_count())
+    if (weights.vertex_count() != mesh.vertex_count())
         throw InputError(path, "the skin weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
-                                   std::to_string(scene.mesh.vertex_count()));
+                                   std::to_string(mesh.vertex_count()));
     if (pose.channels.size() != rig.controls.size() || pose.attributes.size() != rig.attributes.size())
         throw InputError(path, "the pose was made for another rig");
 }
 
-// The project as RigStudio reopens the export: its mesh is the file itself, already in
-// RigStudio's frame (so default axes), with the pose the caller holds.
-json export_project(const Scene& scene, const Rig& rig, const RigPose& pose, const std::string& path) {
-    Project p = scene.project;
-    p.mesh_path = path;
-    p.axes = Axes{};
-    p.pose = capture_pose(rig, pose);
-    return json::parse(project_to_json(p, path));
-}
-
-void count_what_stays(const Rig& rig, const Scene& scene, ExportReport& r) {
+void count_what_stays(const ExportInput& in, ExportReport& r) {
+    const Rig& rig = in.rig;
     r.controls = rig.controls.size();
     r.attributes = rig.attributes.size();
     for (const RigStep& step : rig.steps) {
@@ -83,8 +78,8 @@ void count_what_stays(const Rig& rig, const Scene& scene, ExportReport& r) {
         else if (std::holds_alternative<DrivenStep>(step)) ++r.driven_curves;
         else if (!std::holds_alternative<FkStep>(step)) ++r.constraints;  // follow, blend, twist, space
     }
-    r.library_poses = scene.project.library.size();
-    r.widgets = scene.project.widgets.size();
+    r.library_poses = in.library.size();
+    r.widgets = in.widgets;
 }
 
 void flag_scale(const LocalPose& pose, const std::string& what, std::vector<std::string>& flags) {
@@ -117,9 +112,10 @@ void flag_weights(const ExportContent& c, const ExportOptions& options, std::vec
         flags.push_back(std::to_string(c.skeleton.joints.size()) + " joints: more than 256, beyond what some engines skin in one mesh");
 }
 
-ExportContent prepare(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
-                      const ExportOptions& options, const std::string& path) {
-    check_inputs(scene, rig, pose, weights, options, path);
+ExportContent prepare(const ExportInput& in, const ExportOptions& options, const std::string& path) {
+    check_inputs(in, options, path);
+    const Rig& rig = in.rig;
+    const RigPose& pose = in.pose;
     ExportContent c;
     try {
         c.skeleton = export_skeleton(rig.skeleton);
@@ -128,12 +124,12 @@ ExportContent prepare(const Scene& scene, const Rig& rig, const RigPose& pose, c
     }
     c.nodes = local_pose(c.skeleton, options.rest ? rest_world(rig.skeleton) : posed_world(rig, pose));
     c.inverse_binds = export_inverse_binds(c.skeleton, rig.skeleton);
-    c.weights = export_weights(weights, c.skeleton, options.influences);
-    c.project = export_project(scene, rig, pose, path);
+    c.weights = export_weights(in.weights, c.skeleton, options.influences);
+    c.project = in.extras;
 
     ExportReport& r = c.report;
     if (options.poses_as_animations) {
-        for (const LibraryPose& saved : scene.project.library) {
+        for (const LibraryPose& saved : in.library) {
             try {
                 c.clips.push_back({saved.name, local_pose(c.skeleton, posed_world(rig, resolve_pose(rig, saved.pose, path)))});
                 r.clips.push_back(saved.name);
@@ -144,7 +140,7 @@ ExportContent prepare(const Scene& scene, const Rig& rig, const RigPose& pose, c
         }
     }
     r.path = path;
-    const Mesh& mesh = scene.mesh;
+    const Mesh& mesh = in.mesh;
     r.vertices = mesh.vertex_count();
     r.triangles = mesh.triangle_count();
     r.primitives = std::max<size_t>(1, mesh.primitives.size());
@@ -153,7 +149,7 @@ ExportContent prepare(const Scene& scene, const Rig& rig, const RigPose& pose, c
     r.joints = c.skeleton.joints.size();
     r.influences = options.influences;
     r.rest_pose = options.rest;
-    count_what_stays(rig, scene, r);
+    count_what_stays(in, r);
     flag_scale(c.nodes, options.rest ? "the rest pose" : "the current pose", r.flags);
     flag_weights(c, options, r.flags);
     return c;
@@ -262,7 +258,7 @@ void add_animations(GltfBuilder& gltf, const ExportContent& c) {
     }
 }
 
-tinygltf::Model build_model(const Scene& scene, const ExportContent& c) {
+tinygltf::Model build_model(const Mesh& mesh, const ExportContent& c) {
     tinygltf::Model model;
     model.asset.version = "2.0";
     model.asset.generator = "RigStudio " RIGSTUDIO_VERSION;
@@ -272,11 +268,11 @@ tinygltf::Model build_model(const Scene& scene, const ExportContent& c) {
     GltfBuilder gltf(model);
 
     tinygltf::Node body;
-    const std::string stem = std::filesystem::path(scene.mesh.source).stem().string();
+    const std::string stem = std::filesystem::path(mesh.source).stem().string();
     body.name = stem.empty() ? "body" : stem;
     body.mesh = 0;
     model.nodes.push_back(body);
-    add_mesh(gltf, scene.mesh, c);
+    add_mesh(gltf, mesh, c);
     add_skeleton(gltf, c);
     add_animations(gltf, c);
 
@@ -292,15 +288,13 @@ tinygltf::Model build_model(const Scene& scene, const ExportContent& c) {
 
 bool is_export_path(const std::string& path) { return ends_with(path, ".glb") || ends_with(path, ".gltf"); }
 
-ExportReport plan_export(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
-                         const ExportOptions& options, const std::string& path) {
-    return prepare(scene, rig, pose, weights, options, path).report;
+ExportReport plan_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path) {
+    return prepare(input, options, path).report;
 }
 
-ExportReport export_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
-                          const ExportOptions& options, const std::string& path) {
-    ExportContent c = prepare(scene, rig, pose, weights, options, path);
-    const tinygltf::Model model = build_model(scene, c);
+ExportReport write_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path) {
+    ExportContent c = prepare(input, options, path);
+    const tinygltf::Model model = build_model(input.mesh, c);
     const bool binary = ends_with(path, ".glb");
     std::ostringstream stream;
     tinygltf::TinyGLTF writer;

@@ -1,6 +1,6 @@
-#include "core/io/json_util.h"
+#include "core/base/json_util.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <charconv>
 #include <cmath>

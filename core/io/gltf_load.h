@@ -1,9 +1,12 @@
-// Reading a glTF file's skin back: the joints (names, hierarchy, inverse bind matrices, node
+// Reading glTF 2.0 (.gltf, .glb): the mesh of every triangle primitive of the default scene
+// with node transforms applied (a skinned file in its bind pose), the project a RigStudio export
+// carries, and the file's skin: the joints (names, hierarchy, inverse bind matrices, node
 // transforms), the per-vertex weights in the vertex order read_gltf gives the mesh, and the
-// animations' first keys. Used to check RigStudio's own exports round-trip, and to compare with
-// the weights an artist made in another tool.
+// animations' first keys. The skin is used to check RigStudio's own exports round-trip, and to
+// compare with the weights an artist made in another tool.
 #pragma once
-#include "core/skin/skin_weights.h"
+#include "core/mesh/mesh.h"
+#include "core/mesh/vertex_weights.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -11,6 +14,13 @@
 #include <vector>
 
 namespace rs {
+
+// The mesh in the file's frame, not validated (load_mesh does that). Throws InputError.
+Mesh read_gltf(const std::string& path);
+
+// The project a RigStudio export carries (the JSON text of asset.extras.rigstudio), or "" when
+// the file has none or cannot be read (load_mesh then names the problem).
+std::string read_gltf_project_extras(const std::string& path);
 
 struct GltfJointPose {
     glm::vec3 translation{0.0f};

@@ -1,4 +1,5 @@
-#include "core/rig/scene_rig.h"
+#include "core/project/scene_rig.h"
+#include "core/fit/place_template.h"
 
 #include <chrono>
 

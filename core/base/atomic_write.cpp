@@ -1,6 +1,6 @@
-#include "core/io/atomic_write.h"
+#include "core/base/atomic_write.h"
 
-#include "core/io/input_error.h"
+#include "core/base/input_error.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,8 +1,8 @@
-#include "core/io/gltf_save.h"
+#include "core/export/gltf_save.h"
 
+#include "core/base/atomic_write.h"
+#include "core/base/input_error.h"
 #include "core/export/gltf_mesh.h"
-#include "core/io/atomic_write.h"
-#include "core/io/input_error.h"
 
 #include <cmath>
 #include <sstream>

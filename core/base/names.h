@@ -2,12 +2,14 @@
 // (_jnt deform joint, _ctrl animator control, _wdg widget). "L_elbow_wdg" -> side L, part
 // "elbow", kind "wdg".
 #pragma once
-#include "core/widgets/widget_template.h"
 
 #include <optional>
 #include <string>
 
 namespace rs {
+
+enum class Side { Center, Left, Right };
+const char* side_name(Side side);  // "C", "L", "R"
 
 enum class NodeKind { Widget, Joint, Control };
 
