@@ -13,7 +13,7 @@ missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-# Node.js and npm run the Khronos glTF validator in the export tests. A node already on the PATH
+# Node.js and npm run the Khronos glTF validator and three.js in the export tests. A node already on the PATH
 # (often v20 from NodeSource, which brings its own npm) is used as it is.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   missing+=(nodejs npm)
@@ -25,14 +25,18 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# The validator itself: the npm package gltf-validator at the version pinned in
-# tools/gltf/package-lock.json, into the git-ignored tools/gltf/node_modules. Skipped when it
-# is installed and not older than the lock file.
-if [ ! -f tools/gltf/node_modules/gltf-validator/package.json ] ||
-   [ tools/gltf/package-lock.json -nt tools/gltf/node_modules/.package-lock.json ]; then
-  echo "setup: installing the glTF validator (npm gltf-validator) into tools/gltf"
-  (cd tools/gltf && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
-fi
+# The test-only npm packages, each at the version pinned in its package-lock.json, into its
+# git-ignored node_modules: the Khronos glTF validator (tools/gltf) and three.js, whose
+# GLTFLoader is the independent client of the export round trip (tools/three). Skipped when
+# installed and not older than the lock file.
+for tool in gltf:gltf-validator three:three; do
+  dir=tools/${tool%%:*}; package=${tool##*:}
+  if [ ! -f "$dir/node_modules/$package/package.json" ] ||
+     [ "$dir/package-lock.json" -nt "$dir/node_modules/.package-lock.json" ]; then
+    echo "setup: installing npm $package into $dir"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  fi
+done
 
 BUILD_DIR=${BUILD_DIR:-build}
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then

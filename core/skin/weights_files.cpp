@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 namespace rs {
 
@@ -75,9 +76,13 @@ std::vector<std::vector<std::pair<std::string, float>>> weights_by_name(const st
 
 double mean_l1_distance(const std::vector<std::vector<std::pair<std::string, float>>>& ours,
                         const std::vector<std::vector<std::pair<std::string, float>>>& reference) {
+    // Fail closed: a short or empty reference would otherwise score as a perfect match.
+    if (ours.size() != reference.size())
+        throw std::invalid_argument("weights for " + std::to_string(ours.size()) + " vertices compared with a reference of " +
+                                    std::to_string(reference.size()));
     double total = 0.0;
     size_t counted = 0;
-    for (size_t v = 0; v < ours.size() && v < reference.size(); ++v) {
+    for (size_t v = 0; v < ours.size(); ++v) {
         if (reference[v].empty()) continue;
         std::map<std::string, double> diff;
         for (const auto& [name, w] : ours[v]) diff[name] += w;
@@ -87,7 +92,8 @@ double mean_l1_distance(const std::vector<std::vector<std::pair<std::string, flo
         total += sum;
         ++counted;
     }
-    return counted ? total / double(counted) : 0.0;
+    if (counted == 0) throw std::invalid_argument("the reference weights no vertex: there is nothing to compare");
+    return total / double(counted);
 }
 
 }  // namespace rs

@@ -22,7 +22,8 @@ void save_weights_file(const std::string& path, const std::vector<Bone>& bones, 
 std::vector<std::vector<std::pair<std::string, float>>> load_weights_by_name(const std::string& path);
 
 // Mean over vertices of sum over bones |a - b| (0 identical, 2 disjoint), bones matched by
-// name; vertices with no weights in `reference` are left out.
+// name; vertices with no weights in `reference` are left out. Throws std::invalid_argument when
+// the two lists differ in length or the reference weights no vertex (never a silent 0).
 double mean_l1_distance(const std::vector<std::vector<std::pair<std::string, float>>>& ours,
                         const std::vector<std::vector<std::pair<std::string, float>>>& reference);
 

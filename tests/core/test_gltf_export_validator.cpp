@@ -1,5 +1,5 @@
 // The Khronos glTF-Validator finds no error and no warning in exports of the bundled samples
-// and of every character in ../shared/assets (rigged with the biped or quadruped template).
+// and of every character in ../shared/assets (rigged with the template its shape gets).
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/pose/named_pose.h"
@@ -33,18 +33,6 @@ std::string export_character(const std::string& mesh, const OpenOptions& open, c
     return out;
 }
 
-struct Character {
-    const char* file;
-    const char* template_name;
-    Axes axes;
-};
-
-const Character kShared[] = {
-    {"CesiumMan.glb", "biped", {}}, {"RiggedFigure.glb", "biped", {}}, {"Quaternius_ModularMen_Casual.glb", "biped", {}},
-    {"makehuman_body.obj", "biped", {}}, {"Fox.glb", "quadruped", {}}, {"Quaternius_Wolf.glb", "quadruped", {}},
-    {"Quaternius_ShibaInu.glb", "quadruped", {}}, {"spot.obj", "quadruped", {"-Z", "+Y"}},  // spot is a cow facing -Z
-};
-
 }  // namespace
 
 TEST(GltfExportValidator, BundledSamplesAreCleanInEveryVariant) {
@@ -63,17 +51,18 @@ TEST(GltfExportValidator, BundledSamplesAreCleanInEveryVariant) {
 
 TEST(GltfExportValidator, EverySharedCharacterIsClean) {
     RS_REQUIRE_SHARED_ASSET(probe, "Fox.glb");
-    for (const Character& c : kShared) {
-        SCOPED_TRACE(c.file);
+    const auto characters = test::shared_characters();
+    EXPECT_EQ(characters.size(), 16u);  // ../shared/assets/README.md lists 16 characters
+    for (const test::SharedCharacter& c : characters) {
+        SCOPED_TRACE(c.name);
         OpenOptions open;
-        open.template_name = c.template_name;
-        open.axes = c.axes;
+        open.axes = Axes{c.front, "+Y"};
         ExportOptions options;
         options.poses_as_animations = true;
-        const std::string file = export_character(test::shared_asset(c.file), open, options);
+        const std::string file = export_character(c.path, open, options);
         RS_EXPECT_VALID_GLTF(file);
         // Textures and materials of glTF inputs travel.
-        const Mesh in = load_mesh(test::shared_asset(c.file), c.axes), out = load_mesh(file);
+        const Mesh in = load_mesh(c.path, *open.axes), out = load_mesh(file);
         EXPECT_EQ(out.textures.size(), in.textures.size());
         EXPECT_EQ(out.materials.size(), in.materials.size());
         for (size_t t = 0; t < in.textures.size() && t < out.textures.size(); ++t) EXPECT_EQ(out.textures[t].encoded, in.textures[t].encoded);

@@ -5,8 +5,11 @@
 #include "core/mesh/topology.h"
 #include "support/test_support.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 
 using namespace rs;
 
@@ -27,6 +30,14 @@ const AssetFacts kAssets[] = {
     {"Quaternius_ModularMen_Casual.glb", 3199, 6206},
     {"spot.obj", 2930, 5856},
     {"makehuman_body.obj", 13380, 26756},
+    {"Quaternius_Bull.glb", 1221, 2418},
+    {"Quaternius_Husky.glb", 962, 1920},
+    {"Quaternius_Donkey.glb", 1002, 2000},
+    {"Quaternius_Stegosaurus.glb", 1141, 2282},
+    {"Quaternius_Rat.glb", 1998, 4004},
+    {"Quaternius_Trex.glb", 912, 1820},
+    {"Quaternius_George.glb", 4124, 7864},
+    {"Quaternius_platformer_game_Character.glb", 1525, 2908},
 };
 
 // The bounds the asset's joints.json records for the mesh in its bind pose.
@@ -50,6 +61,7 @@ std::string expect_load_error(const std::string& path) {
 
 TEST(MeshLoad, SharedAssetsHaveTheirCounts) {
     RS_REQUIRE_SHARED_ASSET(probe, "Fox.glb");
+    EXPECT_EQ(std::size(kAssets), test::shared_characters().size());  // every shared character is listed
     for (const AssetFacts& a : kAssets) {
         SCOPED_TRACE(a.file);
         const Mesh mesh = load_mesh(test::shared_asset(a.file));
@@ -61,22 +73,53 @@ TEST(MeshLoad, SharedAssetsHaveTheirCounts) {
 
 TEST(MeshLoad, SkinnedGltfIsInItsBindPoseWithNodeTransforms) {
     RS_REQUIRE_SHARED_ASSET(probe, "CesiumMan.glb");
-    for (const char* name : {"CesiumMan", "Fox", "Quaternius_Wolf", "Quaternius_ModularMen_Casual"}) {
+    size_t checked = 0;
+    for (const test::SharedCharacter& c : test::shared_characters()) {
+        const std::string name = c.name.substr(0, c.name.rfind('.'));
+        if (!std::filesystem::exists(test::shared_asset(name + ".artist.json")) || c.name.ends_with(".obj")) continue;
         SCOPED_TRACE(name);
-        const Mesh mesh = load_mesh(test::shared_asset(std::string(name) + ".glb"));
-        const Bounds want = recorded_bounds(test::shared_asset(std::string(name) + ".joints.json"));
+        ++checked;
+        const Mesh mesh = load_mesh(test::shared_asset(name + ".glb"));
+        const Bounds want = recorded_bounds(test::shared_asset(name + ".joints.json"));
         const Bounds got = compute_bounds(mesh);
         const float tol = 1e-4f * glm::length(want.size());
         for (int k = 0; k < 3; ++k) {
             EXPECT_NEAR(got.min[k], want.min[k], tol);
             EXPECT_NEAR(got.max[k], want.max[k], tol);
         }
-        // Vertex order is the file's own: it matches the artist weight file's positions.
-        const json artist = parse_json(test::read_file(test::shared_asset(std::string(name) + ".artist.json")), name);
+        // Vertex order is the file's own: the artist weight file's positions, taken in our vertex
+        // order, give the same triangles. Some artist files are not in the mesh's frame (five sit
+        // shifted by about 2% of the height, George is in another pose), so the check compares
+        // each triangle's edge lengths, which a shift or a pose keeps and any reordering breaks.
+        const json artist = parse_json(test::read_file(test::shared_asset(name + ".artist.json")), name);
         ASSERT_EQ(mesh.vertex_count(), artist["positions"].size());
-        for (size_t i = 0; i < mesh.vertex_count(); i += 97)
-            for (int k = 0; k < 3; ++k) EXPECT_NEAR(mesh.positions[i][k], artist["positions"][i][k].get<float>(), tol);
+        // Per edge of our triangles: its length from the artist's positions over ours, minus one,
+        // sorted; `order` maps our vertex to the artist's.
+        auto edge_changes = [&](const std::function<size_t(size_t)>& order) {
+            auto theirs = [&](size_t v) {
+                const json& p = artist["positions"][order(v)];
+                return glm::vec3(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
+            };
+            std::vector<float> change;
+            for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+                for (int e = 0; e < 3; ++e) {
+                    const uint32_t a = mesh.indices[t + e], b = mesh.indices[t + (e + 1) % 3];
+                    const float ours = glm::distance(mesh.positions[a], mesh.positions[b]);
+                    if (ours > 1e-6f * glm::length(want.size())) change.push_back(std::fabs(glm::distance(theirs(a), theirs(b)) / ours - 1.0f));
+                }
+            std::sort(change.begin(), change.end());
+            return change;
+        };
+        const std::vector<float> change = edge_changes([](size_t v) { return v; });
+        ASSERT_GT(change.size(), mesh.triangle_count());
+        EXPECT_LT(change[change.size() / 2], 1e-3f);        // the median edge keeps its length
+        EXPECT_LT(change[change.size() * 95 / 100], 0.05f);  // and nearly all do
+        // The check can fail: the same positions in reverse order break most edges.
+        const size_t n = mesh.vertex_count();
+        const std::vector<float> reversed = edge_changes([n](size_t v) { return n - 1 - v; });
+        EXPECT_GT(reversed[reversed.size() / 2], 0.1f);
     }
+    EXPECT_EQ(checked, 14u);  // the 14 skinned characters of ../shared/assets/README.md
 }
 
 TEST(MeshLoad, GltfMaterialsAndTexturesAreKept) {

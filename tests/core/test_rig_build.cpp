@@ -353,7 +353,13 @@ TEST(RigBuild, BuildsOnTheSharedCharactersFromTemplatePlacedWidgets) {
     const Case cases[] = {{"CesiumMan.glb", "biped", {}}, {"RiggedFigure.glb", "biped", {}},
                           {"Quaternius_ModularMen_Casual.glb", "biped", {}}, {"makehuman_body.obj", "biped", {}},
                           {"Fox.glb", "quadruped", {}}, {"Quaternius_Wolf.glb", "quadruped", {}},
-                          {"Quaternius_ShibaInu.glb", "quadruped", {}}, {"spot.obj", "quadruped", {"-Z", "+Y"}}};
+                          {"Quaternius_ShibaInu.glb", "quadruped", {}}, {"spot.obj", "quadruped", {"-Z", "+Y"}},
+                          // the kinds ../shared/assets/README.md gives the other eight
+                          {"Quaternius_Trex.glb", "biped", {}}, {"Quaternius_George.glb", "biped", {}},
+                          {"Quaternius_platformer_game_Character.glb", "biped", {}}, {"Quaternius_Bull.glb", "quadruped", {}},
+                          {"Quaternius_Husky.glb", "quadruped", {}}, {"Quaternius_Donkey.glb", "quadruped", {}},
+                          {"Quaternius_Stegosaurus.glb", "quadruped", {}}, {"Quaternius_Rat.glb", "quadruped", {}}};
+    EXPECT_EQ(std::size(cases), test::shared_characters().size());  // every shared character
     for (const Case& c : cases) {
         SCOPED_TRACE(c.file);
         OpenOptions options;

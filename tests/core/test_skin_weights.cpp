@@ -3,16 +3,11 @@
 // meshes with exact answers, the hard cases (separate pieces, a shell over a body, a
 // non-manifold fin, unwelded duplicates, degenerate triangles, loose vertices, huge and tiny
 // scales), the bundled samples with the bones of their own rig (invariants and left-right
-// symmetry), and every shared character against its artist's weights, asserted below
-// Blender's figure on the same bones (NAME.skel.json).
-//
-// Figures (Release, the shared 2-core machine; printed by the tests, not asserted):
-//   mean L1 to the artist, 4 influences (Blender's):  CesiumMan 0.203 (0.23),
-//   ModularMen_Casual 0.189 (0.24), Wolf 0.452 (0.48), ShibaInu 0.439 (0.46), Fox 0.506
-//   (0.52), RiggedFigure 0.616 (0.65).
-//   time: CesiumMan (3273 vertices, 19 bones) 8 ms; bundled biped (19k vertices, 55 bones)
-//   ~100 ms; makehuman_body (13380 vertices, 163 bones) ~80 ms; the same Catmull-Clark
-//   subdivided once (53514 vertices) 330-450 ms (Blender: 8.9 s).
+// symmetry), and the 14 shared characters with the artist's weights: mean L1 (4 influences) is
+// asserted below Blender 3.4's exact figure on the same bones (NAME.skel.json) on the 9 where
+// RigStudio beats it today, and no worse than today's figure + 0.01 on the other 5 (Bull, Rat,
+// Stegosaurus, Trex, platformer Character: issue #12). The figures are printed. Timings are
+// in tests/bench/weights_bench.cpp, not here.
 #include "core/geom/bvh.h"
 #include "core/geom/ray.h"
 #include "core/io/mesh_load.h"
@@ -599,56 +594,66 @@ TEST(SkinWeights, CancelStopsWithWeightsCancelled) {
 
 // ---- the shared characters -------------------------------------------------------------------
 
+// Blender 3.4.1's figures are exact, from ../shared/assets/README.md. `today` is RigStudio's
+// figure where it does not beat Blender yet (issue #12): there the test holds the line against
+// regressions (no worse than today + 0.01) until that issue makes every row beat Blender.
 struct Reference {
     const char* name;
-    const char* file;
-    double blender_l1;  // Blender's bone heat on the same bones
+    double blender_l1;  // Blender's bone heat on the same bones (NAME.skel.json)
+    double today = 0.0; // 0: asserted below Blender's figure
 };
-const Reference kReferences[] = {{"CesiumMan", "CesiumMan.glb", 0.23},
-                                 {"Quaternius_ModularMen_Casual", "Quaternius_ModularMen_Casual.glb", 0.24},
-                                 {"Quaternius_Wolf", "Quaternius_Wolf.glb", 0.48},
-                                 {"Quaternius_ShibaInu", "Quaternius_ShibaInu.glb", 0.46},
-                                 {"Fox", "Fox.glb", 0.52},
-                                 {"RiggedFigure", "RiggedFigure.glb", 0.65}};
+const Reference kReferences[] = {
+    {"CesiumMan", 0.239},          {"Quaternius_ModularMen_Casual", 0.238}, {"Quaternius_Wolf", 0.483},
+    {"Quaternius_ShibaInu", 0.450}, {"Fox", 0.521},                          {"RiggedFigure", 0.670},
+    {"Quaternius_Donkey", 0.499},  {"Quaternius_George", 0.623},            {"Quaternius_Husky", 0.341},
+    {"Quaternius_Bull", 0.354, 0.399}, {"Quaternius_Rat", 0.308, 0.561}, {"Quaternius_Stegosaurus", 0.260, 0.482},
+    {"Quaternius_Trex", 0.260, 0.397}, {"Quaternius_platformer_game_Character", 0.653, 0.832}};
 
 TEST(SkinWeights, ArtistWeightsAreCloserThanBlenders) {
     RS_REQUIRE_SHARED_ASSET(probe, "CesiumMan.glb");
     for (const Reference& a : kReferences) {
         SCOPED_TRACE(a.name);
-        const Mesh mesh = load_mesh(test::shared_asset(a.file));
+        const Mesh mesh = load_mesh(test::shared_asset(std::string(a.name) + ".glb"));
         const std::vector<Bone> bones = load_skeleton_bones(test::shared_asset(std::string(a.name) + ".skel.json"));
         const auto artist = load_weights_by_name(test::shared_asset(std::string(a.name) + ".artist.json"));
+        ASSERT_EQ(artist.size(), mesh.vertex_count());  // one artist entry per mesh vertex, in order
         for (int influences : {4, 8}) {
             WeightReport report;
-            const auto t0 = std::chrono::steady_clock::now();
             const SkinWeights w = weights(mesh, bones, &report, influences);
-            const double ms = ms_since(t0);
             expect_valid(w, mesh.vertex_count(), influences, bones);
             const double l1 = mean_l1_distance(weights_by_name(bones, w), artist);
             std::cout << a.name << " (" << mesh.vertex_count() << " vertices, " << report.pieces.size() << " pieces, " << influences
-                      << " influences): L1 to the artist " << l1 << " (Blender " << a.blender_l1 << "), " << ms << " ms\n";
+                      << " influences): L1 to the artist " << l1 << " (Blender " << a.blender_l1 << ")\n";
             if (influences == 4) {
-                EXPECT_LT(l1, a.blender_l1);
+                if (a.today == 0.0) EXPECT_LT(l1, a.blender_l1);
+                else EXPECT_LT(l1, a.today + 0.01) << "worse than today's figure";
             }
             for (const PieceReport& p : report.pieces) EXPECT_EQ(p.method, "heat") << p.reason;
         }
     }
 }
 
-TEST(SkinWeights, MakehumanTiming) {
+// The timing lives in tests/bench/weights_bench.cpp; here, the subdivided body's weights are valid.
+TEST(SkinWeights, MakehumanSubdividedWeightsAreValid) {
     RS_REQUIRE_SHARED_ASSET(obj, "makehuman_body.obj");
     const std::vector<Bone> bones = load_skeleton_bones(test::shared_asset("makehuman_body.skel.json"));
     ASSERT_EQ(bones.size(), 163u);
     for (int levels : {0, 1}) {
         const Mesh m = makehuman(obj, levels);
         WeightReport report;
-        const auto t0 = std::chrono::steady_clock::now();
         const SkinWeights w = weights(m, bones, &report);
-        const double ms = ms_since(t0);
         expect_valid(w, m.vertex_count(), 4, bones);
-        std::cout << "makehuman_body, Catmull-Clark x" << levels << " (" << m.vertex_count() << " vertices, 163 bones): " << ms << " ms (";
-        for (const auto& [stage, t] : report.timings_ms) std::cout << " " << stage << " " << t;
-        std::cout << " )\n";
-        EXPECT_LT(ms, 10000.0);  // the goal is 1 s for the subdivided mesh; see the output
+        for (const PieceReport& p : report.pieces) EXPECT_EQ(p.method, "heat") << p.reason;
     }
+}
+
+// The score fails closed: an empty or short artist file used to score 0.0, a perfect match.
+TEST(SkinWeights, MeanL1RefusesEmptyAndMismatchedReferences) {
+    using Dense = std::vector<std::vector<std::pair<std::string, float>>>;
+    const Dense ours = {{{"a", 1.0f}}, {{"a", 0.5f}, {"b", 0.5f}}, {{"b", 1.0f}}};
+    EXPECT_THROW(mean_l1_distance(ours, Dense{}), std::invalid_argument);                 // empty
+    EXPECT_THROW(mean_l1_distance(ours, Dense(ours.begin(), ours.end() - 1)), std::invalid_argument);  // short
+    EXPECT_THROW(mean_l1_distance(ours, Dense(3)), std::invalid_argument);                // weights no vertex
+    const Dense reference = {{{"a", 1.0f}}, {{"a", 1.0f}}, {}};  // the last vertex unweighted: left out
+    EXPECT_NEAR(mean_l1_distance(ours, reference), (0.0 + 1.0) / 2.0, 1e-9);
 }

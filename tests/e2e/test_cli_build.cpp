@@ -43,7 +43,7 @@ TEST(CliBuild, ReportHasJointsControlsModulesChecksTimings) {
     EXPECT_EQ(modules, (std::set<std::string>{"C_root", "C_spine", "C_neck", "L_arm", "R_arm", "L_hand", "R_hand", "L_leg", "R_leg"}));
     EXPECT_TRUE(j["checks"].is_array());
     for (const char* stage : {"load", "checks", "skeleton", "modules", "build"}) EXPECT_TRUE(j["timings_ms"].contains(stage)) << stage;
-    EXPECT_LT(j["timings_ms"]["build"].get<double>(), 1000.0);  // a sanity bound, not a benchmark
+    for (const auto& [stage, ms] : j["timings_ms"].items()) EXPECT_GE(ms.get<double>(), 0.0) << stage;  // speed: tests/bench/rig_bench
     EXPECT_EQ(load_project(dir + "/b.rig.json").widgets.size(), 76u);
 }
 

@@ -2,10 +2,13 @@
 #include "core/base/json_util.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene.h"
+#include "core/skin/heat_weights.h"
+#include "core/skin/weights_files.h"
 #include "support/test_support.h"
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 using namespace rs;
 
@@ -20,7 +23,18 @@ TEST(CliWeights, WeightsEveryVertexForASharedSkeleton) {
     const json s = parse_json(test::read_file(skel), skel);
     ASSERT_EQ(w["bones"].size(), s["joints"].size());
     EXPECT_EQ(w["vertex_order"], "original");
-    ASSERT_EQ(w["weights"].size(), load_mesh(mesh).vertex_count());
+    const Mesh m = load_mesh(mesh);
+    ASSERT_EQ(w["weights"].size(), m.vertex_count());
+    // The very weights the library call gives, vertex by vertex and bone by bone.
+    const SkinWeights expected = compute_skin_weights(m, load_skeleton_bones(skel));
+    for (size_t v = 0; v < m.vertex_count(); ++v) {
+        std::map<int, double> file, lib;
+        for (const json& pair : w["weights"][v]) file[pair[0].get<int>()] += pair[1].get<double>();
+        for (int k = 0; k < expected.slots; ++k)
+            if (expected.weights[v * expected.slots + k] > 0.0f) lib[expected.bones[v * expected.slots + k]] += expected.weights[v * expected.slots + k];
+        ASSERT_EQ(file.size(), lib.size()) << "vertex " << v;
+        for (const auto& [bone, weight] : lib) ASSERT_NEAR(file[bone], weight, 1e-6) << "vertex " << v << " bone " << bone;
+    }
     for (const json& v : w["weights"]) {
         ASSERT_GE(v.size(), 1u);
         ASSERT_LE(v.size(), 4u);

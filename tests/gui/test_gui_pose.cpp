@@ -75,7 +75,8 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     s.move({kW / 2.0f, 60.0f});
     s.press("ctrl+s");  // a new project: Save As offers MESH_STEM.rig.json; Enter accepts
     s.press("Return");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved ").has_value());
+    // The project's own line: "Saved " alone would match the pose line above and not wait.
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved " + dir + "/hero.rig.json").has_value());
     s.quit();
 
     // The saved pose: the foot went straight up along its Y, with 30 degrees of roll.

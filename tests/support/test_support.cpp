@@ -1,5 +1,6 @@
 #include "support/test_support.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,21 @@ namespace rs::test {
 std::string shared_asset(const std::string& name) {
     const fs::path p = fs::path(RIGSTUDIO_SHARED_ASSETS) / name;
     return fs::exists(p) ? p.string() : std::string();
+}
+
+std::vector<SharedCharacter> shared_characters() {
+    std::vector<SharedCharacter> out;
+    const fs::path dir(RIGSTUDIO_SHARED_ASSETS);
+    if (!fs::is_directory(dir)) return out;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string ext = e.path().extension().string();
+        if (!e.is_regular_file() || (ext != ".glb" && ext != ".obj")) continue;
+        SharedCharacter c{e.path().filename().string(), e.path().string()};
+        if (c.name == "spot.obj") c.front = "-Z";  // ../shared/assets/README.md: "faces -Z"
+        out.push_back(c);
+    }
+    std::sort(out.begin(), out.end(), [](const SharedCharacter& a, const SharedCharacter& b) { return a.name < b.name; });
+    return out;
 }
 
 namespace {

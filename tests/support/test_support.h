@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace rs::test {
 
@@ -14,6 +15,15 @@ std::string shared_asset(const std::string& name);
 #define RS_REQUIRE_SHARED_ASSET(var, name)                                                      \
     const std::string var = ::rs::test::shared_asset(name);                                     \
     if (var.empty()) GTEST_SKIP() << "../shared/assets/" << name << " is absent (fresh clone): skipped"
+
+// Every character mesh in ../shared/assets (.glb and .obj at its top level), sorted, with the
+// front axis its README gives (spot.obj faces -Z; the others +Z). Empty when ../shared is absent.
+struct SharedCharacter {
+    std::string name;  // file name, e.g. "Fox.glb"
+    std::string path;
+    std::string front = "+Z";
+};
+std::vector<SharedCharacter> shared_characters();
 
 std::string temp_dir();  // a fresh directory under /tmp, removed at exit
 std::string read_file(const std::string& path);
