@@ -6,7 +6,9 @@
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "core/rig/evaluate.h"
+#include "core/skin/joint_heat.h"
 #include "core/skin/rig_binding.h"
+#include "core/skin/rig_skinning.h"
 #include "render/gl_context.h"
 #include "render/offscreen.h"
 
@@ -49,19 +51,14 @@ int command_render(const std::vector<std::string>& argv) {
             if (args.has("--pose")) {  // the mesh skinned on the GPU into the pose
                 const SkinWeights w = bind_skin(scene.mesh, rig->skeleton);
                 renderer.set_skin(w);
-                const std::vector<glm::mat4> inverse_bind = inverse_bind_matrices(rig->skeleton);
-                for (size_t j = 0; j < inverse_bind.size(); ++j) skin.push_back(joint_world(*rig, state, int(j)) * inverse_bind[j]);
+                skin = rig_skinning_matrices(*rig, state);
                 draw.skin_matrices = &skin;
             }
             if (args.has("--heat")) {  // one joint's skin weights as a heat map on the opaque mesh
                 const int joint = rig->skeleton.find(args.get("--heat"));
                 if (joint < 0) throw InputError(args.positional[0], "the rig has no joint '" + args.get("--heat") + "'");
                 const SkinWeights w = bind_skin(scene.mesh, rig->skeleton);
-                std::vector<float> heat(w.vertex_count(), 0.0f);
-                for (size_t v = 0; v < heat.size(); ++v)
-                    for (int i = 0; i < w.slots; ++i)
-                        if (w.bones[v * w.slots + i] == joint) heat[v] += w.weights[v * w.slots + i];
-                renderer.set_heat(heat);
+                renderer.set_heat(joint_heat(w, joint));
                 draw.xray = false;
             }
             save_png(render_offscreen(renderer, scene.project.widgets, scene.bounds, camera, width, height, draw),

@@ -4,7 +4,7 @@
 #include "render/pose_thumbnail.h"
 
 #include "core/rig/evaluate.h"
-#include "core/skin/rig_binding.h"
+#include "core/skin/rig_skinning.h"
 #include "core/skin/skinning.h"
 #include "render/offscreen.h"
 
@@ -28,10 +28,7 @@ std::string render_pose_thumbnail(const Scene& scene, const Rig& rig, const RigP
     RigState state;
     state.resize(rig);
     evaluate(rig, pose, state);
-    const std::vector<glm::mat4> inverse_bind = inverse_bind_matrices(rig.skeleton);
-    std::vector<glm::mat4> world(inverse_bind.size()), matrices(inverse_bind.size());
-    for (size_t j = 0; j < world.size(); ++j) world[j] = joint_world(rig, state, int(j));
-    skinning_matrices(world, inverse_bind, matrices);
+    const std::vector<glm::mat4> matrices = rig_skinning_matrices(rig, state);
 
     const Mesh& mesh = scene.mesh;
     if (weights.vertex_count() != mesh.vertex_count())

@@ -8,6 +8,7 @@
 #include "core/export/gltf_mesh.h"
 #include "core/pose/named_pose.h"
 #include "core/rig/evaluate.h"
+#include "core/skin/rig_skinning.h"
 
 #include <cmath>
 #include <cstdio>
@@ -45,7 +46,7 @@ std::vector<glm::mat4> posed_world(const Rig& rig, const RigPose& pose) {
     state.resize(rig);
     evaluate(rig, pose, state);
     std::vector<glm::mat4> world(rig.skeleton.joints.size());
-    for (size_t j = 0; j < world.size(); ++j) world[j] = joint_world(rig, state, int(j));
+    joint_worlds(rig, state, world);
     return world;
 }
 
