@@ -22,7 +22,11 @@ endfunction()
 
 # Unit tests of core, one file per module.
 rs_test(core rs_core GLOBS core/*.cpp)
-# Editor logic (undo, picking, dragging, saving, background weights) without a window.
+# The document (what the editor edits: undo, saving, the rig, posing, the pose library, the
+# background weights, the export, revisions) with no display: it links rs_core only.
+rs_test(document rs_core GLOBS document/*.cpp)
+# The view over it: picking and dragging widgets and controls, the manipulators, the picker
+# layout, and the export window drawn headless with ImGui.
 rs_test(ui rs_ui GLOBS ui/*.cpp)
 # GL tests under Xvfb: the real binary or the renderer in-process draws off-screen; pixels are checked.
 rs_test(gl rs_ui GLOBS gl/*.cpp NEEDS_APP)

@@ -30,34 +30,33 @@ glm::vec3 toward_eye(const Camera& camera, const glm::vec3& p) { return glm::nor
 
 }  // namespace
 
-ManipulatorMode Manipulator::shown_mode(const Editor& editor) const {
-    if (!editor.rig || !editor.rig_mode || editor.selected_control < 0 || mode == ManipulatorMode::Select)
-        return ManipulatorMode::Select;
-    const RigControl& c = editor.rig->controls[editor.selected_control];
+ManipulatorMode Manipulator::shown_mode(const Document& doc) const {
+    if (!doc.rig_mode() || doc.active_control() < 0 || mode == ManipulatorMode::Select) return ManipulatorMode::Select;
+    const RigControl& c = doc.rig()->controls[doc.active_control()];
     if (mode == ManipulatorMode::Translate) return c.translate ? mode : c.rotate ? ManipulatorMode::Rotate : ManipulatorMode::Select;
     return c.rotate ? mode : c.translate ? ManipulatorMode::Translate : ManipulatorMode::Select;
 }
 
-glm::vec3 Manipulator::origin(const Editor& editor) const {
-    return glm::vec3(editor.rig_state.world[editor.rig->controls[editor.selected_control].node][3]);
+glm::vec3 Manipulator::origin(const Document& doc) const {
+    return glm::vec3(doc.rig_state().world[doc.rig()->controls[doc.active_control()].node][3]);
 }
 
-glm::mat3 Manipulator::axes(const Editor& editor) const {
+glm::mat3 Manipulator::axes(const Document& doc) const {
     if (space == ManipulatorSpace::World) return glm::mat3(1.0f);
-    const glm::mat4& w = editor.rig_state.world[editor.rig->controls[editor.selected_control].node];
+    const glm::mat4& w = doc.rig_state().world[doc.rig()->controls[doc.active_control()].node];
     return glm::mat3(glm::normalize(glm::vec3(w[0])), glm::normalize(glm::vec3(w[1])), glm::normalize(glm::vec3(w[2])));
 }
 
-glm::vec3 Manipulator::world_axis(const Editor& editor, const Camera& camera, int axis) const {
-    return axis < 3 ? axes(editor)[axis] : toward_eye(camera, origin(editor));
+glm::vec3 Manipulator::world_axis(const Document& doc, const Camera& camera, int axis) const {
+    return axis < 3 ? axes(doc)[axis] : toward_eye(camera, origin(doc));
 }
 
-std::vector<Manipulator::Handle> Manipulator::handles(const Editor& editor, const Camera& camera, int height) const {
-    const ManipulatorMode m = shown_mode(editor);
+std::vector<Manipulator::Handle> Manipulator::handles(const Document& doc, const Camera& camera, int height) const {
+    const ManipulatorMode m = shown_mode(doc);
     if (m == ManipulatorMode::Select) return {};
-    const glm::vec3 o = origin(editor);
+    const glm::vec3 o = origin(doc);
     const float len = kHandlePixels * camera.pixel_size_at(o, height);
-    const glm::mat3 a = axes(editor);
+    const glm::mat3 a = axes(doc);
     std::vector<Handle> out(4);
     for (int k = 0; k < 4; ++k) out[k].axis = k;
     if (m == ManipulatorMode::Translate) {
@@ -79,18 +78,18 @@ std::vector<Manipulator::Handle> Manipulator::handles(const Editor& editor, cons
     return out;
 }
 
-void Manipulator::overlay(const Editor& editor, const Camera& camera, int height, std::vector<OverlayLine>& out) const {
+void Manipulator::overlay(const Document& doc, const Camera& camera, int height, std::vector<OverlayLine>& out) const {
     out.clear();
-    for (const Handle& h : handles(editor, camera, height)) {
+    for (const Handle& h : handles(doc, camera, height)) {
         const bool hot = h.axis == (dragging() ? axis_ : hot_axis);
         for (size_t i = 0; i + 1 < h.segments.size(); i += 2) out.push_back({h.segments[i], h.segments[i + 1], hot ? kHot : kAxisColors[h.axis]});
     }
 }
 
-int Manipulator::hit(const Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height) const {
+int Manipulator::hit(const Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height) const {
     int best = -1;
     float best_d = kPickPixels;
-    for (const Handle& h : handles(editor, camera, height)) {
+    for (const Handle& h : handles(doc, camera, height)) {
         const float d = screen_distance(h.segments, camera, pixel, width, height);
         if (d <= best_d) {
             best = h.axis;
@@ -124,33 +123,34 @@ float Manipulator::screen_angle(const Camera& camera, glm::vec2 pixel, int width
     return std::atan2(-(pixel.y - c.y), pixel.x - c.x);
 }
 
-bool Manipulator::begin_drag(Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height) {
-    const int axis = hit(editor, camera, pixel, width, height);
+bool Manipulator::begin_drag(Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height) {
+    const int axis = hit(doc, camera, pixel, width, height);
     if (axis < 0) return false;
     axis_ = axis;
-    drag_mode_ = shown_mode(editor);
-    drag_origin_ = origin(editor);
-    drag_axis_ = world_axis(editor, camera, axis);
+    drag_mode_ = shown_mode(doc);
+    drag_origin_ = origin(doc);
+    drag_axis_ = world_axis(doc, camera, axis);
     start_param_ = axis_param(camera, pixel, width, height);
     start_point_ = plane_point(camera, pixel, width, height);
     last_angle_ = screen_angle(camera, pixel, width, height);
     turned_ = 0.0f;
     starts_.clear();
-    const Rig& rig = *editor.rig;
-    for (int c : editor.control_selection)
-        starts_.push_back({c, editor.pose.channels[c], control_space_rotation(rig, editor.pose, editor.rig_state, c)});
-    editor.begin_pose_edit();
+    const Rig& rig = *doc.rig();
+    for (int c : doc.control_selection())
+        starts_.push_back({c, doc.pose().channels[c], control_space_rotation(rig, doc.pose(), doc.rig_state(), c)});
+    doc.begin_pose_edit();
     return true;
 }
 
-void Manipulator::drag(Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height) {
+void Manipulator::drag(Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height) {
     if (!dragging()) return;
-    const Rig& rig = *editor.rig;
+    const Rig& rig = *doc.rig();
+    RigPose next = doc.pose();
     if (drag_mode_ == ManipulatorMode::Translate) {
         const glm::vec3 delta = axis_ < 3 ? drag_axis_ * (axis_param(camera, pixel, width, height) - start_param_)
                                           : plane_point(camera, pixel, width, height) - start_point_;
         for (const Start& s : starts_)
-            if (rig.controls[s.control].translate) editor.pose.channels[s.control].translate = translate_by(s.space, s.channels.translate, delta);
+            if (rig.controls[s.control].translate) next.channels[s.control].translate = translate_by(s.space, s.channels.translate, delta);
     } else {
         // Accumulate the turn frame to frame so it can pass half a turn; a positive turn about an
         // axis pointing at the eye is counter-clockwise on screen.
@@ -163,15 +163,15 @@ void Manipulator::drag(Editor& editor, const Camera& camera, glm::vec2 pixel, in
         const float degrees = glm::degrees(turned_) * sign;
         for (const Start& s : starts_)
             if (rig.controls[s.control].rotate)
-                editor.pose.channels[s.control].rotate = rotate_by(s.space, rig.controls[s.control], s.channels.rotate, drag_axis_, degrees);
+                next.channels[s.control].rotate = rotate_by(s.space, rig.controls[s.control], s.channels.rotate, drag_axis_, degrees);
     }
-    editor.pose_changed();
+    doc.edit_pose(next);
 }
 
-void Manipulator::end_drag(Editor& editor) {
+void Manipulator::end_drag(Document& doc) {
     if (!dragging()) return;
     axis_ = -1;
-    editor.end_pose_edit();
+    doc.end_pose_edit();
 }
 
 }  // namespace rs

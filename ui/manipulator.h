@@ -2,10 +2,10 @@
 // the control's local axes or the world's, a centre square that moves in the view plane, and
 // a view ring that turns about the view axis. Handles keep a constant size on screen and are
 // drawn over everything. A drag changes the channels of every selected control live; the
-// editor groups the drag into one undo step.
+// document groups the drag into one undo step.
 #pragma once
 #include "render/scene_renderer.h"
-#include "ui/editor.h"
+#include "core/document/document.h"
 
 #include <vector>
 
@@ -25,21 +25,21 @@ public:
     };
     // The mode shown for the active control: a control that only rotates shows the rotate
     // handles in translate mode, and the other way round; Select (or a switch) shows none.
-    ManipulatorMode shown_mode(const Editor& editor) const;
-    std::vector<Handle> handles(const Editor& editor, const Camera& camera, int height) const;
-    void overlay(const Editor& editor, const Camera& camera, int height, std::vector<OverlayLine>& out) const;
-    int hit(const Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height) const;  // handle axis or -1
+    ManipulatorMode shown_mode(const Document& doc) const;
+    std::vector<Handle> handles(const Document& doc, const Camera& camera, int height) const;
+    void overlay(const Document& doc, const Camera& camera, int height, std::vector<OverlayLine>& out) const;
+    int hit(const Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height) const;  // handle axis or -1
 
-    bool begin_drag(Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height);
-    void drag(Editor& editor, const Camera& camera, glm::vec2 pixel, int width, int height);
-    void end_drag(Editor& editor);
+    bool begin_drag(Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height);
+    void drag(Document& doc, const Camera& camera, glm::vec2 pixel, int width, int height);
+    void end_drag(Document& doc);
     bool dragging() const { return axis_ >= 0; }
     int hot_axis = -1;  // under the cursor (highlighted)
 
 private:
-    glm::vec3 origin(const Editor& editor) const;
-    glm::mat3 axes(const Editor& editor) const;  // columns: the handle axes, unit length
-    glm::vec3 world_axis(const Editor& editor, const Camera& camera, int axis) const;
+    glm::vec3 origin(const Document& doc) const;
+    glm::mat3 axes(const Document& doc) const;  // columns: the handle axes, unit length
+    glm::vec3 world_axis(const Document& doc, const Camera& camera, int axis) const;
     float axis_param(const Camera& camera, glm::vec2 pixel, int width, int height) const;
     glm::vec3 plane_point(const Camera& camera, glm::vec2 pixel, int width, int height) const;
     float screen_angle(const Camera& camera, glm::vec2 pixel, int width, int height) const;

@@ -15,47 +15,48 @@
 
 namespace rs {
 
-void draw_main_menu(Editor& editor, ViewportState& state) {
+void draw_main_menu(Document& doc, ViewState& view) {
     if (!ImGui::BeginMainMenuBar()) return;
     const bool file_open = ImGui::BeginMenu("File");
     test_hook_item("menu:File");
     if (file_open) {
-        if (ImGui::MenuItem("Open...", "Ctrl+O")) state.request_open = true;
-        if (ImGui::MenuItem("Save", "Ctrl+S") && !editor.save()) state.request_save_as = true;
-        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) state.request_save_as = true;
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) view.request_open = true;
+        if (ImGui::MenuItem("Save", "Ctrl+S") && !doc.save()) view.request_save_as = true;
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) view.request_save_as = true;
         ImGui::Separator();
-        draw_export_menu_items(editor);
+        draw_export_menu_items(doc, view.export_window);
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit", "Ctrl+Q")) state.request_quit = true;
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) view.request_quit = true;
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
-        if (ImGui::MenuItem("Undo", "Ctrl+Z")) editor.undo();
-        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z")) editor.redo();
+        if (ImGui::MenuItem("Undo", "Ctrl+Z")) doc.undo();
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z")) doc.redo();
         ImGui::Separator();
-        if (ImGui::MenuItem("Mirror left to right", "M")) editor.mirror_now(Side::Left);
-        if (ImGui::MenuItem("Mirror right to left")) editor.mirror_now(Side::Right);
+        if (ImGui::MenuItem("Mirror left to right", "M")) doc.mirror_now(Side::Left);
+        if (ImGui::MenuItem("Mirror right to left")) doc.mirror_now(Side::Right);
         ImGui::EndMenu();
     }
-    if (editor.rig_mode && editor.rig && ImGui::BeginMenu("Pose")) {
-        if (ImGui::MenuItem("Reset selected", "R")) editor.reset_selected_controls();
-        if (ImGui::MenuItem("Reset all", "Shift+R")) editor.reset_all_controls();
-        if (ImGui::MenuItem("Mirror pose", "M")) editor.mirror_current_pose();
-        if (ImGui::MenuItem("Switch IK/FK (matched)", "K")) editor.switch_ikfk();
+    if (doc.rig_mode() && ImGui::BeginMenu("Pose")) {
+        if (ImGui::MenuItem("Reset selected", "R")) doc.reset_selected_controls();
+        if (ImGui::MenuItem("Reset all", "Shift+R")) doc.reset_all_controls();
+        if (ImGui::MenuItem("Mirror pose", "M")) doc.mirror_current_pose();
+        if (ImGui::MenuItem("Switch IK/FK (matched)", "K")) doc.switch_ikfk();
         ImGui::Separator();
-        if (ImGui::MenuItem("Import pose or project...")) state.request_import_pose = true;
-        if (ImGui::MenuItem("Export pose...")) state.request_export_pose = true;
+        if (ImGui::MenuItem("Import pose or project...")) view.request_import_pose = true;
+        if (ImGui::MenuItem("Export pose...")) view.request_export_pose = true;
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        ImGui::MenuItem("Picker", nullptr, &state.show_picker);
-        ImGui::MenuItem("X-ray", "X", &editor.scene.project.options.xray);
-        if (ImGui::MenuItem("Front", "1")) editor.set_view(View::Front);
-        if (ImGui::MenuItem("Side", "3")) editor.set_view(View::Side);
-        if (ImGui::MenuItem("Top", "7")) editor.set_view(View::Top);
-        if (ImGui::MenuItem("Perspective", "5")) editor.set_view(View::Persp);
-        if (ImGui::MenuItem("Frame all", "A")) editor.frame_all();
-        if (ImGui::MenuItem("Frame selected", "F")) editor.frame_selected();
+        ImGui::MenuItem("Picker", nullptr, &view.show_picker);
+        bool xray = doc.scene().project.options.xray;
+        if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
+        if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
+        if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
+        if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);
+        if (ImGui::MenuItem("Perspective", "5")) view.set_view(View::Persp, doc);
+        if (ImGui::MenuItem("Frame all", "A")) view.frame_all(doc);
+        if (ImGui::MenuItem("Frame selected", "F")) view.frame_selected(doc);
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -63,18 +64,18 @@ void draw_main_menu(Editor& editor, ViewportState& state) {
 
 namespace {
 
-void draw_mirror_options(Editor& editor) {
-    WidgetSet& set = editor.scene.project.widgets;
-    bool mirror = set.mirror.enabled;
-    if (ImGui::Checkbox("Mirror left to right (live)", &mirror)) editor.set_mirror(mirror);
-    ImGui::Checkbox("Keep centre widgets on X = 0", &set.mirror.centre_on_plane);
-    if (ImGui::Button("Mirror now L > R")) editor.mirror_now(Side::Left);
+void draw_mirror_options(Document& doc) {
+    const WidgetSet& set = doc.widgets();
+    bool mirror = set.mirror.enabled, centre = set.mirror.centre_on_plane;
+    if (ImGui::Checkbox("Mirror left to right (live)", &mirror)) doc.set_mirror(mirror);
+    if (ImGui::Checkbox("Keep centre widgets on X = 0", &centre)) doc.set_centre_on_plane(centre);
+    if (ImGui::Button("Mirror now L > R")) doc.mirror_now(Side::Left);
     ImGui::SameLine();
-    if (ImGui::Button("Mirror now R > L")) editor.mirror_now(Side::Right);
+    if (ImGui::Button("Mirror now R > L")) doc.mirror_now(Side::Right);
 }
 
-void draw_widget_list(Editor& editor) {
-    WidgetSet& set = editor.scene.project.widgets;
+void draw_widget_list(const Document& doc, ViewState& view) {
+    const WidgetSet& set = doc.widgets();
     std::map<std::string, std::vector<int>> by_module;  // sorted by module name
     for (size_t i = 0; i < set.size(); ++i) by_module[set.widgets[i].def.module].push_back(int(i));
     ImGui::BeginChild("widget_list", ImVec2(0, -320), true);
@@ -83,40 +84,40 @@ void draw_widget_list(Editor& editor) {
         for (int i : members) {
             const Widget& w = set.widgets[i];
             const std::string label = w.def.name + (w.def.pivot_only ? "  (pivot)" : "");
-            if (ImGui::Selectable(label.c_str(), editor.selected == i)) editor.selected = i;
+            if (ImGui::Selectable(label.c_str(), view.selected_widget == i)) view.selected_widget = i;
         }
         ImGui::TreePop();
     }
     ImGui::EndChild();
 }
 
-void draw_selected(Editor& editor) {
-    WidgetSet& set = editor.scene.project.widgets;
-    if (editor.selected < 0 || editor.selected >= int(set.size())) {
+void draw_selected(Document& doc, const ViewState& view) {
+    const WidgetSet& set = doc.widgets();
+    if (view.selected_widget < 0 || view.selected_widget >= int(set.size())) {
         ImGui::TextDisabled("Click a widget to select it.");
         return;
     }
-    const Widget& w = set.widgets[editor.selected];
+    const Widget& w = set.widgets[view.selected_widget];
     ImGui::Text("%s", w.def.name.c_str());
     glm::vec3 p = w.position;
-    const float speed = std::max(editor.scene.bounds.size().y, 1e-3f) * 0.002f;
+    const float speed = std::max(doc.scene().bounds.size().y, 1e-3f) * 0.002f;
     if (ImGui::DragFloat3("position", &p.x, speed, 0.0f, 0.0f, "%.4f")) {
-        editor.begin_edit();
-        editor.move_widget(editor.selected, p);
+        doc.begin_edit();
+        doc.move_widget(view.selected_widget, p);
     }
-    if (ImGui::IsItemDeactivatedAfterEdit()) editor.end_edit();
+    if (ImGui::IsItemDeactivatedAfterEdit()) doc.end_edit();
 }
 
-void draw_add_part(Editor& editor) {
+void draw_add_part(Document& doc, const ViewState& view) {
     static int choice = 0;
     static char tag[32] = "extra";
     static const char* parts[] = {"arm", "leg", "hand", "finger", "spine", "neck_head", "tail", "quad_front_leg", "quad_hind_leg"};
     ImGui::Combo("part", &choice, parts, IM_ARRAYSIZE(parts));
     ImGui::InputText("name tag", tag, sizeof tag);
-    const WidgetSet& set = editor.scene.project.widgets;
-    const bool has_parent = editor.selected >= 0 && editor.selected < int(set.size());
+    const WidgetSet& set = doc.widgets();
+    const bool has_parent = view.selected_widget >= 0 && view.selected_widget < int(set.size());
     if (!has_parent) ImGui::BeginDisabled();
-    if (ImGui::Button("Add part under selected")) editor.add_part(parts[choice], set.widgets[editor.selected].def.name, tag);
+    if (ImGui::Button("Add part under selected")) doc.add_part(parts[choice], set.widgets[view.selected_widget].def.name, tag);
     if (!has_parent) ImGui::EndDisabled();
 }
 
@@ -125,20 +126,20 @@ void draw_add_part(Editor& editor) {
 namespace {
 
 // The guide checks next to the widgets they concern, each with its fix; a click selects it.
-void draw_checks(Editor& editor) {
-    if (editor.checks.empty()) {
+void draw_checks(const Document& doc, ViewState& view) {
+    if (doc.checks().empty()) {
         ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1.0f), "Guide checks: all clear");
         return;
     }
-    if (!ImGui::CollapsingHeader(("Guide checks (" + std::to_string(editor.checks.size()) + ")").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+    if (!ImGui::CollapsingHeader(("Guide checks (" + std::to_string(doc.checks().size()) + ")").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
         return;
     ImGui::BeginChild("checks", ImVec2(0, 110), true);
-    for (size_t i = 0; i < editor.checks.size(); ++i) {
-        const GuideIssue& g = editor.checks[i];
+    for (size_t i = 0; i < doc.checks().size(); ++i) {
+        const GuideIssue& g = doc.checks()[i];
         const ImVec4 color = g.severity == GuideSeverity::Error ? ImVec4(1, 0.4f, 0.35f, 1) : ImVec4(1, 0.8f, 0.3f, 1);
         ImGui::PushStyleColor(ImGuiCol_Text, color);
         ImGui::PushID(int(i));
-        if (ImGui::Selectable(g.message.c_str())) editor.selected = editor.scene.project.widgets.find(g.widget);
+        if (ImGui::Selectable(g.message.c_str())) view.selected_widget = doc.widgets().find(g.widget);
         ImGui::PopID();
         ImGui::PopStyleColor();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.fix.c_str());
@@ -146,73 +147,65 @@ void draw_checks(Editor& editor) {
     ImGui::EndChild();
 }
 
-void draw_weights_status(Editor& editor) {
-    if (editor.weights_job) {
-        ImGui::ProgressBar(editor.weights_job->progress.load(), ImVec2(-70, 0), "skin weights");
+void draw_weights_status(Document& doc) {
+    if (const WeightsJob* job = doc.weights_job()) {
+        ImGui::ProgressBar(job->progress(), ImVec2(-70, 0), "skin weights");
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) editor.cancel_weights();
-    } else if (editor.weights) {
+        if (ImGui::Button("Cancel")) doc.cancel_weights();
+    } else if (doc.weights()) {
         ImGui::TextColored(ImVec4(0.5f, 0.85f, 0.5f, 1.0f), "Skin weights: ready");
-        bool dqs = editor.dual_quaternion;
-        if (ImGui::Checkbox("Dual-quaternion skinning", &dqs)) {
-            editor.dual_quaternion = dqs;
-            editor.pose_changed();
-            if (!dqs) {  // back to the GPU's linear blend over the rest mesh
-                editor.skinned_positions = editor.scene.mesh.positions;
-                editor.skinned_normals = editor.scene.mesh.normals;
-                editor.vertices_changed = true;
-            }
-        }
+        bool dqs = doc.dual_quaternion();
+        if (ImGui::Checkbox("Dual-quaternion skinning", &dqs)) doc.set_dual_quaternion(dqs);
     } else if (ImGui::Button("Compute skin weights")) {
-        editor.start_weights();
+        doc.start_weights();
     }
 }
 
-void draw_rig_summary(Editor& editor, bool show_picker) {
-    const Rig& rig = *editor.rig;
+void draw_rig_summary(Document& doc, ViewState& view) {
+    const Rig& rig = *doc.rig();
     ImGui::Text("Rig: %zu joints, %zu controls", rig.skeleton.joints.size(), rig.controls.size());
-    draw_weights_status(editor);
-    draw_outliner(editor, show_picker ? 0.4f : 1.0f);
-    if (!show_picker) return;
+    draw_weights_status(doc);
+    draw_outliner(doc, view.show_picker ? 0.4f : 1.0f);
+    if (!view.show_picker) return;
     ImGui::TextDisabled("PICKER");
     ImGui::BeginChild("picker", ImVec2(0, 0), true);
-    draw_picker(editor);
+    draw_picker(doc, view);
     ImGui::EndChild();
 }
 
 }  // namespace
 
-void draw_widget_panel(Editor& editor, const ViewportState& state) {
+void draw_widget_panel(Document& doc, ViewState& view) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y));
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, vp->WorkSize.y - 26.0f));
     ImGui::Begin("Widgets", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    if (editor.rig_mode && editor.rig) {
-        if (ImGui::Button("Edit Widgets (Tab)", ImVec2(-1, 0))) editor.edit_widgets();
-        if (ImGui::Button("Rebuild Rig (B)", ImVec2(-1, 0))) editor.build_rig();
-        draw_rig_summary(editor, state.show_picker);
+    if (doc.rig_mode()) {
+        if (ImGui::Button("Edit Widgets (Tab)", ImVec2(-1, 0))) doc.edit_widgets();
+        if (ImGui::Button("Rebuild Rig (B)", ImVec2(-1, 0))) doc.build_rig();
+        draw_rig_summary(doc, view);
         ImGui::End();
         return;
     }
-    if (ImGui::Button("Build Rig (B)", ImVec2(-1, 0))) editor.build_rig();
-    ImGui::Text("Template: %s  (%zu widgets)", editor.scene.project.template_name.c_str(), editor.scene.project.widgets.size());
-    draw_mirror_options(editor);
+    if (ImGui::Button("Build Rig (B)", ImVec2(-1, 0))) doc.build_rig();
+    ImGui::Text("Template: %s  (%zu widgets)", doc.scene().project.template_name.c_str(), doc.widgets().size());
+    draw_mirror_options(doc);
     ImGui::Separator();
-    draw_widget_list(editor);
-    draw_checks(editor);
-    draw_selected(editor);
+    draw_widget_list(doc, view);
+    draw_checks(doc, view);
+    draw_selected(doc, view);
     ImGui::Separator();
-    draw_add_part(editor);
+    draw_add_part(doc, view);
     ImGui::End();
 }
 
-void draw_status_bar(const Editor& editor) {
+void draw_status_bar(const Document& doc) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - 26.0f));
     ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x, 26.0f));
     ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
-    const ImVec4 color = editor.status_is_error ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f) : ImVec4(0.8f, 0.8f, 0.8f, 1.0f);
-    ImGui::TextColored(color, "%s%s", editor.dirty ? "* " : "", editor.status.c_str());
+    const ImVec4 color = doc.status_is_error() ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f) : ImVec4(0.8f, 0.8f, 0.8f, 1.0f);
+    ImGui::TextColored(color, "%s%s", doc.dirty() ? "* " : "", doc.status().c_str());
     ImGui::End();
 }
 
@@ -240,16 +233,15 @@ bool path_dialog(const char* title, bool& request, char* buffer, size_t size, co
 }
 }  // namespace
 
-void draw_file_dialogs(Editor& editor, ViewportState& state) {
-    static char save_path[1024], open_path[1024], pose_in[1024], pose_out[1024];
-    if (path_dialog("Import a pose file, or another character's project", state.request_import_pose, pose_in, sizeof pose_in, ""))
-        editor.import_poses(pose_in);
-    if (path_dialog("Export the pose as", state.request_export_pose, pose_out, sizeof pose_out, "pose.json"))
-        editor.export_pose(pose_out);
-    if (path_dialog("Save project as", state.request_save_as, save_path, sizeof save_path, editor.suggested_save_path()))
-        editor.save_as(save_path);
-    if (path_dialog("Open mesh or project", state.request_open, open_path, sizeof open_path, editor.scene.project.mesh_path))
-        editor.open(open_path);
+void draw_file_dialogs(Document& doc, ViewState& view) {
+    if (path_dialog("Import a pose file, or another character's project", view.request_import_pose, view.pose_in, sizeof view.pose_in, ""))
+        doc.import_poses(view.pose_in);
+    if (path_dialog("Export the pose as", view.request_export_pose, view.pose_out, sizeof view.pose_out, "pose.json"))
+        doc.export_pose(view.pose_out);
+    if (path_dialog("Save project as", view.request_save_as, view.save_path, sizeof view.save_path, doc.suggested_save_path()))
+        doc.save_as(view.save_path);
+    if (path_dialog("Open mesh or project", view.request_open, view.open_path, sizeof view.open_path, doc.scene().project.mesh_path))
+        doc.open(view.open_path);
 }
 
 }  // namespace rs

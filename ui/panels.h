@@ -1,15 +1,16 @@
-// The Dear ImGui panels: thin functions over the editor's state that issue its commands.
+// The Dear ImGui panels: thin functions over the document's state that issue its commands,
+// with the view's own state beside it.
 #pragma once
-#include "ui/editor.h"
-#include "ui/viewport_input.h"
+#include "core/document/document.h"
+#include "ui/view_state.h"
 
 namespace rs {
 
 inline constexpr float kPanelWidth = 310.0f;  // the widget panel on the left
 
-void draw_main_menu(Editor& editor, ViewportState& state);
-void draw_widget_panel(Editor& editor, const ViewportState& state);  // widgets, or the rig (outliner, picker)
-void draw_status_bar(const Editor& editor);
-void draw_file_dialogs(Editor& editor, ViewportState& state);
+void draw_main_menu(Document& doc, ViewState& view);
+void draw_widget_panel(Document& doc, ViewState& view);  // widgets, or the rig (outliner, picker)
+void draw_status_bar(const Document& doc);
+void draw_file_dialogs(Document& doc, ViewState& view);
 
 }  // namespace rs

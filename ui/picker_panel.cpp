@@ -31,21 +31,15 @@ void draw_button(ImDrawList* dl, ImVec2 c, float r, ControlShape shape, ImU32 fi
     }
 }
 
-struct PickerCache {
-    int generation = -1;
-    PickerLayout layout;
-};
-
 }  // namespace
 
-void draw_picker(Editor& editor) {
-    if (!editor.rig) return;
-    static PickerCache cache;
-    if (cache.generation != editor.rig_generation) {
-        cache.layout = make_picker_layout(*editor.rig);
-        cache.generation = editor.rig_generation;
+void draw_picker(Document& doc, ViewState& view) {
+    if (!doc.rig()) return;
+    if (view.picker_rig != doc.revisions().rig) {
+        view.picker_layout = make_picker_layout(*doc.rig());
+        view.picker_rig = doc.revisions().rig;
     }
-    const PickerLayout& layout = cache.layout;
+    const PickerLayout& layout = view.picker_layout;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float scale = std::max(0.2f, std::min(avail.x / layout.canvas.x, avail.y / layout.canvas.y));
     // Centred in the space it has.
@@ -59,19 +53,19 @@ void draw_picker(Editor& editor) {
     if (ImGui::IsItemClicked(0)) {
         const ImGuiIO& io = ImGui::GetIO();
         const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
-        if (under >= 0 || mode == SelectMode::Replace) editor.select_control(under, mode);
+        if (under >= 0 || mode == SelectMode::Replace) doc.select_control(under, mode);
     }
 
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (const glm::vec4& r : layout.insets)
         dl->AddRect(to_screen({r.x, r.y}), to_screen({r.x + r.z, r.y + r.w}), IM_COL32(90, 90, 100, 255), 4.0f);
-    const Rig& rig = *editor.rig;
-    const std::vector<int>& sel = editor.control_selection;
+    const Rig& rig = *doc.rig();
+    const std::vector<int>& sel = doc.control_selection();
     for (const PickerButton& b : layout.buttons) {
         const RigControl& c = rig.controls[b.control];
         const bool selected = std::find(sel.begin(), sel.end(), b.control) != sel.end();
         const ImU32 fill = to_u32(selected ? control_colors::selected : control_color(c, false));
-        const ImU32 outline = b.control == under || b.control == editor.selected_control ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 20, 255);
+        const ImU32 outline = b.control == under || b.control == doc.active_control() ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 20, 255);
         const ImVec2 p = to_screen(b.center);
         draw_button(dl, p, b.radius * scale, c.shape, fill, outline);
         if (test_hooks_enabled()) {

@@ -2,15 +2,15 @@
 // control's channels and attributes, within their ranges, and the matched IK/FK switch) and
 // the pose library (thumbnails; apply, apply mirrored, blend in, save, import, export).
 #pragma once
-#include "ui/editor.h"
+#include "core/document/document.h"
 #include "ui/thumbnail_textures.h"
-#include "ui/viewport_input.h"
+#include "ui/view_state.h"
 
 namespace rs {
 
 inline constexpr float kRigPanelWidth = 300.0f;  // the channel box and poses, on the right
 
-void draw_outliner(Editor& editor, float height_fraction);  // of the space left in the window
-void draw_rig_side_panel(Editor& editor, ViewportState& state, ThumbnailTextures& thumbnails);
+void draw_outliner(Document& doc, float height_fraction);  // of the space left in the window
+void draw_rig_side_panel(Document& doc, ViewState& view, ThumbnailTextures& thumbnails);
 
 }  // namespace rs

@@ -1,4 +1,4 @@
-#include "ui/undo_stack.h"
+#include "core/document/undo_stack.h"
 
 namespace rs {
 

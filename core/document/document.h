@@ -1,0 +1,174 @@
+// What the editor edits, with no display: the open scene (project, mesh, widgets), the guide
+// checks, the built rig with its pose, evaluated state and control selection, the skin weights
+// and their background job, and the undo history of the widgets and of the pose. Every command
+// the app's panels, keys and mouse issue is a method here, so a test can do all of it.
+//
+// Views never get a "changed" flag to clear: each piece of derived data has a revision counter
+// that grows when it changes, and a view (the renderer's GPU buffers, the picker's layout, the
+// export window's plan) redoes its work when a revision differs from the one it last used.
+#pragma once
+#include "core/document/undo_stack.h"
+#include "core/pose/pick_walk.h"
+#include "core/project/scene.h"
+#include "core/rig/guide_checks.h"
+#include "core/rig/rig.h"
+#include "core/skin/weights_job.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rs {
+
+enum class SelectMode { Replace, Add, Toggle };  // click, Shift+click, Ctrl+click
+
+struct Revisions {
+    uint64_t mesh = 0;     // the scene's mesh (each open)
+    uint64_t weights = 0;  // the skin weights (arrived or dropped)
+    uint64_t pose = 0;     // the evaluated pose: rig state and skinning matrices
+    uint64_t skinned = 0;  // the CPU-skinned vertices (dual quaternions, or the rest mesh)
+    uint64_t heat = 0;     // the heat map shown (its joint, the mode, the weights)
+    uint64_t rig = 0;      // the built rig (each build)
+};
+
+class Document {
+public:
+    Document() = default;
+    Document(const Document&) = delete;
+    Document& operator=(const Document&) = delete;
+
+    // ---- the scene and its files ----
+    // Opens a mesh or project; on failure keeps the current scene and reports the error. A
+    // project saved while posing reopens posed (the rig is rebuilt and given its pose).
+    bool open(const std::string& path, const OpenOptions& options = {});
+    bool save();                              // to the project path; false if it has none
+    bool save_as(const std::string& path);    // ".rig.json" is added when missing
+    std::string suggested_save_path() const;  // next to the mesh, MESH_STEM.rig.json
+    void autosave();                          // to autosave_path() when there are unsaved edits
+    static std::string autosave_path();       // $XDG_STATE_HOME/rigstudio/autosave.rig.json
+
+    const Scene& scene() const { return scene_; }
+    const WidgetSet& widgets() const { return scene_.project.widgets; }
+    bool dirty() const { return dirty_; }
+
+    // ---- widgets (a drag is one undo step however many moves it makes) ----
+    void begin_edit();
+    void move_widget(int index, const glm::vec3& position);  // mirrored as the options say
+    void end_edit();
+    void set_widget_position(int index, const glm::vec3& position);  // one step
+    void mirror_now(Side from);
+    void set_mirror(bool enabled);
+    void set_centre_on_plane(bool keep);
+    void add_part(const std::string& part_template, const std::string& parent, const std::string& tag);
+    void set_xray(bool xray);                // a project option
+    void update_checks();                    // after widgets moved (cheap: the mesh context is kept)
+    const std::vector<GuideIssue>& checks() const { return checks_; }
+    void undo();  // the pose in rig mode, the widgets otherwise
+    void redo();
+
+    // ---- the rig ----
+    bool build_rig();     // from the current widgets; shows the rig and starts the weights
+    void edit_widgets();  // back to the widgets, positions kept
+    void show_rig();      // back to the built rig without rebuilding (Tab)
+    bool rig_mode() const { return rig_mode_ && rig_; }
+    const std::optional<Rig>& rig() const { return rig_; }
+    const RigPose& pose() const { return pose_; }
+    const RigState& rig_state() const { return rig_state_; }
+    const PickWalkTable& pick_walk_table() const { return pick_walk_table_; }
+
+    // ---- skin weights, computed off the caller's thread after each build ----
+    void start_weights();  // (re)computes them in the background
+    void cancel_weights(); // asks the job to stop; poll_weights reports it
+    void stop_weights();   // cancels and waits: no result (tests that do not need weights)
+    void poll_weights();   // once a frame: takes a finished result
+    const WeightsJob* weights_job() const { return weights_job_.get(); }
+    const std::optional<SkinWeights>& weights() const { return weights_; }
+
+    // ---- what the skin shows ----
+    void set_dual_quaternion(bool on);  // skin with DQS on the CPU instead of LBS on the GPU
+    bool dual_quaternion() const { return dual_quaternion_; }
+    void show_heat(int joint);          // the joint's weights as a heat map; -1 hides it
+    int heat_joint() const { return heat_joint_; }
+    std::vector<float> heat() const;    // per vertex, the heat map to draw (empty: none)
+    const std::vector<glm::mat4>& skin_matrices() const { return skin_matrices_; }  // per joint
+    const std::vector<glm::vec3>& skinned_positions() const { return skinned_positions_; }
+    const std::vector<glm::vec3>& skinned_normals() const { return skinned_normals_; }
+    const Revisions& revisions() const { return revisions_; }
+
+    // ---- posing: the control selection, which pose edits act on ----
+    void select_control(int control, SelectMode mode = SelectMode::Replace);  // -1 with Replace clears
+    void walk(WalkDirection direction);  // pick-walk from the active control (arrow keys)
+    const std::vector<int>& control_selection() const { return control_selection_; }  // the active one last
+    int active_control() const { return control_selection_.empty() ? -1 : control_selection_.back(); }
+    const RigModule* active_limb() const;  // the limb module of the active control, if any
+
+    // A drag or a field edit is one undo step however many changes it makes: edit_pose sets
+    // the pose live (and evaluates it), end_pose_edit records the step.
+    void begin_pose_edit();
+    void edit_pose(const RigPose& next);
+    void end_pose_edit();
+    void set_pose(const RigPose& next, const std::string& what);  // one step, reported
+    void reset_selected_controls();
+    void reset_all_controls();
+    bool switch_ikfk();  // the active control's limb to the other mode, matched
+    void mirror_current_pose();
+
+    // ---- the pose library ----
+    // Blends the library pose in by `weight` (0..1), mirrored if asked; with `selected_only`
+    // only the selected controls take it (a hand pose on one hand).
+    void apply_library_pose(int index, bool mirrored, float weight, bool selected_only = false);
+    void add_library_pose(const std::string& name, std::string thumbnail_png);  // the current pose
+    void delete_library_pose(int index);
+    bool import_poses(const std::string& path);  // a pose file, or another character's project (transferred)
+    bool export_pose(const std::string& path);   // the current pose as a pose file
+
+    // ---- messages: the status bar's last line, and every report since the app printed them ----
+    void report(const std::string& message, bool error = false);  // status and log
+    void show_status(const std::string& message);                 // status only
+    void log(const std::string& message);                         // log only
+    const std::string& status() const { return status_; }
+    bool status_is_error() const { return status_is_error_; }
+    std::vector<std::string> take_messages() { return std::exchange(messages_, {}); }
+
+private:
+    void widgets_edited();         // checks stale, unsaved
+    void pose_changed();           // evaluates the rig, the skinning matrices and the CPU skin
+    void show_rest_mesh();         // the CPU-skinned vertices back to the rest mesh
+    void capture_project_pose();   // the current pose into the project, by name
+    RigPose pose_from_names(const NamedPose& named);  // what of it the rig has (skipped names reported)
+    void library_changed();
+
+    Scene scene_;
+    bool dirty_ = false, autosaved_ = true;
+    std::string status_;
+    bool status_is_error_ = false;
+    std::vector<std::string> messages_;
+
+    UndoStack history_;
+    std::optional<WidgetSet> edit_start_;
+    std::optional<GuideContext> guide_context_;  // per mesh
+    WidgetSet defaults_;                         // the template as placed: its bend directions
+    std::vector<GuideIssue> checks_;
+    bool checks_dirty_ = true;
+
+    std::optional<Rig> rig_;
+    RigPose pose_;
+    RigState rig_state_;
+    bool rig_mode_ = false;
+    PickWalkTable pick_walk_table_;
+    std::vector<int> control_selection_;
+    PoseHistory pose_history_;
+    std::optional<RigPose> pose_edit_start_;
+
+    std::unique_ptr<WeightsJob> weights_job_;
+    std::optional<SkinWeights> weights_;
+    bool dual_quaternion_ = false;
+    int heat_joint_ = -1;
+    std::vector<glm::mat4> inverse_bind_, skin_matrices_;  // per joint; inverse binds per build
+    std::vector<glm::vec3> skinned_positions_, skinned_normals_;
+    Revisions revisions_;
+};
+
+}  // namespace rs
