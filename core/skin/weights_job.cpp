@@ -7,7 +7,10 @@
 namespace rs {
 
 WeightsJob::WeightsJob(const Mesh& mesh, Skeleton skeleton, WeightOptions options) {
-    options.progress = [this](float f) { progress_ = f; };
+    options.progress = [this, also = std::move(options.progress)](float f) {
+        progress_ = f;
+        if (also) also(f);
+    };
     options.cancel = &cancel_;
     thread_ = std::thread([this, &mesh, skeleton = std::move(skeleton), options] {
         try {

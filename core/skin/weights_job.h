@@ -22,8 +22,9 @@ public:
         bool cancelled = false;
     };
 
-    // Starts bind_skin(mesh, skeleton, options) on a new thread (options.progress and
-    // options.cancel are the job's own). `mesh` must outlive the job; the skeleton is copied.
+    // Starts bind_skin(mesh, skeleton, options) on a new thread. options.cancel is the job's
+    // own; options.progress, if set, is called too (from the worker threads). `mesh` must
+    // outlive the job; the skeleton is copied.
     WeightsJob(const Mesh& mesh, Skeleton skeleton, WeightOptions options = {});
     ~WeightsJob();
     WeightsJob(const WeightsJob&) = delete;
