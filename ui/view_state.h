@@ -1,0 +1,43 @@
+// What the ImGui side keeps of its own: the camera, the widget selection highlight, which
+// windows are open, the dialogs' and windows' fields, and per-rig layouts. Everything the
+// user edits lives in the Document; panels read it and call its commands.
+#pragma once
+#include "core/document/document.h"
+#include "render/camera.h"
+#include "ui/export_panel.h"
+#include "ui/picker_layout.h"
+
+#include <optional>
+#include <string>
+
+namespace rs {
+
+struct ViewState {
+    Camera camera;
+    int selected_widget = -1;  // highlighted, moved by the position fields, parent of Add part
+
+    // Requests from the menus and keys, handled where they can be (dialogs, GL for thumbnails).
+    bool request_save_as = false, request_open = false, request_quit = false;
+    bool request_import_pose = false, request_export_pose = false;
+    std::optional<std::string> request_save_pose;  // a name: the app renders the thumbnail and saves
+
+    bool show_picker = true;
+    char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
+    char pose_name[64] = "pose";  // the pose library's fields
+    float pose_blend = 50.0f;     // percent
+    bool pose_selected_only = false;
+    ExportWindow export_window;
+
+    uint64_t picker_rig = 0;  // the rig revision the picker layout was made for
+    PickerLayout picker_layout;
+    uint64_t framed_mesh = 0;  // the mesh revision the camera was framed on
+
+    // Once a frame: a newly opened mesh gets the perspective view framed on it and no
+    // selection; a widget selection past the widgets' end (after an undo) is dropped.
+    void follow(const Document& doc);
+    void frame_all(const Document& doc);
+    void frame_selected(const Document& doc);  // the active control in rig mode, else the widget
+    void set_view(View view, const Document& doc);
+};
+
+}  // namespace rs
