@@ -1,7 +1,7 @@
 #include "core/project/scene.h"
 
 #include "core/base/input_error.h"
-#include "core/fit/place_template.h"
+#include "core/fit/auto_fit.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/widgets/widgets_file.h"
@@ -40,9 +40,10 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.project.axes = options.axes.value_or(Axes{});
         scene.mesh = load_mesh(path, scene.project.axes);
         scene.bounds = compute_bounds(scene.mesh);
-        scene.project.template_name = options.template_name.value_or(guess_template(scene.bounds));
+        const std::string guess = guess_template(scene.bounds);
+        scene.project.template_name = options.template_name.value_or(options.fit ? choose_template(scene.mesh, guess) : guess);
         const WidgetTemplate t = load_template(template_path(scene.project.template_name));
-        scene.project.widgets = place_template(t, scene.bounds);
+        scene.project.widgets = place_and_fit(t, scene.mesh, scene.bounds, options.fit, scene.fit);
     }
     if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);
     return scene;

@@ -1,5 +1,6 @@
 // What the app and the command line work on: a project and its loaded mesh.
 #pragma once
+#include "core/fit/fit_report.h"
 #include "core/mesh/mesh.h"
 #include "core/project/project.h"
 
@@ -13,15 +14,20 @@ struct Scene {
     Mesh mesh;
     Bounds bounds;
     std::string project_path;  // "" until saved or when opened from a mesh
+    FitReport fit;             // how the widgets were fitted when a mesh was opened (notes say when skipped)
 };
 
 struct OpenOptions {
-    std::optional<std::string> template_name;  // default: guessed from the mesh's proportions
+    std::optional<std::string> template_name;  // default: chosen from the mesh's shape (choose_template)
     std::optional<Axes> axes;                  // default: +Z front, +Y up (or the project's)
     std::string widgets_file;                  // positions from a widgets JSON file
+    // Fit the template to the mesh's geometry (core/fit/auto_fit.h). false: the bounds
+    // placement only, with the template guessed from the bounds' proportions (the behaviour
+    // before the fit existed, `--no-fit` on the command line).
+    bool fit = true;
 };
 
-// Opens a mesh (placing a template over it) or a .rig.json project (its mesh and widgets).
+// Opens a mesh (placing a template over it and fitting it) or a .rig.json project (its mesh and widgets).
 Scene open_scene(const std::string& path, const OpenOptions& options = {});
 
 // "quadruped" when the mesh is longer (front to back) than 0.9 of its height, else "biped".

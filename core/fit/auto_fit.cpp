@@ -1,0 +1,131 @@
+#include "core/fit/auto_fit.h"
+
+#include "core/fit/body_parts.h"
+#include "core/fit/fit_biped.h"
+#include "core/fit/fit_quadruped.h"
+#include "core/fit/fit_tail.h"
+#include "core/fit/fit_tools.h"
+#include "core/fit/place_template.h"
+#include "core/geom/inside_mesh.h"
+#include "core/widgets/add_part.h"
+
+#include <algorithm>
+
+namespace rs {
+
+namespace {
+
+std::string template_kind(const WidgetSet& set) {
+    if (set.find("C_pelvis_wdg") >= 0 && set.find("L_hindPaw_wdg") >= 0) return "quadruped";
+    if (set.find("C_hips_wdg") >= 0 && set.find("L_wrist_wdg") >= 0 && set.find("L_ankle_wdg") >= 0) return "biped";
+    return "";
+}
+
+std::vector<std::string> tail_chain(const WidgetSet& set, const std::string& base) {
+    std::vector<std::string> chain{base};
+    for (const Widget& w : set.widgets)
+        if (w.def.module == "C_tail") chain.push_back(w.def.name);
+    return chain;
+}
+
+void mark_outside(const WidgetSet& set, const Mesh& mesh, FitReport& report) {
+    const InsideMesh inside(mesh);
+    const float tolerance = 0.01f * compute_bounds(mesh).size().y;
+    for (const Widget& w : set.widgets) {
+        auto it = report.confidence.find(w.def.name);
+        if (it != report.confidence.end() && !w.def.pivot_only && inside.outside_by_more_than(w.position, tolerance))
+            it->second *= kConfidenceOutside;
+    }
+}
+
+}  // namespace
+
+std::string choose_template(const Mesh& mesh, const std::string& fallback) {
+    const MeshSlicer slicer(mesh);
+    const BodyParts parts = find_body_parts(slicer);
+    return parts.kind.empty() ? fallback : parts.kind;
+}
+
+FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked) {
+    FitReport report;
+    const std::string kind = template_kind(set);
+    if (kind.empty()) {
+        report.notes.push_back("fit skipped: the template is neither the biped nor the quadruped");
+        return report;
+    }
+    const MeshSlicer slicer(mesh);
+    const BodyParts parts = find_body_parts(slicer);
+    report.kind = parts.kind;
+    if (parts.kind.empty()) {
+        report.notes.push_back("fit skipped: " + parts.why + "; the widgets keep the bounds placement");
+        return report;
+    }
+    if (parts.kind != kind) {
+        report.notes.push_back("fit skipped: the mesh looks like a " + parts.kind + ", the template is the " + kind);
+        return report;
+    }
+    for (const auto& legs : {parts.left_legs, parts.right_legs})
+        for (const LimbTrack& l : legs)
+            if (l.samples.size() < 3) {
+                report.notes.push_back("fit skipped: a leg too short to follow; the widgets keep the bounds placement");
+                return report;
+            }
+    FitTarget target{set, placed, &locked, report};
+    if (kind == "biped") {
+        fit_biped(target, slicer, parts);
+        if (set.find("C_tail1_wdg") >= 0) fit_tail(target, slicer, parts, tail_chain(set, "C_hips_wdg"), target.at("C_hips_wdg").z);
+    } else {
+        fit_quadruped(target, slicer, parts);
+    }
+    mark_outside(set, mesh, report);
+    report.fitted = true;
+    return report;
+}
+
+WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report) {
+    WidgetSet set = place_template(t, bounds);
+    report = {};
+    if (!fit) {
+        report.notes.push_back("fit skipped: asked for the bounds placement (--no-fit)");
+        return set;
+    }
+    const MeshSlicer slicer(mesh);
+    const BodyParts parts = find_body_parts(slicer);
+    if (parts.kind == "biped" && parts.tail && set.find("C_hips_wdg") >= 0 && set.find("C_tail1_wdg") < 0) {
+        add_part(set, load_template(template_path("tail")), "C_hips_wdg", "", bounds);
+        report.notes.push_back("tail part added under C_hips_wdg: the body reaches far behind the legs");
+    }
+    const WidgetSet placed = set;
+    FitReport fitted = fit_widgets(set, placed, mesh);
+    fitted.notes.insert(fitted.notes.begin(), report.notes.begin(), report.notes.end());
+    report = fitted;
+    return set;
+}
+
+std::vector<std::string> refit_chain(WidgetSet& set, const WidgetSet& placed, const std::string& end) {
+    const int e = set.find(end);
+    if (e < 0) return {};
+    // The chain: the parents of `end` within its module, up to the module's first widget.
+    std::vector<int> chain{e};
+    const std::string& module = set.widgets[e].def.module;
+    for (int p = set.find(set.widgets[e].def.parent); p >= 0 && set.widgets[p].def.module == module;
+         p = set.find(set.widgets[p].def.parent))
+        chain.push_back(p);
+    std::reverse(chain.begin(), chain.end());
+    const std::string& root = set.widgets[chain.front()].def.name;
+    if (chain.size() < 3 || placed.find(root) < 0 || placed.find(end) < 0) return {};
+    FitReport report;
+    FitTarget t{set, placed, nullptr, report};
+    const glm::vec3 p0 = t.template_at(root), p1 = t.template_at(end), a = t.at(root), b = t.at(end);
+    std::vector<std::string> moved;
+    for (size_t i = 1; i + 1 < chain.size(); ++i) {
+        const std::string& name = set.widgets[chain[i]].def.name;
+        t.put(name, map_similar(t.template_at(name), p0, p1, a, b), kConfidenceDerived);
+        moved.push_back(name);
+        const int m = set.mirror_of(chain[i]);
+        if (m >= 0) moved.push_back(set.widgets[m].def.name);
+    }
+    return moved;
+}
+
+}  // namespace rs

@@ -1,0 +1,20 @@
+// Fitting the biped template to a standing two-legged body (T- or A-pose arms).
+#pragma once
+#include "core/fit/body_parts.h"
+#include "core/fit/fit_tools.h"
+
+namespace rs {
+
+// Legs along their column centres, the pelvis above the crotch, the spine through the torso's
+// middle, the arms along their sections from the hand tip to the armpit (the hand carried
+// onto the arm), the neck at the narrowest section above the shoulders and the head above it.
+// Parts not found keep the template placement, with a note. `parts.kind` must be "biped".
+void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
+
+// Constants, chosen on all characters at once (fractions of the leg length, crotch to ground,
+// or of the arm length, armpit to hand tip).
+constexpr float kHipAboveCrotch = 0.08f;   // hip joints above the crotch
+constexpr float kShoulderInset = 0.10f;    // shoulder joints inside the armpit plane
+constexpr float kArmStepFraction = 0.01f;  // of the height, between arm sections
+
+}  // namespace rs

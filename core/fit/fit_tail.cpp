@@ -1,0 +1,39 @@
+#include "core/fit/fit_tail.h"
+
+#include <cmath>
+
+namespace rs {
+
+bool fit_tail(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, const std::vector<std::string>& chain,
+              float base_z) {
+    const glm::vec3* tip = nullptr;
+    for (const glm::vec3& p : s.positions())
+        if (std::isfinite(p.z) && (!tip || p.z < tip->z)) tip = &p;
+    const float length = s.bounds().size().z;
+    if (!tip || chain.size() < 2 || !(tip->z < base_z)) {
+        t.report.notes.push_back("no tail behind the hips: template placement kept");
+        return false;
+    }
+    TrackOptions o;
+    o.axis = 2;
+    o.step = kTailStepFraction * length;
+    o.start = tip->z + o.step;
+    o.max_steps = static_cast<int>((base_z - tip->z) / o.step);
+    o.link = parts.link;
+    o.grow_limit = 2.5f;
+    const glm::vec3 seed(0.0f, tip->y, tip->z);
+    const LimbTrack track = track_limb(s, o, seed);
+    std::vector<glm::vec3> line{t.at(chain.front())};
+    for (size_t i = track.samples.size(); i-- > 0;) {
+        glm::vec3 c = track.samples[i].piece.centre;
+        c.x = 0.0f;
+        line.push_back(c);
+    }
+    line.push_back({0.0f, tip->y, tip->z});
+    std::vector<std::string> widgets(chain.begin() + 1, chain.end());
+    std::vector<float> f = chain_fractions(t, chain);
+    for (size_t i = 1; i < chain.size(); ++i) t.put(chain[i], along_polyline(line, f[i]), kConfidenceMeasured);
+    return true;
+}
+
+}  // namespace rs

@@ -1,0 +1,17 @@
+// Fitting a tail chain: followed through front-to-back sections from the rearmost point of the
+// mesh until it joins the body, then the tail widgets placed along that line.
+#pragma once
+#include "core/fit/body_parts.h"
+#include "core/fit/fit_tools.h"
+
+namespace rs {
+
+// `chain` starts at the widget the tail hangs from (the pelvis or hips) and ends at the tip.
+// `base_z`: sections are followed forward no further than this. Returns false (template kept,
+// a note added) when no tail is found behind `base_z`.
+bool fit_tail(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts, const std::vector<std::string>& chain,
+              float base_z);
+
+constexpr float kTailStepFraction = 0.01f;  // of the bounds' length, between tail sections
+
+}  // namespace rs
