@@ -96,7 +96,7 @@ Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float si
     o.start = tip->x + o.step;
     o.max_steps = static_cast<int>(std::abs(tip->x) / std::abs(o.step));
     o.link = parts.link;
-    o.grow_limit = 2.0f;
+    o.grow_limit = kArmGrowLimit;  // fingers, then a wider palm: only the torso grows this much
     const LimbTrack track = track_limb(s, o, *tip, [&](const SliceCluster& c) { return c.lo.y <= crotch; });
     if (!track.joined || track.samples.size() < 4) return arm;
     const float armpit = track.end_value;

@@ -21,7 +21,8 @@ glm::vec3 body_centre(const MeshSlicer& s, const BodyParts& parts, float z, floa
     for (const SliceCluster& c : s.slice(2, z, parts.link)) {  // biggest first
         if (c.lo.x > 0.0f || c.hi.x < 0.0f || c.hi.y < y_min) continue;
         found = true;
-        return {0.0f, c.centre.y, z};
+        const float bottom = std::max(c.lo.y, y_min);
+        return {0.0f, bottom + kSpineHeightInBody * (c.hi.y - bottom), z};
     }
     return fallback;
 }
@@ -33,7 +34,7 @@ struct LegFit {
 // One leg pair: `chain` from the top joint to the toe, `pivots` heel, bank in, bank out;
 // `spine_widget` is the centre widget whose template height sets the scale.
 LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int index, const std::vector<std::string>& chain,
-               const std::vector<std::string>& pivots, const std::string& spine_widget) {
+               const std::vector<std::string>& pivots, const std::string& spine_widget, float body_z) {
     const LimbTrack& l = parts.left_legs[index];
     const LimbTrack& r = parts.right_legs[index];
     const float top = 0.5f * (l.end_value + r.end_value);
@@ -41,14 +42,17 @@ LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int in
     LegFit fit;
     fit.top_z = top_c.z;
     bool found = false;
-    const glm::vec3 body = body_centre(s, parts, top_c.z, top, {0.0f, top + 0.2f * parts.height, top_c.z}, found);
+    const glm::vec3 body = body_centre(s, parts, body_z, top, {0.0f, top + 0.2f * parts.height, body_z}, found);
     fit.spine_y = body.y;
     const float ground = parts.ground;
     const float scale = (fit.spine_y - ground) / std::max(t.template_at(spine_widget).y - ground, 1e-6f);
+    const float top_joint = ground + scale * (t.template_at(chain.front()).y - ground);
     for (const std::string& name : chain) {
         const float y = ground + scale * (t.template_at(name).y - ground);
         glm::vec3 p = symmetric(track_centre(l, y), track_centre(r, y));
         p.y = y;
+        // Inside the body the leg's line runs from its top section to the spine's end.
+        if (y > top && top_joint > top) p.z = glm::mix(top_c.z, body_z, (y - top) / (top_joint - top));
         t.put(name, p, y <= top ? kConfidenceMeasured : kConfidenceDerived);
     }
     // Toe at the front of the foot's section; pivots on the ground at its outline.
@@ -99,14 +103,19 @@ void fit_neck_head(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, fl
 }  // namespace
 
 void fit_quadruped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
+    // The body's ends over the legs: the leg columns' tops, moved towards each other.
+    const auto top_z = [&](int i) {
+        const float top = 0.5f * (parts.left_legs[i].end_value + parts.right_legs[i].end_value);
+        return 0.5f * (track_centre(parts.left_legs[i], top).z + track_centre(parts.right_legs[i], top).z);
+    };
+    const float zf0 = top_z(0), zb0 = top_z(1);
+    const float zp = zb0 + kPelvisInset * (zf0 - zb0), zc = zf0 - kChestInset * (zf0 - zb0);
     const LegFit front = fit_leg(t, s, parts, 0, {"L_scapula_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_carpus_wdg", "L_frontPaw_wdg", "L_frontToe_wdg"},
-                                 {"L_frontHeel_wdg", "L_frontBankIn_wdg", "L_frontBankOut_wdg"}, "C_chest_wdg");
+                                 {"L_frontHeel_wdg", "L_frontBankIn_wdg", "L_frontBankOut_wdg"}, "C_chest_wdg", zc);
     const LegFit hind = fit_leg(t, s, parts, 1, {"L_hip_wdg", "L_stifle_wdg", "L_hock_wdg", "L_hindPaw_wdg", "L_hindToe_wdg"},
-                                {"L_hindHeel_wdg", "L_hindBankIn_wdg", "L_hindBankOut_wdg"}, "C_pelvis_wdg");
+                                {"L_hindHeel_wdg", "L_hindBankIn_wdg", "L_hindBankOut_wdg"}, "C_pelvis_wdg", zp);
     // Spine from the pelvis (over the hind legs) to the chest (over the front legs).
     const std::vector<std::string> spine = {"C_pelvis_wdg", "C_spine1_wdg", "C_spine2_wdg", "C_spine3_wdg", "C_spine4_wdg", "C_chest_wdg"};
-    const float zp = hind.top_z + (t.template_at("C_pelvis_wdg").z - t.template_at("L_hip_wdg").z);
-    const float zc = front.top_z + (t.template_at("C_chest_wdg").z - t.template_at("L_shoulder_wdg").z);
     const std::vector<float> f = chain_fractions(t, spine);
     const float front_top = 0.5f * (parts.left_legs[0].end_value + parts.right_legs[0].end_value);
     for (size_t i = 0; i < spine.size(); ++i) {

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace {
@@ -60,6 +61,8 @@ Measured measure(const std::string& glb, const std::string& joints_file, const r
         const glm::vec3 p(j.at("position")[0].get<float>(), j.at("position")[1].get<float>(), j.at("position")[2].get<float>());
         float best = std::numeric_limits<float>::max();
         for (const rs::Joint& k : out.result.rig.skeleton.joints) best = std::min(best, glm::length(k.position() - p));
+        if (std::getenv("RS_FIT_VERBOSE") && best > 0.04f * diagonal)
+            std::printf("    far: %-20s %5.2f%%\n", j.at("name").get<std::string>().c_str(), 100.0f * best / diagonal);
         sum += best;
         ++count;
     }
@@ -68,6 +71,11 @@ Measured measure(const std::string& glb, const std::string& joints_file, const r
     m.score = count ? static_cast<float>(sum / count) / diagonal : 0.0f;
     for (const rs::GuideIssue& g : out.checks) m.outside += g.kind == "outside_mesh";
     m.has_tail = scene.project.widgets.find("C_tail1_wdg") >= 0;
+    if (std::getenv("RS_FIT_VERBOSE"))
+        for (const rs::Widget& w : scene.project.widgets.widgets)
+            if (w.def.side != rs::Side::Right)
+                std::printf("    wdg %-18s %8.3f %8.3f %8.3f\n", w.def.name.c_str(), w.position.x, w.position.y, w.position.z);
+    for (const std::string& n : scene.fit.notes) std::printf("    note: %s\n", n.c_str());
     return m;
 }
 
