@@ -6,6 +6,7 @@
 #include "core/pose/named_pose.h"
 #include "core/project/project.h"
 #include "core/project/scene_rig.h"
+#include "core/fit/fit_report_json.h"
 #include "core/rig/build_report.h"
 
 #include <chrono>
@@ -14,9 +15,9 @@
 
 namespace rs {
 
-// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--save P.rig.json] [--report R.json] [--out OUT.glb]
+// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--no-fit] [--save P.rig.json] [--report R.json] [--out OUT.glb]
 int command_build(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out"}), {});
+    const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out"}), {"--no-fit"});
     if (args.positional.size() != 1) throw UsageError("build needs one FILE");
     if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
     return run_reporting_errors(args.positional[0], [&] {
@@ -28,8 +29,12 @@ int command_build(const std::vector<std::string>& argv) {
         timings["load"] = load_ms;
         for (const GuideIssue& g : out.checks) std::fprintf(stderr, "rigstudio: %s\n", format_guide_issue(g).c_str());
         if (args.has("--save")) save_project(scene.project, args.get("--save"));
-        if (args.has("--report"))
-            write_file_atomic(args.get("--report"), build_report_json(scene.project.template_name, out.result, out.checks, timings).dump(2) + "\n");
+        print_fit_notes(scene.fit);
+        if (args.has("--report")) {
+            json report = build_report_json(scene.project.template_name, out.result, out.checks, timings);
+            report["fit"] = fit_report_json(scene.fit);
+            write_file_atomic(args.get("--report"), report.dump(2) + "\n");
+        }
         std::printf("built %s rig: %zu joints, %zu controls, %zu modules in %.1f ms\n", scene.project.template_name.c_str(),
                     out.result.rig.skeleton.joints.size(), out.result.rig.controls.size(), out.result.rig.modules.size(),
                     out.timings_ms.at("build"));

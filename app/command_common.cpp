@@ -36,7 +36,12 @@ OpenOptions open_options_from(const Args& args) {
     if (args.has("--template")) o.template_name = args.get("--template");
     if (args.has("--front") || args.has("--up")) o.axes = Axes{args.get("--front", "+Z"), args.get("--up", "+Y")};
     o.widgets_file = args.get("--widgets");
+    o.fit = !args.has("--no-fit");
     return o;
+}
+
+void print_fit_notes(const FitReport& fit) {
+    for (const std::string& n : fit.notes) std::printf("fit: %s\n", n.c_str());
 }
 
 std::string input_file(const Args& args) {

@@ -10,7 +10,8 @@
 
 namespace rs {
 
-// Options shared by every command that opens a mesh: --template, --widgets, --front, --up.
+// Options shared by every command that opens a mesh: --template, --widgets, --front, --up
+// (and the switch --no-fit, which commands accepting it list themselves).
 extern const std::set<std::string> kOpenOptions;
 
 OpenOptions open_options_from(const Args& args);
@@ -25,5 +26,8 @@ int run_reporting_errors(const std::string& input, const std::function<void()>& 
 
 // The first positional argument, or the bundled quadruped sample when there is none.
 std::string input_file(const Args& args);
+
+// One line per fit note ("fit: ..."), on stdout: why the fit was skipped, what was added.
+void print_fit_notes(const FitReport& fit);
 
 }  // namespace rs

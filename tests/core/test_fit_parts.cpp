@@ -3,7 +3,6 @@
 #include "core/io/mesh_load.h"
 #include "support/test_support.h"
 
-#include <cstdio>
 
 namespace {
 
@@ -11,22 +10,22 @@ struct Kind {
     const char* file;
     const char* front;  // the file's front axis
     const char* kind;
-    bool tail;
+    bool tail;  // a biped that needs the tail part (the quadruped template has a tail already)
 };
 
 const Kind kKinds[] = {
-    {"Fox.glb", "+Z", "quadruped", true},
-    {"Quaternius_Wolf.glb", "+Z", "quadruped", true},
-    {"Quaternius_ShibaInu.glb", "+Z", "quadruped", true},
-    {"spot.obj", "-Z", "quadruped", true},
+    {"Fox.glb", "+Z", "quadruped", false},
+    {"Quaternius_Wolf.glb", "+Z", "quadruped", false},
+    {"Quaternius_ShibaInu.glb", "+Z", "quadruped", false},
+    {"spot.obj", "-Z", "quadruped", false},
     {"CesiumMan.glb", "+Z", "biped", false},
     {"RiggedFigure.glb", "+Z", "biped", false},
     {"Quaternius_ModularMen_Casual.glb", "+Z", "biped", false},
-    {"Quaternius_Bull.glb", "+Z", "quadruped", true},
-    {"Quaternius_Husky.glb", "+Z", "quadruped", true},
-    {"Quaternius_Donkey.glb", "+Z", "quadruped", true},
-    {"Quaternius_Stegosaurus.glb", "+Z", "quadruped", true},
-    {"Quaternius_Rat.glb", "+Z", "quadruped", true},
+    {"Quaternius_Bull.glb", "+Z", "quadruped", false},
+    {"Quaternius_Husky.glb", "+Z", "quadruped", false},
+    {"Quaternius_Donkey.glb", "+Z", "quadruped", false},
+    {"Quaternius_Stegosaurus.glb", "+Z", "quadruped", false},
+    {"Quaternius_Rat.glb", "+Z", "quadruped", false},
     {"Quaternius_Trex.glb", "+Z", "biped", true},
     {"Quaternius_George.glb", "+Z", "biped", false},
     {"Quaternius_platformer_game_Character.glb", "+Z", "biped", false},
@@ -39,16 +38,17 @@ TEST(FitParts, KindAndTailOfEveryCharacter) {
         const rs::Mesh mesh = rs::load_mesh(path, rs::Axes{k.front, "+Y"});
         const rs::MeshSlicer slicer(mesh);
         const rs::BodyParts parts = rs::find_body_parts(slicer);
-        std::printf("%-42s %-10s tail %d  %s\n", k.file, parts.kind.c_str(), parts.tail, parts.why.c_str());
-        for (size_t i = 0; i < parts.left_legs.size(); ++i) {
-            const rs::LimbTrack& t = parts.left_legs[i];
-            if (t.samples.empty()) continue;
-            std::printf("   leg %zu: %zu samples, top %.3f of height (joined %d), foot (%.3f %.3f)\n", i, t.samples.size(),
-                        (t.end_value - parts.ground) / parts.height, t.joined, t.samples[0].piece.centre.x,
-                        t.samples[0].piece.centre.z);
-        }
+        ASSERT_EQ(parts.left_legs.size(), parts.kind == "quadruped" ? 2u : 1u) << k.file;
+        ASSERT_EQ(parts.right_legs.size(), parts.left_legs.size()) << k.file;
+        for (const auto* legs : {&parts.left_legs, &parts.right_legs})
+            for (const rs::LimbTrack& t : *legs) {
+                // Every leg is followed up from its foot until it joins the body, above the ankle.
+                EXPECT_TRUE(t.joined) << k.file;
+                EXPECT_GT(t.end_value - parts.ground, 0.1f * parts.height) << k.file;
+                EXPECT_LT(t.end_value - parts.ground, 0.5f * parts.height) << k.file;
+            }
         EXPECT_EQ(parts.kind, k.kind) << k.file;
-        EXPECT_EQ(parts.tail, k.tail) << k.file;
+        if (parts.kind == "biped") EXPECT_EQ(parts.tail, k.tail) << k.file;
     }
 }
 

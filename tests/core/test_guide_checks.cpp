@@ -46,7 +46,9 @@ const Sample& sample(const std::string& name) {
     auto& s = cache[name];
     if (!s) {
         s = std::make_unique<Sample>();
-        s->scene = rs::open_scene(rs::bundled_sample(name));
+        rs::OpenOptions bounds_only;
+        bounds_only.fit = false;  // the checks are tested from the bounds placement, one thing broken at a time
+        s->scene = rs::open_scene(rs::bundled_sample(name), bounds_only);
         s->context = rs::make_guide_context(s->scene.mesh);
         s->defaults = s->scene.project.widgets;
         s->height = s->scene.bounds.size().y;

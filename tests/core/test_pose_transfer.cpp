@@ -17,6 +17,7 @@ namespace {
 Rig rig_of(const std::string& path) {
     OpenOptions o;
     o.template_name = "biped";
+    o.fit = false;  // the bounds placement: both arms straight out, so their rest frames compare
     return build_scene_rig(open_scene(path, o)).result.rig;
 }
 

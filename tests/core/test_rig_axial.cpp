@@ -63,7 +63,9 @@ struct Built {
 // The sample's widgets, each listed widget moved by its offset (fractions of the height).
 Built build(const std::string& sample, const std::vector<std::pair<std::string, glm::vec3>>& moves = {},
             const BuildOptions& options = {}) {
-    const Scene scene = open_scene(bundled_sample(sample));
+    OpenOptions bounds_only;
+    bounds_only.fit = false;  // offsets below are from the bounds placement of the template
+    const Scene scene = open_scene(bundled_sample(sample), bounds_only);
     const WidgetSet defaults = default_widgets(scene);
     WidgetSet widgets = scene.project.widgets;
     const float height = scene.bounds.max.y - scene.bounds.min.y;

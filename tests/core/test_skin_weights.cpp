@@ -159,7 +159,9 @@ struct Sample {
 };
 Sample sample(const std::string& name) {
     Sample s;
-    s.scene = open_scene(bundled_sample(name));
+    OpenOptions bounds_only;
+    bounds_only.fit = false;  // the weights tests were written against the bounds placement
+    s.scene = open_scene(bundled_sample(name), bounds_only);
     s.bones = skeleton_bones(build_scene_rig(s.scene).result.rig.skeleton);
     return s;
 }
