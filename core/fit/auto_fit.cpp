@@ -77,6 +77,10 @@ FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh,
     } else {
         fit_quadruped(target, slicer, parts);
     }
+    // What no part of the fit measured (the root, a part the template has and the mesh lacks)
+    // keeps the template placement, and says so.
+    for (const Widget& w : set.widgets)
+        if (!target.is_locked(w.def.name) && !report.confidence.count(w.def.name)) report.confidence[w.def.name] = kConfidenceTemplate;
     mark_outside(set, mesh, report);
     report.fitted = true;
     return report;
