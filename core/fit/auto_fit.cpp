@@ -38,23 +38,15 @@ void mark_outside(const WidgetSet& set, const Mesh& mesh, FitReport& report) {
     }
 }
 
-}  // namespace
-
-std::string choose_template(const Mesh& mesh, const std::string& fallback) {
-    const MeshSlicer slicer(mesh);
-    const BodyParts parts = find_body_parts(slicer);
-    return parts.kind.empty() ? fallback : parts.kind;
-}
-
-FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked) {
+// fit_widgets with the mesh's sections and parts already read.
+FitReport fit_parts(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const MeshSlicer& slicer, const BodyParts& parts,
+                    const std::vector<std::string>& locked) {
     FitReport report;
     const std::string kind = template_kind(set);
     if (kind.empty()) {
         report.notes.push_back("fit skipped: the template is neither the biped nor the quadruped");
         return report;
     }
-    const MeshSlicer slicer(mesh);
-    const BodyParts parts = find_body_parts(slicer);
     report.kind = parts.kind;
     if (parts.kind.empty()) {
         report.notes.push_back("fit skipped: " + parts.why + "; the widgets keep the bounds placement");
@@ -86,6 +78,19 @@ FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh,
     return report;
 }
 
+}  // namespace
+
+std::string choose_template(const Mesh& mesh, const std::string& fallback) {
+    const MeshSlicer slicer(mesh);
+    const BodyParts parts = find_body_parts(slicer);
+    return parts.kind.empty() ? fallback : parts.kind;
+}
+
+FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked) {
+    const MeshSlicer slicer(mesh);
+    return fit_parts(set, placed, mesh, slicer, find_body_parts(slicer), locked);
+}
+
 WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report) {
     WidgetSet set = place_template(t, bounds);
     report = {};
@@ -100,7 +105,7 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
         report.notes.push_back("tail part added under C_hips_wdg: the body reaches far behind the legs");
     }
     const WidgetSet placed = set;
-    FitReport fitted = fit_widgets(set, placed, mesh);
+    FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {});
     fitted.notes.insert(fitted.notes.begin(), report.notes.begin(), report.notes.end());
     report = fitted;
     return set;
