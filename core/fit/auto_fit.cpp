@@ -6,6 +6,7 @@
 #include "core/fit/fit_tail.h"
 #include "core/fit/fit_tools.h"
 #include "core/fit/place_template.h"
+#include "core/fit/pull_inside.h"
 #include "core/geom/inside_mesh.h"
 #include "core/widgets/add_part.h"
 
@@ -28,9 +29,21 @@ std::vector<std::string> tail_chain(const WidgetSet& set, const std::string& bas
     return chain;
 }
 
-void mark_outside(const WidgetSet& set, const Mesh& mesh, FitReport& report) {
-    const InsideMesh inside(mesh);
-    const float tolerance = 0.01f * compute_bounds(mesh).size().y;
+// A joint widget the fit put on its parent (a zero-length bone, which no build accepts) goes
+// back to the template placement, which has none.
+void keep_bones_apart(WidgetSet& set, const WidgetSet& placed, float height, FitReport& report) {
+    for (size_t i = 0; i < set.size(); ++i) {
+        const int p = set.find(set.widgets[i].def.parent);
+        const int q = placed.find(set.widgets[i].def.name);
+        if (p < 0 || q < 0 || glm::length(set.widgets[i].position - set.widgets[p].position) > kMinBoneFraction * height) continue;
+        set.widgets[i].position = placed.widgets[q].position;
+        report.confidence[set.widgets[i].def.name] = kConfidenceTemplate;
+        report.notes.push_back(set.widgets[i].def.name + " landed on its parent: template placement kept");
+    }
+}
+
+// Widgets still outside the skin after pull_inside are less sure.
+void mark_outside(const WidgetSet& set, const InsideMesh& inside, float tolerance, FitReport& report) {
     for (const Widget& w : set.widgets) {
         auto it = report.confidence.find(w.def.name);
         if (it != report.confidence.end() && !w.def.pivot_only && inside.outside_by_more_than(w.position, tolerance))
@@ -73,7 +86,11 @@ FitReport fit_parts(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, c
     // keeps the template placement, and says so.
     for (const Widget& w : set.widgets)
         if (!target.is_locked(w.def.name) && !report.confidence.count(w.def.name)) report.confidence[w.def.name] = kConfidenceTemplate;
-    mark_outside(set, mesh, report);
+    const InsideMesh inside(mesh);
+    const float tolerance = kOutsideTolerance * slicer.bounds().size().y;
+    pull_inside(target, slicer, inside, tolerance, parts.link);
+    mark_outside(set, inside, tolerance, report);
+    keep_bones_apart(set, placed, slicer.bounds().size().y, report);
     report.fitted = true;
     return report;
 }

@@ -10,6 +10,12 @@
 
 namespace rs {
 
+// A joint farther than this fraction of the height outside the skin is outside (as the guide
+// checks count it).
+constexpr float kOutsideTolerance = 0.01f;
+// A fitted bone shorter than this fraction of the height is undone (the template's kept).
+constexpr float kMinBoneFraction = 1e-3f;
+
 // "biped" or "quadruped" from the mesh's shape (its feet on the ground, one or two a side);
 // `fallback` when the shape says neither (a sphere, a robe to the ground).
 std::string choose_template(const Mesh& mesh, const std::string& fallback);

@@ -149,7 +149,7 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
     const Legs legs = fit_legs(t, parts);
     const float crotch = 0.5f * (parts.left_legs[0].end_value + parts.right_legs[0].end_value);
     const float shoulder_y = fit_arms_to_mesh(t, s, parts, crotch);
-    const float top = s.bounds().max.y;
+    float top = s.bounds().max.y;
     // Spine: hips above the hip joints by the template's offset, the chest at the template's
     // fraction of the way to the shoulder line, each centred in the torso's section.
     const float t_hips = t.template_at("C_hips_wdg").y, t_sh = t.template_at("L_shoulder_wdg").y;
@@ -172,7 +172,14 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
         const float w = torso_width(s, parts, y);
         if (w > 0.0f && (narrowest == 0.0f || w < narrowest)) narrowest = w, neck_y = y;
     }
-    const glm::vec3 chest = t.at("C_chest_wdg");
+    // The skull's top: the last section above the neck that still crosses the mirror plane
+    // (ears, horns or antlers rising from the head split into one piece per side).
+    float skull = neck_y;
+    for (float y = neck_y; y <= top; y += parts.step) {
+        if (torso_width(s, parts, y) <= 0.0f) break;
+        skull = y;
+    }
+    top = std::min(top, skull + parts.step);
     const auto centred = [&](float y) { return torso_centre(s, parts, y, z, found); };
     t.put("C_neck1_wdg", centred(glm::mix(shoulder_y, neck_y, 0.4f)), kConfidenceMeasured);
     t.put("C_neck2_wdg", centred(glm::mix(shoulder_y, neck_y, 0.8f)), kConfidenceMeasured);
@@ -183,7 +190,6 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
     const float head_scale = (top - head.y) / std::max(t.template_at("C_headEnd_wdg").y - t.template_at("C_head_wdg").y, 1e-6f);
     for (const char* n : {"C_jaw_wdg", "C_jawEnd_wdg"})
         t.put(n, head + head_scale * (t.template_at(n) - t.template_at("C_head_wdg")), kConfidenceDerived);
-    (void)chest;
 }
 
 }  // namespace rs

@@ -1,0 +1,41 @@
+#include "core/fit/pull_inside.h"
+
+#include "core/fit/track_limb.h"
+
+#include <limits>
+
+namespace rs {
+
+int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, float tolerance, float link) {
+    int moved = 0;
+    for (size_t i = 0; i < t.set.size(); ++i) {
+        const Widget& w = t.set.widgets[i];
+        if (w.def.pivot_only || w.def.side == Side::Right || t.is_locked(w.def.name)) continue;
+        if (!t.report.confidence.count(w.def.name)) continue;
+        const glm::vec3 p = w.position;
+        if (!inside.outside_by_more_than(p, tolerance)) continue;
+        // A centre on the parent would make a zero-length bone: keep at least half the
+        // template's bone length from it.
+        const int parent = t.set.find(w.def.parent);
+        const glm::vec3 from = parent >= 0 ? t.set.widgets[parent].position : p;
+        const float min_len = parent >= 0 ? 0.5f * glm::length(t.template_at(w.def.name) - t.template_at(w.def.parent)) : 0.0f;
+        glm::vec3 best(0.0f);
+        float best_d = std::numeric_limits<float>::max();
+        for (int axis = 0; axis < 3; ++axis)
+            for (const SliceCluster& c : s.slice(axis, p[axis], link)) {
+                glm::vec3 centre = c.centre;
+                centre[axis] = p[axis];
+                if (w.def.side == Side::Center) centre.x = 0.0f;
+                const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
+                if (d < best_d && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
+            }
+        if (best_d == std::numeric_limits<float>::max()) continue;
+        const float c = t.report.confidence[w.def.name];
+        t.put(w.def.name, best, c * kConfidenceOutside);
+        ++moved;
+    }
+    if (moved) t.report.notes.push_back(std::to_string(moved) + " widget(s) outside the skin moved to the centre of the nearest section");
+    return moved;
+}
+
+}  // namespace rs

@@ -1,0 +1,19 @@
+// The last step of a fit: a joint widget that ended outside the skin (a thin tail tip, a
+// clavicle in a narrow chest, an ear) moves to the centre of the nearest cross-section of the
+// body through it, so that no guide check reports it outside.
+#pragma once
+#include "core/fit/fit_tools.h"
+#include "core/fit/mesh_slicer.h"
+#include "core/geom/inside_mesh.h"
+
+namespace rs {
+
+// For each fitted left or centre joint widget (not pivots, not locked) outside `inside` by more
+// than `tolerance`: the three axis-aligned sections through it are cut, and the widget moves to
+// the centre of the section piece nearest to it (in that piece's plane) whose centre is inside,
+// the nearest such centre of the three; right partners follow as mirror images. Confidence is
+// multiplied by kConfidenceOutside for a widget moved, and one note counts them. Returns how many
+// moved.
+int pull_inside(FitTarget& t, const MeshSlicer& slicer, const InsideMesh& inside, float tolerance, float link);
+
+}  // namespace rs
