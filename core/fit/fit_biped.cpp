@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rs {
 
@@ -96,8 +97,11 @@ Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float si
     o.start = tip->x + o.step;
     o.max_steps = static_cast<int>(std::abs(tip->x) / std::abs(o.step));
     o.link = parts.link;
-    o.grow_limit = kArmGrowLimit;  // fingers, then a wider palm: only the torso grows this much
-    const LimbTrack track = track_limb(s, o, *tip, [&](const SliceCluster& c) { return c.lo.y <= crotch; });
+    // Fingers, then a palm several times wider: growth says nothing here. The arm has met the
+    // torso when its section is taller than an arm can be, or reaches down past the crotch.
+    o.grow_limit = std::numeric_limits<float>::max();
+    const float tallest = kArmTallestSection * parts.height;
+    const LimbTrack track = track_limb(s, o, *tip, [&](const SliceCluster& c) { return c.lo.y <= crotch || c.size().y > tallest; });
     if (!track.joined || track.samples.size() < 4) return arm;
     const float armpit = track.end_value;
     const float shoulder_x = armpit - sign * kShoulderInset * std::abs(tip->x - armpit);

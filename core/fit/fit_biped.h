@@ -16,6 +16,6 @@ void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 constexpr float kHipAboveCrotch = 0.08f;   // hip joints above the crotch
 constexpr float kShoulderInset = 0.10f;    // shoulder joints inside the armpit plane
 constexpr float kArmStepFraction = 0.01f;  // of the height, between arm sections
-constexpr float kArmGrowLimit = 4.0f;      // an arm section this much wider than the median has met the torso
+constexpr float kArmTallestSection = 0.2f; // of the height: a taller section across the arm is the torso
 
 }  // namespace rs
