@@ -53,7 +53,7 @@ void mark_outside(const WidgetSet& set, const InsideMesh& inside, float toleranc
 
 // fit_widgets with the mesh's sections and parts already read.
 FitReport fit_parts(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const MeshSlicer& slicer, const BodyParts& parts,
-                    const std::vector<std::string>& locked) {
+                    const std::vector<std::string>& locked, const FitParams& params) {
     FitReport report;
     const std::string kind = template_kind(set);
     if (kind.empty()) {
@@ -75,7 +75,7 @@ FitReport fit_parts(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, c
                 report.notes.push_back("fit skipped: a leg too short to follow; the widgets keep the bounds placement");
                 return report;
             }
-    FitTarget target{set, placed, &locked, report};
+    FitTarget target{set, placed, &locked, report, params};
     if (kind == "biped") {
         fit_biped(target, slicer, parts);
         if (set.find("C_tail1_wdg") >= 0) fit_tail(target, slicer, parts, tail_chain(set, "C_hips_wdg"), target.at("C_hips_wdg").z);
@@ -103,12 +103,14 @@ std::string choose_template(const Mesh& mesh, const std::string& fallback) {
     return parts.kind.empty() ? fallback : parts.kind;
 }
 
-FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked) {
+FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked,
+                      const FitParams& params) {
     const MeshSlicer slicer(mesh);
-    return fit_parts(set, placed, mesh, slicer, find_body_parts(slicer), locked);
+    return fit_parts(set, placed, mesh, slicer, find_body_parts(slicer), locked, params);
 }
 
-WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report) {
+WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report,
+                        const FitParams& params) {
     WidgetSet set = place_template(t, bounds);
     report = {};
     if (!fit) {
@@ -122,7 +124,7 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
         report.notes.push_back("tail part added under C_hips_wdg: the body reaches far behind the legs");
     }
     const WidgetSet placed = set;
-    FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {});
+    FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {}, params);
     fitted.notes.insert(fitted.notes.begin(), report.notes.begin(), report.notes.end());
     report = fitted;
     return set;

@@ -1,6 +1,7 @@
 // Fitting a placed template to the mesh itself: the entry points the scene, the command line
 // and the editor's Auto-fit and Fit chain commands call.
 #pragma once
+#include "core/fit/fit_params.h"
 #include "core/fit/fit_report.h"
 #include "core/mesh/mesh.h"
 #include "core/widgets/widget_set.h"
@@ -25,13 +26,15 @@ std::string choose_template(const Mesh& mesh, const std::string& fallback);
 // template is recognised by its widgets (a biped's C_hips_wdg and arms, a quadruped's
 // C_pelvis_wdg). When the mesh shows no legs, or a different body than the template's, the
 // set is left as it is and the report says why. Never throws on bad geometry.
-FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked = {});
+FitReport fit_widgets(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const std::vector<std::string>& locked = {},
+                      const FitParams& params = {});
 
 // Places a whole-character template on a mesh and fits it: place_template, then for a biped
 // with a tail the tail part attached under the hips, then fit_widgets. With `fit` false only
 // the bounds placement (the report says the fit was skipped). Throws InputError as
 // place_template does (a part template, empty bounds).
-WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report);
+WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds& bounds, bool fit, FitReport& report,
+                        const FitParams& params = {});
 
 // "Fit chain": after the user moved the end widget `end` of a chain, re-places the widgets
 // between the chain's root (the first widget of its module) and `end` by the template's

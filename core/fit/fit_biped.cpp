@@ -45,7 +45,7 @@ Legs fit_legs(FitTarget& t, const BodyParts& parts) {
     const float crotch = 0.5f * (l.end_value + r.end_value);
     const float ground = parts.ground;
     Legs legs;
-    legs.hip_y = crotch + kHipAboveCrotch * (crotch - ground);
+    legs.hip_y = crotch + t.params.hip_above_crotch * (crotch - ground);
     const float t_hip = t.template_at("L_hip_wdg").y - t.placed.widgets[0].position.y;
     const auto leg_point = [&](const std::string& name) {
         const float frac = t_hip > 0.0f ? (t.template_at(name).y - t.placed.widgets[0].position.y) / t_hip : 0.0f;
@@ -85,7 +85,7 @@ struct Arm {
 };
 
 // The arm of one side (sign +1 left), from the vertex furthest out above the crotch inwards.
-Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float sign) {
+Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float sign, float shoulder_inset) {
     Arm arm;
     const glm::vec3* tip = nullptr;
     for (const glm::vec3& p : s.positions())
@@ -104,7 +104,7 @@ Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float si
     const LimbTrack track = track_limb(s, o, *tip, [&](const SliceCluster& c) { return c.lo.y <= crotch || c.size().y > tallest; });
     if (!track.joined || track.samples.size() < 4) return arm;
     const float armpit = track.end_value;
-    const float shoulder_x = armpit - sign * kShoulderInset * std::abs(tip->x - armpit);
+    const float shoulder_x = armpit - sign * shoulder_inset * std::abs(tip->x - armpit);
     // The shoulder continues the line through the last sections (nearest the body).
     const size_t n = track.samples.size();
     const glm::vec3 a = track.samples[n - 1].piece.centre, b = track.samples[n - 1 - std::min<size_t>(3, n - 1)].piece.centre;
@@ -120,7 +120,7 @@ Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float si
 }
 
 float fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float crotch) {
-    const Arm l = find_arm(s, parts, crotch, 1.0f), r = find_arm(s, parts, crotch, -1.0f);
+    const Arm l = find_arm(s, parts, crotch, 1.0f, t.params.shoulder_inset), r = find_arm(s, parts, crotch, -1.0f, t.params.shoulder_inset);
     if (!l.found || !r.found) {
         t.report.notes.push_back("arms not found (no limb reaching out from the torso): template placement kept");
         for (const char* n : {"L_clavicle_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"}) t.put(n, t.at(n), kConfidenceTemplate);

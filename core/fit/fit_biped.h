@@ -11,10 +11,7 @@ namespace rs {
 // Parts not found keep the template placement, with a note. `parts.kind` must be "biped".
 void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 
-// Constants, chosen on all characters at once (fractions of the leg length, crotch to ground,
-// or of the arm length, armpit to hand tip).
-constexpr float kHipAboveCrotch = 0.08f;   // hip joints above the crotch
-constexpr float kShoulderInset = 0.10f;    // shoulder joints inside the armpit plane
+// Constants (the tuned ones are in FitParams, fit_params.h).
 constexpr float kArmStepFraction = 0.01f;  // of the height, between arm sections
 constexpr float kArmTallestSection = 0.2f; // of the height: a taller section across the arm is the torso
 

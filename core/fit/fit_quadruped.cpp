@@ -16,13 +16,14 @@ glm::vec3 symmetric(const glm::vec3& left, const glm::vec3& right) { return 0.5f
 
 // Middle of the body's front-to-back section at z: the biggest piece crossing the mirror plane
 // that reaches above y_min. Falls back to `fallback` when there is none.
-glm::vec3 body_centre(const MeshSlicer& s, const BodyParts& parts, float z, float y_min, const glm::vec3& fallback, bool& found) {
+glm::vec3 body_centre(const MeshSlicer& s, const BodyParts& parts, float z, float y_min, const glm::vec3& fallback, bool& found,
+                      float height_in_body) {
     found = false;
     for (const SliceCluster& c : s.slice(2, z, parts.link)) {  // biggest first
         if (c.lo.x > 0.0f || c.hi.x < 0.0f || c.hi.y < y_min) continue;
         found = true;
         const float bottom = std::max(c.lo.y, y_min);
-        return {0.0f, bottom + kSpineHeightInBody * (c.hi.y - bottom), z};
+        return {0.0f, bottom + height_in_body * (c.hi.y - bottom), z};
     }
     return fallback;
 }
@@ -42,7 +43,7 @@ LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int in
     LegFit fit;
     fit.top_z = top_c.z;
     bool found = false;
-    const glm::vec3 body = body_centre(s, parts, body_z, top, {0.0f, top + 0.2f * parts.height, body_z}, found);
+    const glm::vec3 body = body_centre(s, parts, body_z, top, {0.0f, top + 0.2f * parts.height, body_z}, found, t.params.spine_height_in_body);
     fit.spine_y = body.y;
     const float ground = parts.ground;
     const float scale = (fit.spine_y - ground) / std::max(t.template_at(spine_widget).y - ground, 1e-6f);
@@ -109,7 +110,7 @@ void fit_quadruped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
         return 0.5f * (track_centre(parts.left_legs[i], top).z + track_centre(parts.right_legs[i], top).z);
     };
     const float zf0 = top_z(0), zb0 = top_z(1);
-    const float zp = zb0 + kPelvisInset * (zf0 - zb0), zc = zf0 - kChestInset * (zf0 - zb0);
+    const float zp = zb0 + t.params.pelvis_inset * (zf0 - zb0), zc = zf0 - kChestInset * (zf0 - zb0);
     const LegFit front = fit_leg(t, s, parts, 0, {"L_scapula_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_carpus_wdg", "L_frontPaw_wdg", "L_frontToe_wdg"},
                                  {"L_frontHeel_wdg", "L_frontBankIn_wdg", "L_frontBankOut_wdg"}, "C_chest_wdg", zc);
     const LegFit hind = fit_leg(t, s, parts, 1, {"L_hip_wdg", "L_stifle_wdg", "L_hock_wdg", "L_hindPaw_wdg", "L_hindToe_wdg"},
@@ -123,7 +124,7 @@ void fit_quadruped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
         const float z = glm::mix(zp, zc, f[i]);
         const float y_fallback = glm::mix(hind.spine_y, front.spine_y, f[i]);
         bool found = false;
-        const glm::vec3 c = body_centre(s, parts, z, front_top, {0.0f, y_fallback, z}, found);
+        const glm::vec3 c = body_centre(s, parts, z, front_top, {0.0f, y_fallback, z}, found, t.params.spine_height_in_body);
         t.put(spine[i], c, found ? kConfidenceMeasured : kConfidenceTemplate);
     }
     fit_neck_head(t, s, parts, zc, front_top);

@@ -11,11 +11,7 @@ namespace rs {
 // sections followed back from the nose, the tail from the rearmost point.
 void fit_quadruped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 
-// Chosen on all quadrupeds at once: the spine runs this far up the body's section (from the
-// belly to the back), and the pelvis and chest sit this fraction of the hind-to-front leg
-// distance inside the legs' tops.
-constexpr float kSpineHeightInBody = 0.6f;
-constexpr float kPelvisInset = 0.12f;
+// The chest sits over the front legs' tops (the tuned constants are in fit_params.h).
 constexpr float kChestInset = 0.0f;
 constexpr float kNeckStepFraction = 0.01f;  // of the bounds' length, between neck sections
 

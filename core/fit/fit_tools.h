@@ -1,6 +1,7 @@
 // Small pieces shared by the biped and quadruped fits: setting a widget with its mirror image,
 // polylines by arc length, and carrying a whole sub-chain of the template with its end points.
 #pragma once
+#include "core/fit/fit_params.h"
 #include "core/fit/fit_report.h"
 #include "core/widgets/widget_set.h"
 
@@ -17,6 +18,7 @@ struct FitTarget {
     const WidgetSet placed;              // the template as placed on the bounds (read only)
     const std::vector<std::string>* locked = nullptr;
     FitReport& report;
+    FitParams params;
 
     bool has(const std::string& name) const { return set.find(name) >= 0; }
     glm::vec3 at(const std::string& name) const;        // current position (0 if absent)

@@ -6,6 +6,7 @@
 // The expected scores are the measured ones (see README "Auto-fit") with a margin of 0.3% of the
 // diagonal: a change that makes any character noticeably worse fails here.
 #include "core/base/json_util.h"
+#include "core/fit/auto_fit.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "support/test_support.h"
@@ -14,6 +15,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
+#include <memory>
 
 namespace {
 
@@ -101,5 +104,113 @@ void score_table(const rs::OpenOptions& options, bool assert_scores) {
 }
 
 TEST(FitScore, SharedCharacters) { score_table({}, true); }
+
+// --- Leave-one-out -------------------------------------------------------------------------
+// Each tuned constant of FitParams is varied over a grid, the others at their defaults; for
+// each character held out, every constant takes the grid value with the best mean score on the
+// other 13, and the held-out character is scored with those values. The defaults must be the
+// values chosen on all 14, and the held-out average must stay close to the in-sample one.
+
+struct Loaded {
+    rs::Scene scene;  // opened with the fit off: the mesh, its bounds and the template chosen below
+    std::vector<glm::vec3> joints;
+    rs::WidgetTemplate tmpl;
+};
+
+const Loaded& loaded(const Character& c) {
+    static std::map<std::string, std::unique_ptr<Loaded>> cache;
+    auto& l = cache[c.name];
+    if (!l) {
+        l = std::make_unique<Loaded>();
+        rs::OpenOptions off;
+        off.fit = false;
+        l->scene = rs::open_scene(rs::test::shared_asset(std::string(c.name) + ".glb"), off);
+        const std::string kind = rs::choose_template(l->scene.mesh, rs::guess_template(l->scene.bounds));
+        l->scene.project.template_name = kind;
+        l->tmpl = rs::load_template(rs::template_path(kind));
+        const std::string file = rs::test::shared_asset(std::string(c.name) + ".joints.json");
+        const rs::json all = rs::parse_json(rs::test::read_file(file), file);
+        for (const rs::json& j : all.at("joints"))
+            if (j.value("deforming", true))
+                l->joints.emplace_back(j.at("position")[0].get<float>(), j.at("position")[1].get<float>(), j.at("position")[2].get<float>());
+    }
+    return *l;
+}
+
+float score_with(const Character& c, const rs::FitParams& params) {
+    const Loaded& l = loaded(c);
+    rs::Scene scene = l.scene;
+    scene.project.widgets = rs::place_and_fit(l.tmpl, scene.mesh, scene.bounds, true, scene.fit, params);
+    const rs::RigBuildOutput out = rs::build_scene_rig(scene);
+    EXPECT_FALSE(l.joints.empty()) << c.name;
+    EXPECT_FALSE(out.result.rig.skeleton.joints.empty()) << c.name;
+    double sum = 0.0;
+    for (const glm::vec3& p : l.joints) {
+        float best = std::numeric_limits<float>::max();
+        for (const rs::Joint& k : out.result.rig.skeleton.joints) best = std::min(best, glm::length(k.position() - p));
+        sum += best;
+    }
+    return static_cast<float>(sum / static_cast<double>(l.joints.size())) / glm::length(scene.bounds.size());
+}
+
+struct Tuned {
+    const char* name;
+    float rs::FitParams::*field;
+    const char* kind;  // the characters it acts on
+    std::vector<float> grid;
+};
+
+TEST(FitScore, LeaveOneOut) {
+    if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    const std::vector<Tuned> tuned = {
+        {"hip_above_crotch", &rs::FitParams::hip_above_crotch, "biped", {-0.04f, 0.0f, 0.04f, 0.08f, 0.12f}},
+        {"shoulder_inset", &rs::FitParams::shoulder_inset, "biped", {-0.1f, -0.05f, 0.0f, 0.05f, 0.1f}},
+        {"spine_height_in_body", &rs::FitParams::spine_height_in_body, "quadruped", {0.45f, 0.5f, 0.55f, 0.6f, 0.65f}},
+        {"pelvis_inset", &rs::FitParams::pelvis_inset, "quadruped", {0.0f, 0.06f, 0.12f, 0.18f, 0.24f}},
+    };
+    const size_t n = std::size(kCharacters);
+    const rs::FitParams defaults;
+    // score[param][value][character], NaN where the constant does not act on the character.
+    std::vector<std::vector<std::vector<float>>> score(tuned.size());
+    for (size_t p = 0; p < tuned.size(); ++p)
+        for (float v : tuned[p].grid) {
+            std::vector<float> row(n, std::nanf(""));
+            rs::FitParams params = defaults;
+            params.*tuned[p].field = v;
+            for (size_t c = 0; c < n; ++c)
+                if (std::string(kCharacters[c].kind) == tuned[p].kind) row[c] = score_with(kCharacters[c], params);
+            score[p].push_back(row);
+        }
+    const auto best_value = [&](size_t p, int held_out) {
+        size_t best = 0;
+        double best_mean = 1e9;
+        for (size_t v = 0; v < tuned[p].grid.size(); ++v) {
+            double sum = 0.0;
+            int count = 0;
+            for (size_t c = 0; c < n; ++c)
+                if (static_cast<int>(c) != held_out && !std::isnan(score[p][v][c])) sum += score[p][v][c], ++count;
+            if (count && sum / count < best_mean) best_mean = sum / count, best = v;
+        }
+        return tuned[p].grid[best];
+    };
+    for (size_t p = 0; p < tuned.size(); ++p) {
+        std::printf("%-22s chosen on all: %.2f\n", tuned[p].name, best_value(p, -1));
+        EXPECT_FLOAT_EQ(defaults.*tuned[p].field, best_value(p, -1)) << tuned[p].name << ": the default is not the value chosen on all";
+    }
+    double in_sample = 0.0, held_out = 0.0;
+    float worst = 0.0f;
+    for (size_t c = 0; c < n; ++c) {
+        rs::FitParams params = defaults;
+        for (size_t p = 0; p < tuned.size(); ++p) params.*tuned[p].field = best_value(p, static_cast<int>(c));
+        const float s = score_with(kCharacters[c], params), s_all = score_with(kCharacters[c], defaults);
+        std::printf("%-38s held out %5.2f%%  (all %5.2f%%)\n", kCharacters[c].name, 100.0f * s, 100.0f * s_all);
+        held_out += s;
+        in_sample += s_all;
+        worst = std::max(worst, s);
+    }
+    std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
+                100.0f * worst);
+    EXPECT_LE(held_out / n, in_sample / n + 0.001);
+}
 
 }  // namespace

@@ -1,0 +1,21 @@
+// The fit's tunable constants, in one place so that they can be chosen on all characters at
+// once and checked leave-one-out (tests/core/test_fit_score.cpp). The defaults are the values
+// chosen that way on the 14 shared characters.
+#pragma once
+
+namespace rs {
+
+struct FitParams {
+    // Biped: hip joints above the crotch, as a fraction of the leg length (crotch to ground).
+    float hip_above_crotch = 0.04f;
+    // Biped: shoulder joints inside the armpit plane, as a fraction of the arm (armpit to tip;
+    // negative: outside it).
+    float shoulder_inset = 0.0f;
+    // Quadruped: the spine runs this far up the body's front-to-back section, belly to back.
+    float spine_height_in_body = 0.55f;
+    // Quadruped: the pelvis sits this fraction of the hind-to-front leg distance in front of
+    // the hind legs' tops.
+    float pelvis_inset = 0.18f;
+};
+
+}  // namespace rs
