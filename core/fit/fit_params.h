@@ -12,10 +12,14 @@ struct FitParams {
     // negative: outside it).
     float shoulder_inset = 0.0f;
     // Quadruped: the spine runs this far up the body's front-to-back section, belly to back.
-    float spine_height_in_body = 0.55f;
+    float spine_height_in_body = 0.5f;
     // Quadruped: the pelvis sits this fraction of the hind-to-front leg distance in front of
     // the hind legs' tops.
     float pelvis_inset = 0.18f;
+    // Quadruped: the stifle and hock heights above the ground, as fractions of the pelvis's
+    // (the template's own are 0.61 and 0.26).
+    float stifle_height = 0.75f;
+    float hock_height = 0.4f;
 };
 
 }  // namespace rs

@@ -49,7 +49,9 @@ LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int in
     const float scale = (fit.spine_y - ground) / std::max(t.template_at(spine_widget).y - ground, 1e-6f);
     const float top_joint = ground + scale * (t.template_at(chain.front()).y - ground);
     for (const std::string& name : chain) {
-        const float y = ground + scale * (t.template_at(name).y - ground);
+        float y = ground + scale * (t.template_at(name).y - ground);
+        if (name == "L_stifle_wdg") y = ground + t.params.stifle_height * (fit.spine_y - ground);
+        if (name == "L_hock_wdg") y = ground + t.params.hock_height * (fit.spine_y - ground);
         glm::vec3 p = symmetric(track_centre(l, y), track_centre(r, y));
         p.y = y;
         // Inside the body the leg's line runs from its top section to the spine's end.

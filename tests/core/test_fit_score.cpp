@@ -28,20 +28,20 @@ struct Character {
 
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
-    {"Fox", "quadruped", 0.0f},
-    {"Quaternius_Wolf", "quadruped", 0.0f},
-    {"Quaternius_ShibaInu", "quadruped", 0.0f},
-    {"CesiumMan", "biped", 0.0f},
-    {"RiggedFigure", "biped", 0.0f},
-    {"Quaternius_ModularMen_Casual", "biped", 0.0f},
-    {"Quaternius_Bull", "quadruped", 0.0f},
-    {"Quaternius_Husky", "quadruped", 0.0f},
-    {"Quaternius_Donkey", "quadruped", 0.0f},
-    {"Quaternius_Stegosaurus", "quadruped", 0.0f},
-    {"Quaternius_Rat", "quadruped", 0.0f},
-    {"Quaternius_Trex", "biped", 0.0f},
-    {"Quaternius_George", "biped", 0.0f},
-    {"Quaternius_platformer_game_Character", "biped", 0.0f},
+    {"Fox", "quadruped", 0.0235f},
+    {"Quaternius_Wolf", "quadruped", 0.0205f},
+    {"Quaternius_ShibaInu", "quadruped", 0.0277f},
+    {"CesiumMan", "biped", 0.0127f},
+    {"RiggedFigure", "biped", 0.0115f},
+    {"Quaternius_ModularMen_Casual", "biped", 0.0121f},
+    {"Quaternius_Bull", "quadruped", 0.0332f},
+    {"Quaternius_Husky", "quadruped", 0.0242f},
+    {"Quaternius_Donkey", "quadruped", 0.0299f},
+    {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
+    {"Quaternius_Rat", "quadruped", 0.0287f},
+    {"Quaternius_Trex", "biped", 0.0500f},
+    {"Quaternius_George", "biped", 0.0233f},
+    {"Quaternius_platformer_game_Character", "biped", 0.0564f},
 };
 constexpr float kMargin = 0.003f;
 
@@ -82,12 +82,14 @@ Measured measure(const std::string& glb, const std::string& joints_file, const r
     return m;
 }
 
-void score_table(const rs::OpenOptions& options, bool assert_scores) {
+// Prints the table; returns the average score (0 when ../shared is absent).
+double score_table(const rs::OpenOptions& options, bool assert_scores) {
     double total = 0.0;
     float worst = 0.0f;
     int outside = 0, n = 0;
     for (const Character& c : kCharacters) {
-        RS_REQUIRE_SHARED_ASSET(glb, std::string(c.name) + ".glb");
+        const std::string glb = rs::test::shared_asset(std::string(c.name) + ".glb");
+        if (glb.empty()) return 0.0;
         const Measured m = measure(glb, rs::test::shared_asset(std::string(c.name) + ".joints.json"), options);
         std::printf("%-38s %-10s %5.2f%%  outside %2d%s\n", c.name, m.template_name.c_str(), 100.0f * m.score, m.outside,
                     m.has_tail ? "  tail" : "");
@@ -101,9 +103,22 @@ void score_table(const rs::OpenOptions& options, bool assert_scores) {
         EXPECT_EQ(m.outside, 0) << c.name;
     }
     std::printf("average %.2f%%, worst %.2f%%, %d joints outside\n", 100.0 * total / n, 100.0f * worst, outside);
+    return total / n;
 }
 
-TEST(FitScore, SharedCharacters) { score_table({}, true); }
+TEST(FitScore, SharedCharacters) {
+    if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    EXPECT_LE(score_table({}, true), 0.0273 + 0.001);
+}
+
+// The bounds placement (--no-fit), as it was before the fit: the 5.8% average, with
+// the template guessed from the bounds (the T-rex gets the quadruped).
+TEST(FitScore, BoundsPlacementBefore) {
+    if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    rs::OpenOptions off;
+    off.fit = false;
+    EXPECT_NEAR(score_table(off, false), 0.0575, 0.0005);
+}
 
 // --- Leave-one-out -------------------------------------------------------------------------
 // Each tuned constant of FitParams is varied over a grid, the others at their defaults; for
@@ -165,8 +180,10 @@ TEST(FitScore, LeaveOneOut) {
     const std::vector<Tuned> tuned = {
         {"hip_above_crotch", &rs::FitParams::hip_above_crotch, "biped", {-0.04f, 0.0f, 0.04f, 0.08f, 0.12f}},
         {"shoulder_inset", &rs::FitParams::shoulder_inset, "biped", {-0.1f, -0.05f, 0.0f, 0.05f, 0.1f}},
-        {"spine_height_in_body", &rs::FitParams::spine_height_in_body, "quadruped", {0.45f, 0.5f, 0.55f, 0.6f, 0.65f}},
-        {"pelvis_inset", &rs::FitParams::pelvis_inset, "quadruped", {0.0f, 0.06f, 0.12f, 0.18f, 0.24f}},
+        {"spine_height_in_body", &rs::FitParams::spine_height_in_body, "quadruped", {0.4f, 0.45f, 0.5f, 0.55f, 0.6f}},
+        {"pelvis_inset", &rs::FitParams::pelvis_inset, "quadruped", {0.06f, 0.12f, 0.18f, 0.24f, 0.3f}},
+        {"stifle_height", &rs::FitParams::stifle_height, "quadruped", {0.65f, 0.7f, 0.75f, 0.8f, 0.85f}},
+        {"hock_height", &rs::FitParams::hock_height, "quadruped", {0.3f, 0.35f, 0.4f, 0.45f, 0.5f}},
     };
     const size_t n = std::size(kCharacters);
     const rs::FitParams defaults;
