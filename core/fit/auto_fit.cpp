@@ -11,6 +11,7 @@
 #include "core/widgets/add_part.h"
 
 #include <algorithm>
+#include <array>
 
 namespace rs {
 
@@ -82,6 +83,12 @@ FitReport fit_parts(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, c
     } else {
         fit_quadruped(target, slicer, parts);
     }
+    // Bends the template's way (a straight or reversed knee would make the build guess).
+    for (const auto& [a, b, c] : std::vector<std::array<const char*, 3>>{{"L_hip_wdg", "L_knee_wdg", "L_ankle_wdg"},
+                                                                        {"L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"},
+                                                                        {"L_hip_wdg", "L_stifle_wdg", "L_hock_wdg"},
+                                                                        {"L_shoulder_wdg", "L_elbow_wdg", "L_carpus_wdg"}})
+        if (keep_bend(target, a, b, c, kMinBendFraction)) report.notes.push_back(std::string(b) + " turned to bend the template's way");
     // What no part of the fit measured (the root, a part the template has and the mesh lacks)
     // keeps the template placement, and says so.
     for (const Widget& w : set.widgets)

@@ -14,6 +14,9 @@ namespace rs {
 // A joint farther than this fraction of the height outside the skin is outside (as the guide
 // checks count it).
 constexpr float kOutsideTolerance = 0.01f;
+// A limb's middle joint stays at least this fraction of the limb's length off its straight
+// line, on the template's side: the guide checks call a bend under 3 degrees straight.
+constexpr float kMinBendFraction = 0.03f;
 // A fitted bone shorter than this fraction of the height is undone (the template's kept).
 constexpr float kMinBoneFraction = 1e-3f;
 

@@ -92,6 +92,31 @@ glm::vec3 map_similar(const glm::vec3& x, const glm::vec3& p0, const glm::vec3& 
     return a + (l1 / l0) * rotate(x - p0, (p1 - p0) / l0, (b - a) / l1);
 }
 
+namespace {
+
+// The part of p - a perpendicular to the line through a and b.
+glm::vec3 offset_from_line(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
+    const glm::vec3 d = b - a;
+    const float len2 = glm::dot(d, d);
+    const glm::vec3 v = p - a;
+    return len2 > 0.0f ? v - d * (glm::dot(v, d) / len2) : v;
+}
+
+}  // namespace
+
+bool keep_bend(FitTarget& t, const std::string& root, const std::string& mid, const std::string& end, float min_fraction) {
+    if (!t.has(root) || !t.has(mid) || !t.has(end) || t.is_locked(mid)) return false;
+    const glm::vec3 a = t.at(root), b = t.at(mid), c = t.at(end);
+    const glm::vec3 want = offset_from_line(t.template_at(mid), t.template_at(root), t.template_at(end));
+    const glm::vec3 have = offset_from_line(b, a, c);
+    const float want_len = glm::length(want);
+    if (!(want_len > 0.0f) || glm::dot(have, want) > 0.0f && glm::length(have) >= min_fraction * glm::length(c - a)) return false;
+    const float len = std::max(glm::length(have), min_fraction * glm::length(c - a));
+    const auto conf = t.report.confidence.find(mid);
+    t.put(mid, b - have + want * (len / want_len), conf != t.report.confidence.end() ? conf->second * kConfidenceOutside : kConfidenceDerived);
+    return true;
+}
+
 void carry_subtree(FitTarget& t, const std::string& root, const std::string& from, const std::string& to,
                    const glm::vec3& a, const glm::vec3& b, float confidence) {
     const glm::vec3 p0 = t.template_at(from), p1 = t.template_at(to);

@@ -41,6 +41,12 @@ void put_chain(FitTarget& t, const std::vector<std::string>& chain, const std::v
 // segment has zero length.
 glm::vec3 map_similar(const glm::vec3& x, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& a, const glm::vec3& b);
 
+// A limb's middle widget (elbow, knee, stifle) on the other side of the line from `root` to
+// `end` than in the template would bend the limb backwards: its offset from that line is turned
+// to the template's side, keeping its length (at least `min_fraction` of the root-to-end
+// distance). Returns whether it moved.
+bool keep_bend(FitTarget& t, const std::string& root, const std::string& mid, const std::string& end, float min_fraction);
+
 // Moves every widget under `root` (not root itself) by the similarity that takes the template
 // segment (template_at(from), template_at(to)) onto (a, b): rotation, uniform scale, translation.
 void carry_subtree(FitTarget& t, const std::string& root, const std::string& from, const std::string& to,

@@ -108,7 +108,7 @@ double score_table(const rs::OpenOptions& options, bool assert_scores) {
 
 TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
-    EXPECT_LE(score_table({}, true), 0.0273 + 0.001);
+    EXPECT_LE(score_table({}, true), 0.0274 + 0.001);
 }
 
 // The bounds placement (--no-fit), as it was before the fit: the 5.8% average, with

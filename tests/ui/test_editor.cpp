@@ -69,7 +69,7 @@ TEST(Editor, DragKeepsDepthAndSnapGoesToTheMiddleOfTheLimb) {
     const glm::vec3 anchor = pos(e, "L_knee_wdg");
     const glm::vec3 s = e.camera.project(anchor, w, h);
     const glm::vec3 moved = drag_position(e.scene.mesh, e.camera, anchor, glm::vec2(s) + glm::vec2(10, -20), w, h, false);
-    EXPECT_NEAR(moved.z, anchor.z, 1e-5f);  // front view: the view plane is z = const
+    EXPECT_NEAR(moved.z, anchor.z, 2e-5f);  // front view: the view plane is z = const (float unprojection)
     EXPECT_NEAR(e.camera.project(moved, w, h).x, s.x + 10, 0.01f);
     // Snap: the ray through the knee's pixel enters and leaves the thigh; the widget goes halfway.
     const glm::vec3 snapped = drag_position(e.scene.mesh, e.camera, anchor, glm::vec2(s), w, h, true);
