@@ -33,15 +33,15 @@ const Character kCharacters[] = {
     {"Quaternius_ShibaInu", "quadruped", 0.0277f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
-    {"Quaternius_ModularMen_Casual", "biped", 0.0121f},
-    {"Quaternius_Bull", "quadruped", 0.0332f},
-    {"Quaternius_Husky", "quadruped", 0.0242f},
-    {"Quaternius_Donkey", "quadruped", 0.0299f},
+    {"Quaternius_ModularMen_Casual", "biped", 0.0118f},
+    {"Quaternius_Bull", "quadruped", 0.0326f},
+    {"Quaternius_Husky", "quadruped", 0.0241f},
+    {"Quaternius_Donkey", "quadruped", 0.0296f},
     {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
-    {"Quaternius_Rat", "quadruped", 0.0287f},
-    {"Quaternius_Trex", "biped", 0.0500f},
-    {"Quaternius_George", "biped", 0.0233f},
-    {"Quaternius_platformer_game_Character", "biped", 0.0564f},
+    {"Quaternius_Rat", "quadruped", 0.0289f},
+    {"Quaternius_Trex", "biped", 0.0523f},
+    {"Quaternius_George", "biped", 0.0227f},
+    {"Quaternius_platformer_game_Character", "biped", 0.0566f},
 };
 constexpr float kMargin = 0.003f;
 
