@@ -17,7 +17,7 @@
 namespace rs {
 
 int command_render(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose"}), {"--no-xray", "--rig"});
+    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose"}), {"--no-xray", "--rig", "--no-fit"});
     if (args.positional.size() != 1) throw UsageError("render needs one FILE");
     if (!args.has("--out")) throw UsageError("render needs --out IMAGE.png");
     int width = 1280, height = 720;

@@ -1,3 +1,5 @@
+// The tail's line: the hips, then the centres of the tail's sections from its base to its tip,
+// then the rearmost point; the tail widgets go at the template's arc-length fractions along it.
 #include "core/fit/fit_tail.h"
 
 #include <cmath>
@@ -30,8 +32,7 @@ bool fit_tail(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, const s
         line.push_back(c);
     }
     line.push_back({0.0f, tip->y, tip->z});
-    std::vector<std::string> widgets(chain.begin() + 1, chain.end());
-    std::vector<float> f = chain_fractions(t, chain);
+    const std::vector<float> f = chain_fractions(t, chain);
     for (size_t i = 1; i < chain.size(); ++i) t.put(chain[i], along_polyline(line, f[i]), kConfidenceMeasured);
     return true;
 }

@@ -49,7 +49,9 @@ Camera thumbnail_camera(const Scene& scene, const Rig& rig, const RigState& stat
 
 TEST(PoseThumbnail, RaisedArmIsDrawnWhereThePosePutsIt) {
     GLFWwindow* window = create_gl_window(64, 64, "thumbnail test", false);
-    const Scene scene = open_scene(bundled_sample("biped"));
+    OpenOptions bounds_only;
+    bounds_only.fit = false;  // the template's long T-pose arm: a 70 degree raise lifts the forearm a tenth of the height
+    const Scene scene = open_scene(bundled_sample("biped"), bounds_only);
     const Rig rig = build_scene_rig(scene).result.rig;
     const SkinWeights weights = bind_skin(scene.mesh, rig.skeleton);
     RigPose raised = rest_pose(rig);

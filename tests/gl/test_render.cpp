@@ -35,13 +35,17 @@ std::vector<int> unobstructed(const WidgetSet& set, const Camera& cam, const Bou
 
 void check_render(const std::string& sample, const std::string& view_name, View view) {
     const std::string out = test::temp_dir() + "/shot.png";
-    const auto r = test::run_rigstudio("render '" + bundled_sample(sample) + "' --out '" + out + "' --size " + std::to_string(kW) + "x" + std::to_string(kH) + " --view " + view_name);
+    const auto r = test::run_rigstudio("render '" + bundled_sample(sample) + "' --out '" + out + "' --size " + std::to_string(kW) + "x" + std::to_string(kH) + " --view " + view_name + " --no-fit");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const test::PngImage png = test::load_png(out);
     ASSERT_EQ(png.w, kW);
     ASSERT_EQ(png.h, kH);
 
-    const Scene scene = open_scene(bundled_sample(sample));
+    // The bounds placement: the fit puts pivots right under their paws, where the link lines
+    // to them cross the spots sampled below; the colours are what is tested here.
+    OpenOptions bounds_only;
+    bounds_only.fit = false;
+    const Scene scene = open_scene(bundled_sample(sample), bounds_only);
     Camera cam;
     cam.set_view(view);
     cam.frame(scene.bounds);
