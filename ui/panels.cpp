@@ -2,6 +2,7 @@
 
 #include "core/base/names.h"
 #include "core/widgets/add_part.h"
+#include "core/widgets/widget_template.h"
 #include "ui/export_panel.h"
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
@@ -9,6 +10,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <map>
@@ -110,8 +112,14 @@ void draw_selected(Editor& editor) {
 void draw_add_part(Editor& editor) {
     static int choice = 0;
     static char tag[32] = "extra";
-    static const char* parts[] = {"arm", "leg", "hand", "finger", "spine", "neck_head", "tail", "quad_front_leg", "quad_hind_leg"};
-    ImGui::Combo("part", &choice, parts, IM_ARRAYSIZE(parts));
+    // The bundled part templates, read once: adding a module's template adds it here.
+    static const std::vector<std::string> parts = list_part_templates();
+    if (parts.empty()) return;
+    choice = std::clamp(choice, 0, int(parts.size()) - 1);
+    ImGui::Combo("part", &choice, [](void* data, int i, const char** out) {
+        *out = (*static_cast<const std::vector<std::string>*>(data))[size_t(i)].c_str();
+        return true;
+    }, const_cast<std::vector<std::string>*>(&parts), int(parts.size()));
     ImGui::InputText("name tag", tag, sizeof tag);
     const WidgetSet& set = editor.scene.project.widgets;
     const bool has_parent = editor.selected >= 0 && editor.selected < int(set.size());

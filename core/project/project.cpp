@@ -23,7 +23,7 @@ Side parse_side(const std::string& s, const std::string& file) {
 }
 
 json widget_json(const Widget& w) {
-    json j = {{"name", w.def.name}, {"parent", w.def.parent}, {"module", w.def.module},
+    json j = {{"name", w.def.name}, {"parent", w.def.parent}, {"module", w.def.module}, {"type", w.def.type},
               {"side", side_name(w.def.side)}, {"position", vec3_json(w.position)}};
     if (!w.def.mirror.empty()) j["mirror"] = w.def.mirror;
     if (w.def.pivot_only) j["pivot"] = true;
@@ -37,6 +37,9 @@ Widget widget_from_json(const json& j, const std::string& file) {
     w.def.name = j["name"].get<std::string>();
     w.def.parent = j.value("parent", "");
     w.def.module = j.value("module", "");
+    // Projects written before module types were stored: the module name's last word.
+    w.def.type = j.value("type", "");
+    if (w.def.type.empty()) w.def.type = fallback_module_type(w.def.module);
     w.def.mirror = j.value("mirror", "");
     w.def.side = parse_side(j.value("side", "C"), file);
     w.def.pivot_only = j.value("pivot", false);

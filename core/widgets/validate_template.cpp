@@ -136,6 +136,9 @@ void check_pair(const WidgetTemplate& t, const Index& index, const WidgetDef& w,
     if (m.module != mirror_name(w.module))
         throw InputError(file, "mirror partners " + q(w.name) + " and " + q(m.name) + " have modules " + q(w.module) +
                                    " and " + q(m.module) + ", which are not mirror images");
+    if (m.type != w.type)
+        throw InputError(file, "mirror partners " + q(w.name) + " and " + q(m.name) + " have module types " + q(w.type) +
+                                   " and " + q(m.type));
     if (m.pivot_only != w.pivot_only)
         throw InputError(file, "mirror partners " + q(w.name) + " and " + q(m.name) + " disagree on 'pivot'");
 }

@@ -105,6 +105,28 @@ WidgetDef parse_widget(const json& j, size_t i, const std::string& file) {
     return w;
 }
 
+// "modules": {"L_arm": "arm", ...} names each module's type; a module it leaves out (or a file
+// without the map) falls back to the module name's last word. An entry no widget uses is a typo.
+void assign_module_types(const json& root, WidgetTemplate& t, const std::string& file) {
+    std::unordered_map<std::string, std::string> types;
+    if (root.contains("modules")) {
+        const json& m = root["modules"];
+        if (!m.is_object()) throw InputError(file, "'modules' must be an object such as {\"L_arm\": \"arm\"}");
+        for (const auto& item : m.items()) {
+            if (!item.value().is_string() || item.value().get<std::string>().empty())
+                throw InputError(file, "module '" + item.key() + "': its type must be a non-empty string");
+            types[item.key()] = item.value().get<std::string>();
+        }
+    }
+    for (WidgetDef& w : t.widgets) {
+        const auto it = types.find(w.module);
+        w.type = it != types.end() ? it->second : fallback_module_type(w.module);
+    }
+    for (const auto& [module, type] : types)
+        if (std::none_of(t.widgets.begin(), t.widgets.end(), [&](const WidgetDef& w) { return w.module == module; }))
+            throw InputError(file, "'modules' names module '" + module + "', which no widget belongs to");
+}
+
 // Parents first, otherwise keeping the file's order: each widget is emitted after its ancestors.
 // Runs after validation, so every parent exists and there are no cycles.
 void order_parents_first(WidgetTemplate& t) {
@@ -143,7 +165,7 @@ WidgetTemplate parse_template(const std::string& json_text, const std::string& f
         throw InputError(file, "not valid JSON: " + json_detail(e));
     }
     if (!root.is_object()) throw InputError(file, "the top level must be a JSON object");
-    static const char* known[] = {"name", "kind", "description", "measure", "attach", "widgets"};
+    static const char* known[] = {"name", "kind", "description", "measure", "attach", "modules", "widgets"};
     for (const auto& item : root.items())
         if (std::find(std::begin(known), std::end(known), item.key()) == std::end(known))
             throw InputError(file, "unknown top-level key '" + item.key() + "'");
@@ -164,6 +186,7 @@ WidgetTemplate parse_template(const std::string& json_text, const std::string& f
         throw InputError(file, "'widgets' must be an array");
     const json& widgets = root["widgets"];
     for (size_t i = 0; i < widgets.size(); ++i) t.widgets.push_back(parse_widget(widgets[i], i, file));
+    assign_module_types(root, t, file);
 
     validate_template(t, file);
     order_parents_first(t);
@@ -186,6 +209,22 @@ std::string template_dir() {
 }
 
 std::string template_path(const std::string& name) { return template_dir() + "/" + name + ".json"; }
+
+std::vector<std::string> list_part_templates() {
+    std::vector<std::string> parts;
+    for (const std::string& name : list_templates()) {
+        try {
+            if (load_template(template_path(name)).kind == "part") parts.push_back(name);
+        } catch (const InputError&) {
+        }
+    }
+    return parts;
+}
+
+std::string fallback_module_type(const std::string& module) {
+    const size_t us = module.find_last_of('_');
+    return us == std::string::npos ? module : module.substr(us + 1);
+}
 
 std::vector<std::string> list_templates() {
     namespace fs = std::filesystem;

@@ -18,6 +18,7 @@ struct WidgetDef {
     std::string name;    // e.g. "L_elbow_wdg" (see core/base/names.h)
     std::string parent;  // empty for the template's root
     std::string module;  // the rig module it belongs to, e.g. "L_arm"
+    std::string type;    // that module's type, e.g. "arm" (the template's "modules" map names it)
     std::string mirror;  // partner's name for L_/R_ widgets, empty for centre widgets
     Side side = Side::Center;
     bool pivot_only = false;  // a foot pivot (heel, bank): a guide but not a joint
@@ -50,5 +51,13 @@ WidgetTemplate parse_template(const std::string& json_text, const std::string& f
 std::string template_dir();
 std::string template_path(const std::string& name);
 std::vector<std::string> list_templates();  // names of every bundled template file, sorted
+// The bundled templates of kind "part" (what Add part offers), sorted; files that do not load
+// are left out (the template tests report them).
+std::vector<std::string> list_part_templates();
+
+// The module type of a file that does not name it (a template module missing from its
+// "modules" map, a project or widgets file written before types were stored): the module
+// name's last word, "L_extra_arm" -> "arm". Only loaders call it, once per widget.
+std::string fallback_module_type(const std::string& module);
 
 }  // namespace rs

@@ -10,7 +10,7 @@ std::string widgets_to_json(const WidgetSet& set, const std::string& template_na
     json widgets = json::array();
     for (const Widget& w : set.widgets)
         widgets.push_back({{"name", w.def.name}, {"parent", w.def.parent}, {"side", side_name(w.def.side)},
-                           {"module", w.def.module}, {"pivot", w.def.pivot_only}, {"position", vec3_json(w.position)}});
+                           {"module", w.def.module}, {"type", w.def.type}, {"pivot", w.def.pivot_only}, {"position", vec3_json(w.position)}});
     return json({{"template", template_name}, {"widgets", widgets}}).dump(2) + "\n";
 }
 

@@ -5,6 +5,8 @@
 #include "support/test_support.h"
 
 #include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 using namespace rs;
 
@@ -40,6 +42,34 @@ TEST(Project, ReopeningRestoresWidgetsAndMesh) {
     EXPECT_EQ(reopened.project.widgets.widgets[ear].position, glm::vec3(0.2f, 0.7f, 0.3f));
     const int partner = reopened.project.widgets.find("R_ear1_wdg");
     EXPECT_EQ(reopened.project.widgets.widgets[partner].position, glm::vec3(-0.2f, 0.7f, 0.3f));
+}
+
+// Projects store each widget's module type; one written before that (no "type") still loads,
+// its types read once from the module names, and builds the same rig.
+TEST(Project, StoresModuleTypesAndLoadsOldProjectsWithout) {
+    Scene scene = open_scene(bundled_sample("quadruped"));
+    const std::string dir = test::temp_dir();
+    save_project(scene.project, dir + "/typed.rig.json");
+    std::string text = test::read_file(dir + "/typed.rig.json");
+    EXPECT_NE(text.find("\"type\": \"frontLeg\""), std::string::npos);
+    const Project typed = load_project(dir + "/typed.rig.json");
+    // The same file as an old version wrote it: no "type" on any widget.
+    size_t removed = 0;
+    std::function<void(nlohmann::json&)> strip = [&](nlohmann::json& j) {
+        if (j.is_object() && j.contains("module")) removed += j.erase("type");
+        if (j.is_structured())
+            for (auto& child : j) strip(child);
+    };
+    nlohmann::json file = nlohmann::json::parse(text);
+    strip(file);
+    EXPECT_EQ(removed, scene.project.widgets.size());
+    text = file.dump(2);
+    test::write_file(dir + "/old.rig.json", text);
+    const Project old = load_project(dir + "/old.rig.json");
+    ASSERT_EQ(old.widgets.size(), typed.widgets.size());
+    for (size_t i = 0; i < old.widgets.size(); ++i) EXPECT_EQ(old.widgets.widgets[i].def.type, typed.widgets.widgets[i].def.type);
+    ASSERT_GE(old.widgets.find("L_scapula_wdg"), 0);
+    EXPECT_EQ(old.widgets.widgets[old.widgets.find("L_scapula_wdg")].def.type, "frontLeg");
 }
 
 TEST(Project, BadProjectFilesAreReported) {

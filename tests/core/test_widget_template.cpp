@@ -61,8 +61,8 @@ void expect_error(const std::string& file_name, const std::string& json, const s
 
 TEST(WidgetTemplate, EveryBundledTemplateLoadsAndValidates) {
     const std::vector<std::string> names = rs::list_templates();
-    for (const char* expected : {"biped", "quadruped", "arm", "leg", "hand", "finger", "spine", "neck_head", "tail",
-                                 "quad_front_leg", "quad_hind_leg"})
+    for (const char* expected : {"biped", "quadruped", "arm", "leg", "hand", "finger", "spine", "neckHead", "tail",
+                                 "frontLeg", "hindLeg"})
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
     for (const std::string& name : names) {
         SCOPED_TRACE(name);
@@ -81,6 +81,48 @@ TEST(WidgetTemplate, EveryBundledTemplateLoadsAndValidates) {
             EXPECT_FALSE(t.attach.empty());
         }
     }
+}
+
+// Every bundled template names each of its modules' types in its "modules" map: nothing is
+// left to the name-based fallback.
+TEST(WidgetTemplate, BundledTemplatesNameEveryModuleType) {
+    for (const std::string& name : rs::list_templates()) {
+        SCOPED_TRACE(name);
+        const std::string text = rs::test::read_file(rs::template_path(name));
+        const rs::WidgetTemplate t = rs::load_template(rs::template_path(name));
+        for (const rs::WidgetDef& w : t.widgets) {
+            EXPECT_NE(text.find("\"" + w.module + "\": \"" + w.type + "\""), std::string::npos) << w.module << " has no explicit type";
+            EXPECT_FALSE(w.type.empty());
+        }
+    }
+    const rs::WidgetTemplate quad = rs::load_template(rs::template_path("quadruped"));
+    ASSERT_GE(quad.find("R_scapula_wdg"), 0);
+    ASSERT_GE(quad.find("C_tail1_wdg"), 0);
+    EXPECT_EQ(quad.widgets[quad.find("R_scapula_wdg")].type, "frontLeg");
+    EXPECT_EQ(quad.widgets[quad.find("C_tail1_wdg")].type, "tail");
+}
+
+// The map's type wins over the module's name; a module left out falls back to its last word;
+// an entry for a module nobody uses is an error naming it.
+TEST(WidgetTemplate, ModulesMapNamesTypes) {
+    const std::string typed = replaced(kMini, R"("widgets": [)", R"("modules": {"L_leg": "hindLeg", "R_leg": "hindLeg"}, "widgets": [)");
+    const rs::WidgetTemplate t = rs::parse_template(typed, "typed.json");
+    EXPECT_EQ(t.widgets[t.find("L_knee_wdg")].type, "hindLeg");
+    EXPECT_EQ(t.widgets[t.find("R_ankle_wdg")].type, "hindLeg");
+    EXPECT_EQ(t.widgets[t.find("C_hips_wdg")].type, "spine");
+    expect_error("stray_module.json", replaced(kMini, R"("widgets": [)", R"("modules": {"L_arm": "arm"}, "widgets": [)"),
+                 {"'L_arm'", "no widget"});
+    expect_error("bad_type.json", replaced(kMini, R"("widgets": [)", R"("modules": {"L_leg": 3}, "widgets": [)"), {"'L_leg'", "type"});
+    expect_error("mirror_type.json", replaced(kMini, R"("widgets": [)", R"("modules": {"L_leg": "hindLeg"}, "widgets": [)"),
+                 {"'L_knee_wdg'", "module types", "hindLeg"});
+}
+
+TEST(WidgetTemplate, PartListIsThePartTemplates) {
+    const std::vector<std::string> parts = rs::list_part_templates();
+    for (const char* expected : {"arm", "leg", "hand", "finger", "spine", "neckHead", "tail", "frontLeg", "hindLeg"})
+        EXPECT_NE(std::find(parts.begin(), parts.end(), expected), parts.end()) << expected;
+    EXPECT_EQ(std::find(parts.begin(), parts.end(), "biped"), parts.end());
+    EXPECT_EQ(std::find(parts.begin(), parts.end(), "quadruped"), parts.end());
 }
 
 TEST(WidgetTemplate, BipedHasTheDefinedAnatomy) {
