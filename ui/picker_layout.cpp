@@ -1,5 +1,7 @@
 #include "ui/picker_layout.h"
 
+#include "core/rig/module_registry.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,8 +11,10 @@ namespace {
 
 constexpr float kMargin = 10.0f;
 
-bool is_quadruped(const Rig& rig) {
-    return std::any_of(rig.modules.begin(), rig.modules.end(), [](const RigModule& m) { return m.type == "hindLeg"; });
+// A rig with a module drawn from the side (a quadruped's hind leg) is seen from its left.
+bool side_view(const Rig& rig) {
+    return std::any_of(rig.modules.begin(), rig.modules.end(),
+                       [](const RigModule& m) { return find_module_type(m.type).traits.picker_side_view; });
 }
 
 int module_of(const Rig& rig, const RigControl& c) {
@@ -69,14 +73,15 @@ void place_group(std::vector<PickerButton*>& buttons, const std::vector<glm::vec
 
 PickerLayout make_picker_layout(const Rig& rig) {
     PickerLayout layout;
-    const bool quad = is_quadruped(rig);
+    const bool quad = side_view(rig);
     layout.buttons.resize(rig.controls.size());
     std::vector<PickerButton*> body, hands[2];  // hands: 0 right (drawn on the left), 1 left
     std::vector<glm::vec2> body_points, hand_points[2];
     for (size_t c = 0; c < rig.controls.size(); ++c) {
         const RigControl& ctrl = rig.controls[c];
         const int m = module_of(rig, ctrl);
-        const bool in_hand = m >= 0 && rig.modules[m].type == "hand" && ctrl.side != Side::Center;
+        const bool in_hand = m >= 0 && ctrl.side != Side::Center &&
+                             find_module_type(rig.modules[m].type).traits.picker == PickerPlacement::HandInset;
         PickerButton& b = layout.buttons[c];
         b.control = int(c);
         b.radius = radius_of(ctrl, in_hand);

@@ -14,11 +14,12 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Modules in the order their first joint appears: parents' modules build first.
-std::vector<std::string> module_order(const Skeleton& skel) {
-    std::vector<std::string> order;
+// Modules (name, type) in the order their first joint appears: parents' modules build first.
+std::vector<std::pair<std::string, std::string>> module_order(const Skeleton& skel) {
+    std::vector<std::pair<std::string, std::string>> order;
     for (const Joint& j : skel.joints)
-        if (std::find(order.begin(), order.end(), j.module) == order.end()) order.push_back(j.module);
+        if (std::none_of(order.begin(), order.end(), [&](const auto& m) { return m.first == j.module; }))
+            order.emplace_back(j.module, j.type);
     return order;
 }
 
@@ -103,16 +104,6 @@ int add_deform_follow(RigBuilder& b, ModuleContext& ctx, int joint, int source) 
     return node;
 }
 
-ModuleBuilder module_builder(const std::string& type) {
-    if (type == "root") return build_root_module;
-    if (type == "arm" || type == "leg" || type == "frontLeg" || type == "hindLeg") return build_limb_module;
-    if (type == "spine") return build_spine_module;
-    if (type == "neck") return build_neck_module;
-    if (type == "hand") return build_hand_module;
-    if (type == "tail") return build_tail_module;
-    return build_fk_chain_module;
-}
-
 BuildResult build_rig(const WidgetSet& widgets, const WidgetSet* defaults, const BuildOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     BuildResult result;
@@ -127,17 +118,20 @@ BuildResult build_rig(const WidgetSet& widgets, const WidgetSet* defaults, const
     ModuleContext ctx{rig.skeleton, joint_node};
     ctx.height = rig.height;
     RigBuilder builder(rig);
-    for (const std::string& module : module_order(rig.skeleton)) {
-        const std::string type = module_type(module);
-        if (options.removed_modules.count(module)) {
-            // The root module carries the placement space everything hangs from: it stays.
-            if (type != "root") {
-                build_passive(builder, ctx, module);
-                result.notes.push_back("module " + module + " removed: its joints stay at rest under their parents");
-                continue;
-            }
+    for (const auto& [module, type_name] : module_order(rig.skeleton)) {
+        const ModuleType& type = find_module_type(type_name);
+        // The root module carries the placement space everything hangs from: it stays.
+        if (options.removed_modules.count(module) && type.traits.removable) {
+            build_passive(builder, ctx, module);
+            result.notes.push_back("module " + module + " removed: its joints stay at rest under their parents");
+            continue;
         }
-        module_builder(type)(builder, ctx, module);
+        const size_t modules_before = rig.modules.size(), first_step = rig.steps.size();
+        type.build(builder, ctx, module, type_name);
+        if (rig.modules.size() > modules_before) {
+            rig.modules.back().first_step = int(first_step);
+            rig.modules.back().step_count = int(rig.steps.size() - first_step);
+        }
     }
     rig.deform_nodes = joint_node;
     complete_pick_parents(rig);

@@ -1,7 +1,9 @@
 // One click: (widgets, template, options) -> rig. A pure function: the same inputs build the
 // same rig, bit for bit. Each body part is an independent module; a removed module's joints
 // simply follow their parents, so the rest of the rig still evaluates, saves and exports.
+// Each module's type (from its widgets) picks its build in the module registry.
 #pragma once
+#include "core/rig/module_registry.h"
 #include "core/rig/rig.h"
 #include "core/rig/rig_builder.h"
 
@@ -46,32 +48,10 @@ struct ModuleContext {
     float size(float fraction) const { return fraction * height; }
 };
 
-// A module builder adds nodes, controls, attributes and steps for one module.
-using ModuleBuilder = void (*)(RigBuilder&, ModuleContext&, const std::string& module);
-
 // Control shape size and colour conventions shared by the modules.
 ControlSpec fk_spec(const std::string& name, float size, int pick_parent);
 
-// Module builders (core/rig/modules/*.cpp).
-void build_root_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_fk_chain_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_limb_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_spine_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_neck_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_hand_module(RigBuilder&, ModuleContext&, const std::string& module);
-void build_tail_module(RigBuilder&, ModuleContext&, const std::string& module);
-
-// The builder for a module type ("arm", "spine", ...); the FK chain for types without one.
-ModuleBuilder module_builder(const std::string& type);
-
 // A DEF node for a skeleton joint that follows `source` (same rest frame assumed).
 int add_deform_follow(RigBuilder& b, ModuleContext& ctx, int joint, int source);
-
-// The spline IK mechanism the spine and the neck share (core/rig/modules/spine_module.cpp):
-// curve nodes for `chain` (skeleton joints, parent to child, 2..16) driven from the start to
-// the end control node; returns each joint's curve node.
-std::vector<int> add_spline_ik(RigBuilder& b, const ModuleContext& ctx, const std::string& prefix,
-                               const std::vector<int>& chain, int start_control_node, int end_control_node,
-                               int stretch, int twist);
 
 }  // namespace rs

@@ -8,14 +8,16 @@
 // d2 = c - j: the bend atan2(|d1 x d2|, d1 . d2) is 0 for a straight line and 180 for a full
 // fold, and the bend plane normal is d1 x d2.
 //
-// Limbs (arm, leg, frontLeg, hindLeg) bend at a hinge, a fixed place along the chain per limb
-// type (the elbow after the clavicle and shoulder, the knee after the hip). The IK pole and the
+// Limbs bend at a hinge, a fixed place along the chain per module type (ModuleTraits::
+// hinge_index: the elbow after the clavicle and shoulder, the knee after the hip). The IK pole and the
 // joint orientation come from the hinge's bend plane, so it must not be straight; the joints
 // below it (ankle, ball, carpus, paw, hock) are hinges too for the straight check. Fingers bend
-// as a whole: a finger is straight when its first and last bones are parallel.
+// as a whole (ModuleTraits::curls_as_whole): a finger is straight when its first and last bones
+// are parallel.
 #include "core/rig/guide_checks.h"
 
 #include "core/base/names.h"
+#include "core/rig/module_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,9 +48,6 @@ float bend_degrees(const glm::vec3& d1, const glm::vec3& d2) {
     return std::atan2(glm::length(glm::cross(d1, d2)), glm::dot(d1, d2)) * kDegrees;
 }
 
-// "L_extra_arm" -> "arm": the type is the module's last word.
-std::string module_type(const std::string& module) { return module.substr(module.rfind('_') + 1); }
-
 // "L_tag_elbow_wdg" -> "elbow", for messages.
 std::string part_word(const std::string& widget) {
     const auto parts = parse_name(widget);
@@ -56,14 +55,7 @@ std::string part_word(const std::string& widget) {
     return part.substr(part.rfind('_') + 1);
 }
 
-// Index along a limb's chain of its hinge (elbow, knee, stifle); -1 for other modules.
-int hinge_index(const std::string& type) {
-    if (type == "arm" || type == "frontLeg") return 2;  // after the clavicle / scapula and shoulder
-    if (type == "leg" || type == "hindLeg") return 1;   // after the hip
-    return -1;
-}
-
-bool is_finger(const std::string& type) { return type == "hand" || type == "finger"; }
+const ModuleTraits& traits(const WidgetSet& s, int i) { return find_module_type(s.widgets[i].def.type).traits; }
 
 std::string fmt(const char* format, double value) {
     char buf[32];
@@ -90,10 +82,10 @@ Links make_links(const WidgetSet& s) {
 }
 
 // The chains of a module kind: from each joint that starts its module, along `next`.
-std::vector<std::vector<int>> chains(const WidgetSet& s, const Links& l, bool (*want)(const std::string& type)) {
+std::vector<std::vector<int>> chains(const WidgetSet& s, const Links& l, bool (*want)(const ModuleTraits& traits)) {
     std::vector<std::vector<int>> out;
     for (int i = 0; i < static_cast<int>(s.size()); ++i) {
-        if (!l.joint[i] || l.prev[i] >= 0 || !want(module_type(s.widgets[i].def.module))) continue;
+        if (!l.joint[i] || l.prev[i] >= 0 || !want(traits(s, i))) continue;
         std::vector<int> chain{i};
         while (l.next[chain.back()] >= 0) chain.push_back(l.next[chain.back()]);
         out.push_back(std::move(chain));
@@ -101,7 +93,8 @@ std::vector<std::vector<int>> chains(const WidgetSet& s, const Links& l, bool (*
     return out;
 }
 
-bool is_limb(const std::string& type) { return hinge_index(type) >= 0; }
+bool hinges_at_a_joint(const ModuleTraits& t) { return t.hinge_index >= 0; }
+bool curls_as_whole(const ModuleTraits& t) { return t.curls_as_whole; }
 
 struct Checker {
     const WidgetSet& s;
@@ -133,8 +126,8 @@ struct Checker {
     }
 
     void straight_limbs() {
-        for (const auto& chain : chains(s, l, is_limb)) {
-            for (size_t k = hinge_index(module_type(s.widgets[chain[0]].def.module)); k + 1 < chain.size(); ++k) {
+        for (const auto& chain : chains(s, l, hinges_at_a_joint)) {
+            for (size_t k = size_t(traits(s, chain[0]).hinge_index); k + 1 < chain.size(); ++k) {
                 const float a = bend_at(chain, k);
                 if (a < 0.0f || a >= kStraightDegrees) continue;
                 const int j = chain[k];
@@ -148,7 +141,7 @@ struct Checker {
 
     // A finger's curl is the angle between its first and last bones.
     void straight_fingers() {
-        for (const auto& chain : chains(s, l, is_finger)) {
+        for (const auto& chain : chains(s, l, curls_as_whole)) {
             if (chain.size() < 3) continue;
             const int a = chain[0], b = chain[1], y = chain[chain.size() - 2], z = chain.back();
             if (zero(a, b) || zero(y, z)) continue;
@@ -212,8 +205,8 @@ struct Hinge {
 // In widget order, so the issues come out in a stable order.
 std::vector<Hinge> hinges(const WidgetSet& s, const Links& l, float height) {
     std::vector<Hinge> out;
-    for (const auto& chain : chains(s, l, is_limb)) {
-        const size_t k = hinge_index(module_type(s.widgets[chain[0]].def.module));
+    for (const auto& chain : chains(s, l, hinges_at_a_joint)) {
+        const size_t k = size_t(traits(s, chain[0]).hinge_index);
         if (k + 1 >= chain.size()) continue;
         const glm::vec3 d1 = pos(s, chain[k]) - pos(s, chain[k - 1]), d2 = pos(s, chain[k + 1]) - pos(s, chain[k]);
         const float a = bend_degrees(d1, d2), zero = kZeroBoneFraction * height;

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -75,8 +76,11 @@ struct RigModule {
     std::string type;  // "arm"
     Side side = Side::Center;
     std::vector<int> controls;
-    LimbRoles limb;    // for arm, leg, frontLeg and hindLeg modules
-    bool is_limb() const { return limb.ik_control >= 0; }
+    LimbRoles limb;    // for modules with IK (arm, leg, frontLeg and hindLeg)
+    int first_step = 0, step_count = 0;  // the steps its build appended: Rig::steps[first, first + count)
+    // An IK/FK limb (its LimbRoles are set). Not "limb-like": hands bend in a plane but have no IK.
+    bool has_ik() const { return limb.ik_control >= 0; }
+    bool is_limb() const { return has_ik(); }  // the old name, still used by ui/editor_pose.cpp
 };
 
 // ---- evaluation steps ----------------------------------------------------------------------
@@ -131,6 +135,21 @@ struct SplineIkStep {
 };
 
 using RigStep = std::variant<FkStep, DrivenStep, TwoBoneIkStep, BlendStep, FollowStep, TwistStep, SpaceStep, SplineIkStep>;
+
+// A step's kind as a bit (its place in RigStep), for the step kinds a module type declares.
+constexpr unsigned step_bit(size_t variant_index) { return 1u << variant_index; }
+template <class Step, class... Steps>
+constexpr size_t step_index(const std::variant<Steps...>*) {
+    size_t index = 0;
+    bool found = false;
+    ((found = found || std::is_same_v<Step, Steps>, index += found ? 0 : 1), ...);
+    return index;
+}
+template <class Step>
+constexpr unsigned step_bit() {
+    return step_bit(step_index<Step>(static_cast<const RigStep*>(nullptr)));
+}
+inline unsigned step_bit(const RigStep& step) { return step_bit(step.index()); }
 
 struct Rig {
     Skeleton skeleton;

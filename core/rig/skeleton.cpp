@@ -1,6 +1,7 @@
 #include "core/rig/skeleton.h"
 
 #include "core/base/names.h"
+#include "core/rig/module_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -109,9 +110,9 @@ struct Orienter {
                     }
                 }
             }
-            note_straight(m, "the default bend direction for a " + module_type(def(j).module));
+            note_straight(m, "the default bend direction for a " + def(j).type);
         }
-        const glm::vec3 hint = perpendicular(default_pole_direction(module_type(def(j).module)), x);
+        const glm::vec3 hint = perpendicular(find_module_type(def(j).type).traits.pole_direction, x);
         return hint != glm::vec3(0.0f) ? hint : perpendicular(glm::vec3(0, 1, 0), x);
     }
 
@@ -121,14 +122,13 @@ struct Orienter {
     }
 
     glm::mat3 left_frame(int j, bool mirrored, const glm::vec3& x) const {
-        const std::string type = module_type(def(j).module);
         if (def(j).side == Side::Center) {
             // Z towards the character's left; Y = Z x X.
             glm::vec3 z = perpendicular(glm::vec3(1, 0, 0), x);
             if (z == glm::vec3(0.0f)) z = glm::normalize(glm::cross(x, glm::vec3(0, 0, 1)));
             return glm::mat3(x, glm::cross(z, x), z);
         }
-        if (is_limb_module(type) && !is_generic_side_joint(def(j).name))
+        if (find_module_type(def(j).type).traits.limb_like && !is_generic_side_joint(def(j).name))
             return frame_from_xy(x, -pole_side(j, mirrored, x));  // Y towards the fold
         glm::vec3 y = perpendicular(glm::vec3(0, 0, 1), x);  // generic: Y forward, else up
         if (y == glm::vec3(0.0f)) y = perpendicular(glm::vec3(0, 1, 0), x);
@@ -146,22 +146,6 @@ struct Orienter {
 };
 
 }  // namespace
-
-std::string module_type(const std::string& module) {
-    const size_t us = module.find_last_of('_');
-    return us == std::string::npos ? module : module.substr(us + 1);
-}
-
-bool is_limb_module(const std::string& type) {
-    return type == "arm" || type == "leg" || type == "frontLeg" || type == "hindLeg" || type == "finger" || type == "hand";
-}
-
-glm::vec3 default_pole_direction(const std::string& type) {
-    if (type == "arm" || type == "frontLeg") return {0, 0, -1};  // elbows point back
-    if (type == "leg" || type == "hindLeg") return {0, 0, 1};    // knees and stifles point forward
-    if (type == "hand" || type == "finger") return {0, 1, 0};    // knuckles point up in the T-pose
-    return {0, 0, 1};
-}
 
 int Skeleton::find(const std::string& name) const {
     for (size_t i = 0; i < joints.size(); ++i)
@@ -211,6 +195,7 @@ Skeleton build_skeleton(const WidgetSet& set, const WidgetSet* defaults) {
         joint.name = with_kind(w.def.name, NodeKind::Joint);
         joint.widget = w.def.name;
         joint.module = w.def.module;
+        joint.type = w.def.type;
         joint.side = w.def.side;
         joint.parent = info[j].parent;
         glm::mat3 r(1.0f);

@@ -3,9 +3,10 @@
 // - X along the bone towards the chain child (right-side joints are the behaviour mirror of
 //   the left, as Maya's "Mirror Joint > Behavior": their X points away from the child, so the
 //   same rotation numbers move both sides the mirrored way);
-// - in limbs (arm, leg, front/hind leg, finger, thumb) Y points to where the limb folds, away
+// - in limb-like modules (ModuleTraits::limb_like: arms, legs, hands, fingers) Y points to where the limb folds, away
 //   from its pole (the elbow's or knee's point), and Z = X x Y is the normal of the limb's plane,
-//   so a positive Z rotation bends the limb;
+//   so a positive Z rotation bends the limb; a limb too straight to tell uses the template's
+//   bend, else its type's ModuleTraits::pole_direction;
 // - centre joints (spine, neck, head, jaw, tail) have Z towards the character's left (+X), so
 //   Z rotations pitch them and positive bends the spine forward, the tail up, the jaw open;
 // - joints with no child (tips) keep their parent's orientation.
@@ -33,6 +34,7 @@ struct Joint {
     int parent = -1;     // index into Skeleton::joints, parents first
     glm::mat4 rest{1.0f};  // rest world transform: rotation (the orientation) and position
     bool deform = true;    // bound to the mesh (tips and helpers are not)
+    std::string type{};    // its module's type, "arm" (from the widget: never from the module's name)
     glm::vec3 position() const { return glm::vec3(rest[3]); }
 };
 
@@ -50,17 +52,8 @@ struct Skeleton {
     int find(const std::string& name) const;  // index or -1
 };
 
-// Bend direction used when a limb is too straight to tell (the pole side: where the elbow or
-// knee points), by module type; `defaults` (the template as placed, nullable) wins when it
-// is bent.
-glm::vec3 default_pole_direction(const std::string& module_type);
-
 // Builds the skeleton. Throws BuildError naming both widgets when a joint widget sits on its
 // parent (a zero-length bone): the only widget problem that cannot be fixed up.
 Skeleton build_skeleton(const WidgetSet& widgets, const WidgetSet* defaults);
-
-// "L_arm" -> "arm", "C_spine" -> "spine", "L_extra_arm" -> "arm".
-std::string module_type(const std::string& module);
-bool is_limb_module(const std::string& type);  // arm, leg, frontLeg, hindLeg, finger, hand
 
 }  // namespace rs

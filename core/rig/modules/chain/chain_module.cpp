@@ -1,15 +1,17 @@
 // Any chain without a dedicated module (ears, a jaw, an added part): one FK control per joint,
 // chained like the joints; tips (joints with no bone below) get no control.
+#include "core/rig/modules/chain/chain_module.h"
+
 #include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 
 namespace rs {
 
-void build_fk_chain_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
+void build_chain_module(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type) {
     const std::vector<int> joints = ctx.joints_of(module);
     if (joints.empty()) return;
-    b.begin_module(module, module_type(module), ctx.skeleton.joints[joints[0]].side);
+    b.begin_module(module, type, ctx.skeleton.joints[joints[0]].side);
     std::vector<int> control_of(ctx.skeleton.joints.size(), -1);
     for (int j : joints) {
         const Joint& joint = ctx.skeleton.joints[j];
@@ -29,6 +31,14 @@ void build_fk_chain_module(RigBuilder& b, ModuleContext& ctx, const std::string&
         control_of[j] = c;
         add_deform_follow(b, ctx, j, b.node_of_control(c));
     }
+}
+
+void register_chain_module(ModuleRegistry& registry) {
+    ModuleType t;
+    t.name = "chain";
+    t.traits.step_kinds = step_bit<FkStep>() | step_bit<FollowStep>();
+    t.build = build_chain_module;
+    registry.add(t);
 }
 
 }  // namespace rs

@@ -26,8 +26,11 @@
 // (spread and lean, then twist, then the bends), the controls' rotation order ZXY.
 // The cup rotation pivots at the wrist, so it sits on an MCH node (L_ringCup_mch) above the
 // finger's first control.
+#include "core/rig/modules/hand/hand_module.h"
+
 #include "core/base/names.h"
 #include "core/rig/build_rig.h"
+#include "core/rig/modules/chain/chain_module.h"
 #include "core/rig/rig_builder.h"
 
 #include <algorithm>
@@ -69,6 +72,7 @@ struct HandBuild {
     RigBuilder& b;
     ModuleContext& ctx;
     const std::string& module;
+    const std::string& type;
     Side side = Side::Left;
     std::vector<Finger> fingers{};  // the thumb first (if any), then index .. pinky
     int wrist_node = -1;
@@ -308,7 +312,7 @@ struct HandBuild {
     }
 
     void build() {
-        b.begin_module(module, "hand", side);
+        b.begin_module(module, type, side);
         measure();
         make_settings();
         for (Finger& f : fingers) make_finger(f);
@@ -316,12 +320,24 @@ struct HandBuild {
     }
 };
 
+void build_hand_module(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type) {
+    HandBuild hand{b, ctx, module, type};
+    if (!hand.find_fingers()) return build_chain_module(b, ctx, module, type);
+    hand.build();
+}
+
 }  // namespace
 
-void build_hand_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
-    HandBuild hand{b, ctx, module};
-    if (!hand.find_fingers()) return build_fk_chain_module(b, ctx, module);
-    hand.build();
+void register_hand_module(ModuleRegistry& registry) {
+    ModuleType t;
+    t.name = "hand";
+    t.traits.limb_like = true;
+    t.traits.pole_direction = {0, 1, 0};  // knuckles point up in the T-pose
+    t.traits.curls_as_whole = true;       // each finger is checked first bone against last
+    t.traits.picker = PickerPlacement::HandInset;
+    t.traits.step_kinds = step_bit<FkStep>() | step_bit<DrivenStep>() | step_bit<FollowStep>();
+    t.build = build_hand_module;
+    registry.add(t);
 }
 
 }  // namespace rs

@@ -1,12 +1,16 @@
-// Arms and legs, biped and quadruped, from one builder (Rigify's base limb): an optional
+// Arms and legs, biped and quadruped, from one builder (Rigify's base limb; the arm, leg,
+// frontLeg and hindLeg modules choose its options): an optional
 // girdle (clavicle, scapula), an FK chain with an orient switch, an IK chain solved by the
 // rotate-plane two-bone solver towards an IK control with a pole control, stretch and elbow or
 // knee lock, blended into the DEF joints by an IK/FK attribute. Feet and paws add the reverse
 // foot (heel, toe, banks, ball) with foot roll; hind legs add a hock pivot that keeps the
 // three-segment leg's hock angle (a two-bone solve to a hock target carried by the paw);
 // arms add a twisting forearm (two twist joints sharing the wrist's twist).
+#include "core/rig/modules/limb/limb_build.h"
+
 #include "core/base/names.h"
 #include "core/rig/build_rig.h"
+#include "core/rig/modules/chain/chain_module.h"
 #include "core/rig/rig_builder.h"
 
 #include <array>
@@ -68,7 +72,8 @@ struct LimbBuild {
     RigBuilder& b;
     ModuleContext& ctx;
     const std::string& module;
-    std::string type;
+    const std::string& type;
+    const LimbOptions& options;
     LimbJoints j{};
     Side side = Side::Left;
     float sign = 1.0f;
@@ -79,7 +84,7 @@ struct LimbBuild {
 
     const Joint& J(int i) const { return ctx.skeleton.joints[i]; }
     glm::vec3 P(int i) const { return J(i).position(); }
-    bool is_leg() const { return type != "arm"; }
+    bool is_leg() const { return options.leg; }
     float chain_length() const { return glm::length(P(j.lower) - P(j.upper)) + glm::length(P(j.end) - P(j.lower)); }
 
     int ctrl(const std::string& part, int parent, const glm::mat4& rest, ControlSpec spec) {
@@ -171,7 +176,7 @@ struct LimbBuild {
     // ball -> (hock pivot) -> the IK target; the toes hang from the inner bank, so a heel
     // lift keeps them planted.
     Foot make_foot() {
-        const bool hind = type == "hindLeg";
+        const bool hind = options.hock;
         const int ball = j.ball;
         const glm::vec3 toe_tip = j.tip >= 0 ? P(j.tip) : P(ball) + (P(ball) - P(j.end));
         const glm::mat4 frame = foot_frame(toe_tip - P(j.end), side, glm::vec3(0.0f));
@@ -285,7 +290,7 @@ struct LimbBuild {
             b.fk(tip);
             ctx.joint_node[j.tip] = tip;
         }
-        if (type == "arm") make_forearm_twist();
+        if (options.forearm_twist) make_forearm_twist();
         LimbRoles& roles = b.rig().modules.back().limb;
         roles.joints = {j.upper, j.lower, j.end, j.ball};
         for (int k = 0; k < 4; ++k) roles.fk_controls[k] = fk[k] >= 0 ? b.rig().nodes[fk[k]].control : -1;
@@ -315,6 +320,7 @@ struct LimbBuild {
             Joint t;
             t.name = make_name(side, "forearmTwist" + std::to_string(k), NodeKind::Joint);
             t.module = module;
+            t.type = type;
             t.side = side;
             t.parent = j.lower;
             t.rest = frame_at(J(j.lower).rest, glm::mix(P(j.lower), P(j.end), f));
@@ -328,10 +334,22 @@ struct LimbBuild {
 
 }  // namespace
 
-void build_limb_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
-    LimbBuild limb{b, ctx, module, module_type(module)};
-    if (!classify(ctx, ctx.joints_of(module), limb.j)) return build_fk_chain_module(b, ctx, module);
+void build_limb(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type,
+                const LimbOptions& options) {
+    LimbBuild limb{b, ctx, module, type, options};
+    if (!classify(ctx, ctx.joints_of(module), limb.j)) return build_chain_module(b, ctx, module, type);
     limb.build();
+}
+
+ModuleTraits limb_traits(const glm::vec3& pole_direction, int hinge_index) {
+    ModuleTraits t;
+    t.limb_like = true;
+    t.has_ik = true;
+    t.pole_direction = pole_direction;
+    t.hinge_index = hinge_index;
+    t.step_kinds = step_bit<FkStep>() | step_bit<DrivenStep>() | step_bit<TwoBoneIkStep>() | step_bit<BlendStep>() |
+                   step_bit<FollowStep>() | step_bit<TwistStep>() | step_bit<SpaceStep>();
+    return t;
 }
 
 }  // namespace rs

@@ -12,10 +12,14 @@
 //     orientation while the body and the chest turn: requirement 5). Its position always
 //     follows the neck control.
 //   - C_jaw_ctrl (FK, kind "fk") under the head; the head end and the jaw end are tips.
-// The spline mechanism is add_spline_ik (spine_module.cpp): curve nodes with the joints
+// The spline mechanism is add_spline_ik (modules/spline, shared with the spine): curve nodes with the joints
 // hanging from them at their rest offsets, so the rest pose is the skeleton's exactly.
+#include "core/rig/modules/neck/neck_module.h"
+
 #include "core/base/names.h"
 #include "core/rig/build_rig.h"
+#include "core/rig/modules/chain/chain_module.h"
+#include "core/rig/modules/spline/spline_chain.h"
 #include "core/rig/rig_builder.h"
 
 #include <algorithm>
@@ -28,6 +32,7 @@ struct NeckBuild {
     RigBuilder& b;
     ModuleContext& ctx;
     const std::string& module;
+    const std::string& type;
     std::vector<int> chain;  // neck base .. head
     int neck = -1, head = -1;  // controls
     int twist = -1, follow = -1, stretch = -1, space = -1;  // attributes
@@ -114,7 +119,7 @@ struct NeckBuild {
     }
 
     void build() {
-        b.begin_module(module, "neck", Side::Center);
+        b.begin_module(module, type, Side::Center);
         make_neck_control();
         make_head_control();
         make_neck();
@@ -150,14 +155,22 @@ std::vector<int> neck_chain(const ModuleContext& ctx, const std::vector<int>& jo
     return chain;
 }
 
-}  // namespace
-
-void build_neck_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
+void build_neck_module(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type) {
     const std::vector<int> joints = ctx.joints_of(module);
     if (joints.empty()) return;
-    NeckBuild neck{b, ctx, module, neck_chain(ctx, joints)};
-    if (neck.chain.size() < 2 || neck.chain.size() > 16) return build_fk_chain_module(b, ctx, module);
+    NeckBuild neck{b, ctx, module, type, neck_chain(ctx, joints)};
+    if (neck.chain.size() < 2 || neck.chain.size() > 16) return build_chain_module(b, ctx, module, type);
     neck.build();
+}
+
+}  // namespace
+
+void register_neck_module(ModuleRegistry& registry) {
+    ModuleType t;
+    t.name = "neck";
+    t.traits.step_kinds = step_bit<FkStep>() | step_bit<FollowStep>() | step_bit<SpaceStep>() | step_bit<SplineIkStep>();
+    t.build = build_neck_module;
+    registry.add(t);
 }
 
 }  // namespace rs

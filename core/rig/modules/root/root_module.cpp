@@ -1,13 +1,17 @@
 // Root and body: the placement control on the ground (moves the whole character) and the body
 // control at the hips, the centre of gravity, with a movable pivot (a translate-only child
 // control whose position is the body's rotation centre).
+#include "core/rig/modules/root/root_module.h"
+
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
 
 namespace rs {
 
-void build_root_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
-    b.begin_module(module, "root", Side::Center);
+namespace {
+
+void build_root_module(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type) {
+    b.begin_module(module, type, Side::Center);
     const std::vector<int> joints = ctx.joints_of(module);
     const glm::mat4 ground = joints.empty() ? glm::mat4(1.0f) : frame_at(glm::mat4(1.0f), ctx.skeleton.joints[joints[0]].position());
     ControlSpec root;
@@ -50,6 +54,17 @@ void build_root_module(RigBuilder& b, ModuleContext& ctx, const std::string& mod
     b.fk(b.node_of_control(pivot_ctrl));
 
     for (int j : joints) add_deform_follow(b, ctx, j, ctx.root_node);
+}
+
+}  // namespace
+
+void register_root_module(ModuleRegistry& registry) {
+    ModuleType t;
+    t.name = "root";
+    t.traits.removable = false;
+    t.traits.step_kinds = step_bit<FkStep>() | step_bit<FollowStep>();
+    t.build = build_root_module;
+    registry.add(t);
 }
 
 }  // namespace rs

@@ -10,6 +10,8 @@
 //         by the difference between its bone's angle and its parent bone's.
 // Driven rotations sit on the FK controls' own nodes (after the channels, see DrivenStep), so
 // the controls stay zero and the animator's rotations add on top.
+#include "core/rig/modules/tail/tail_module.h"
+
 #include "core/base/names.h"
 #include "core/rig/build_rig.h"
 #include "core/rig/rig_builder.h"
@@ -26,6 +28,7 @@ struct TailBuild {
     RigBuilder& b;
     ModuleContext& ctx;
     const std::string& module;
+    const std::string& type;
     std::vector<int> joints;
     int curl = -1, wave = -1;
 
@@ -46,7 +49,7 @@ struct TailBuild {
     }
 
     void build() {
-        b.begin_module(module, "tail", J(joints[0]).side);
+        b.begin_module(module, type, J(joints[0]).side);
         int bones = 0;
         for (int j : joints) bones += J(j).deform ? 1 : 0;
         std::vector<int> control_of(ctx.skeleton.joints.size(), -1);
@@ -83,12 +86,20 @@ struct TailBuild {
     }
 };
 
-}  // namespace
-
-void build_tail_module(RigBuilder& b, ModuleContext& ctx, const std::string& module) {
-    TailBuild tail{b, ctx, module, ctx.joints_of(module)};
+void build_tail_module(RigBuilder& b, ModuleContext& ctx, const std::string& module, const std::string& type) {
+    TailBuild tail{b, ctx, module, type, ctx.joints_of(module)};
     if (tail.joints.empty()) return;
     tail.build();
+}
+
+}  // namespace
+
+void register_tail_module(ModuleRegistry& registry) {
+    ModuleType t;
+    t.name = "tail";
+    t.traits.step_kinds = step_bit<FkStep>() | step_bit<DrivenStep>() | step_bit<FollowStep>();
+    t.build = build_tail_module;
+    registry.add(t);
 }
 
 }  // namespace rs
