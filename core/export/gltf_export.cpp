@@ -74,6 +74,10 @@ void count_what_stays(const ExportInput& in, ExportReport& r) {
     r.controls = rig.controls.size();
     r.attributes = rig.attributes.size();
     for (const RigStep& step : rig.steps) {
+        if (const auto* custom = std::get_if<CustomStep>(&step)) {  // counted by the label it carries
+            ++(custom->report == StepReport::Solver ? r.solvers : custom->report == StepReport::DrivenCurve ? r.driven_curves : r.constraints);
+            continue;
+        }
         if (std::holds_alternative<TwoBoneIkStep>(step) || std::holds_alternative<SplineIkStep>(step)) ++r.solvers;
         else if (std::holds_alternative<DrivenStep>(step)) ++r.driven_curves;
         else if (!std::holds_alternative<FkStep>(step)) ++r.constraints;  // follow, blend, twist, space

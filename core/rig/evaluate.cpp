@@ -183,6 +183,8 @@ struct StepRunner {
 
     void operator()(const SplineIkStep& st) const { evaluate_spline(st); }
 
+    void operator()(const CustomStep& st) const { st.run(st, rig, pose, s); }
+
     void evaluate_spline(const SplineIkStep& st) const;
 };
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -80,7 +81,7 @@ struct RigModule {
     int first_step = 0, step_count = 0;  // the steps its build appended: Rig::steps[first, first + count)
     // An IK/FK limb (its LimbRoles are set). Not "limb-like": hands bend in a plane but have no IK.
     bool has_ik() const { return limb.ik_control >= 0; }
-    bool is_limb() const { return has_ik(); }  // the old name, still used by ui/editor_pose.cpp
+    bool is_limb() const { return has_ik(); }  // the old name, still used by the editor's pose commands
 };
 
 // ---- evaluation steps ----------------------------------------------------------------------
@@ -134,7 +135,27 @@ struct SplineIkStep {
     float tangent = 0.33f;          // handle length as a fraction of the chord
 };
 
-using RigStep = std::variant<FkStep, DrivenStep, TwoBoneIkStep, BlendStep, FollowStep, TwistStep, SpaceStep, SplineIkStep>;
+// A step whose behaviour a module supplies (core/rig/modules/NAME/NAME_steps.cpp): a plain
+// function over the rig's flat parameter arrays, so new mechanisms (a tentacle's wave) need no
+// change here. Its parameters are ranges of Rig::step_ints (nodes, attributes, counts) and
+// Rig::step_floats (lengths, constants); it writes state.world of the nodes it owns. Like
+// every step it allocates nothing and looks nothing up by name. `report` is the label the
+// export report counts it by.
+enum class StepReport { Solver, Constraint, DrivenCurve };
+struct CustomStep;
+struct Rig;
+struct RigPose;
+struct RigState;
+using CustomStepFn = void (*)(const CustomStep& step, const Rig& rig, const RigPose& pose, RigState& state);
+struct CustomStep {
+    CustomStepFn run = nullptr;
+    StepReport report = StepReport::Constraint;
+    int ints = 0, int_count = 0;      // Rig::step_ints[ints, ints + int_count)
+    int floats = 0, float_count = 0;  // Rig::step_floats[floats, floats + float_count)
+};
+
+using RigStep = std::variant<FkStep, DrivenStep, TwoBoneIkStep, BlendStep, FollowStep, TwistStep, SpaceStep, SplineIkStep,
+                             CustomStep>;
 
 // A step's kind as a bit (its place in RigStep), for the step kinds a module type declares.
 constexpr unsigned step_bit(size_t variant_index) { return 1u << variant_index; }
@@ -158,6 +179,8 @@ struct Rig {
     std::vector<RigAttribute> attributes;
     std::vector<RigModule> modules;
     std::vector<RigStep> steps;          // the evaluation program, in order
+    std::vector<int> step_ints;          // the custom steps' integer parameters (CustomStep::ints)
+    std::vector<float> step_floats;      // and their numbers (CustomStep::floats)
     std::vector<int> deform_nodes;       // per skeleton joint: the node carrying its deformation
     float height = 1.0f;                 // character height (for relative tolerances)
 
@@ -184,6 +207,14 @@ struct RigState {
     std::vector<glm::vec3> driven;  // per node: driven degrees about local X, Y, Z (scratch)
     void resize(const Rig& rig);
 };
+
+// A custom step's parameters.
+inline std::span<const int> step_ints(const Rig& rig, const CustomStep& step) {
+    return {rig.step_ints.data() + step.ints, size_t(step.int_count)};
+}
+inline std::span<const float> step_floats(const Rig& rig, const CustomStep& step) {
+    return {rig.step_floats.data() + step.floats, size_t(step.float_count)};
+}
 
 // World matrices of the skeleton's joints after evaluation.
 glm::mat4 joint_world(const Rig& rig, const RigState& state, int joint);

@@ -43,6 +43,19 @@ int RigBuilder::add_attribute(int control, const std::string& name, AttributeUni
     return index;
 }
 
+void RigBuilder::add_custom_step(CustomStepFn run, StepReport report, std::span<const int> ints, std::span<const float> floats) {
+    CustomStep st;
+    st.run = run;
+    st.report = report;
+    st.ints = int(rig_.step_ints.size());
+    st.int_count = int(ints.size());
+    st.floats = int(rig_.step_floats.size());
+    st.float_count = int(floats.size());
+    rig_.step_ints.insert(rig_.step_ints.end(), ints.begin(), ints.end());
+    rig_.step_floats.insert(rig_.step_floats.end(), floats.begin(), floats.end());
+    add_step(st);
+}
+
 RigModule& RigBuilder::begin_module(const std::string& name, const std::string& type, Side side) {
     rig_.modules.push_back({name, type, side, {}, {}});
     return rig_.modules.back();

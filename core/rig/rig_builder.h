@@ -4,6 +4,7 @@
 #pragma once
 #include "core/rig/rig.h"
 
+#include <span>
 #include <string>
 
 namespace rs {
@@ -29,6 +30,8 @@ public:
                       std::vector<std::string> choices = {});
     void add_step(const RigStep& step) { rig_.steps.push_back(step); }
     void fk(int node) { add_step(FkStep{node}); }
+    // A custom step running `run` over copies of `ints` and `floats` (see CustomStep).
+    void add_custom_step(CustomStepFn run, StepReport report, std::span<const int> ints, std::span<const float> floats);
 
     RigModule& begin_module(const std::string& name, const std::string& type, Side side);
     int node_of_control(int control) const { return rig_.controls[control].node; }
