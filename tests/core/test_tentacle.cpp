@@ -9,10 +9,12 @@
 #include "core/rig/mirror_pose.h"
 #include "core/skin/rig_binding.h"
 #include "core/widgets/add_part.h"
+#include "core/widgets/widget_template.h"
 #include "support/gltf_validator.h"
 #include "support/test_support.h"
 
 #include <cmath>
+#include <cstdio>
 
 using namespace rs;
 
@@ -27,9 +29,9 @@ struct Tentacle {
     RigState state;
     float h = 1.0f;
 
-    Tentacle() {
+    explicit Tentacle(const WidgetTemplate& part = load_template(template_path("tentacle"))) {
         scene = open_scene(bundled_sample("biped"));
-        add_part(scene.project.widgets, load_template(template_path("tentacle")), "C_chest_wdg", "", scene.bounds);
+        add_part(scene.project.widgets, part, "C_chest_wdg", "", scene.bounds);
         rig = build_scene_rig(scene).result.rig;
         pose = rest_pose(rig);
         state.resize(rig);
@@ -233,6 +235,41 @@ TEST(Tentacle, Mirrors) {
         EXPECT_LT(glm::length(twice.channels[c].rotate - original.channels[c].rotate), 1e-3f) << t.rig.controls[c].name;
     }
     for (size_t a = 0; a < twice.attributes.size(); ++a) EXPECT_EQ(twice.attributes[a], original.attributes[a]);
+}
+
+// Longer than the spine's spline (16 joints at most): a 24-joint tentacle, curved at rest,
+// rests exactly and reaches a pulled tip control with stretch on. With stretch off its curve
+// nodes keep their lengths exactly, but joints off the single cubic hang from them at rest
+// offsets, so a curved chain's segments keep their lengths to within 1% (0.3% here), not 1e-6
+// as the straight bundled template's do.
+TEST(Tentacle, AnyNumberOfJoints) {
+    constexpr int n = 24;
+    std::string widgets;
+    for (int k = 1; k <= n; ++k) {
+        const float a = 0.04f * float(k - 1);  // a gentle arc
+        char line[256];
+        std::snprintf(line, sizeof line, R"(%s{"name": "L_tentacle%d_wdg", "parent": "%s", "module": "L_tentacle", "position": [%.5f, %.5f, %.5f]})",
+                      k > 1 ? ", " : "", k, k > 1 ? ("L_tentacle" + std::to_string(k - 1) + "_wdg").c_str() : "", 0.06 + 0.5 * std::sin(a),
+                      -0.02 - 0.5 * (1.0 - std::cos(a)), 0.06 + 0.01 * float(k - 1));
+        widgets += line;
+    }
+    const WidgetTemplate part = parse_template(R"({"name": "long", "kind": "part", "description": "24 joints", "attach": "C_chest_wdg",
+        "modules": {"L_tentacle": "tentacle"}, "widgets": [)" + widgets + "]}", "long.json");
+    Tentacle t(part);
+    ASSERT_GE(t.joint("L", n), 0);
+    evaluate(t.rig, t.pose, t.state);
+    for (int k = 1; k <= n; ++k)
+        EXPECT_LT(glm::length(glm::vec3(t.world("L", k)[3]) - glm::vec3(t.rig.skeleton.joints[size_t(t.joint("L", k))].rest[3])), 1e-5f * t.h) << k;
+    t.channels("L_tentacleTip_ctrl").translate = glm::vec3(0.2f, -0.1f, 0.05f) * t.h;
+    t.eval();
+    EXPECT_LT(glm::length(glm::vec3(t.world("L", n)[3]) - t.control_pos("L_tentacleTip_ctrl")), 1e-4f * t.h);
+    t.attr("L", "stretch") = 0.0f;
+    t.eval();
+    for (int k = 1; k < n; ++k) {
+        const float rest = glm::length(glm::vec3(t.rig.skeleton.joints[size_t(t.joint("L", k + 1))].rest[3]) -
+                                       glm::vec3(t.rig.skeleton.joints[size_t(t.joint("L", k))].rest[3]));
+        EXPECT_NEAR(glm::length(t.pos("L", k + 1) - t.pos("L", k)), rest, 1e-2f * rest) << "segment " << k;
+    }
 }
 
 // A biped with tentacles exports a valid glTF; the report counts each tentacle's custom steps

@@ -5,7 +5,9 @@
 //   ikFk     percent, 0 = the spline (default), 100 = the FK chain
 //   stretch  toggle, on: the chain stretches along the curve and its last joint stays on the
 //            tip control; off: every segment keeps its length and the chain runs along the
-//            curve as far as it reaches
+//            curve as far as it reaches (exactly for joints on the rest curve, as a straight
+//            chain's are; joints off the single cubic ride it at their rest offsets, so a
+//            curved chain's lengths hold to within a fraction of a percent)
 //   curl     degrees, every bone bends by curl / bones about its Z: the chain turns by curl
 //   wave     degrees, a side-to-side wave about the joints' Y, one period along the chain
 //   phase    degrees, where along the chain the wave is: animating it makes the wave travel
