@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -DRIGSTUDIO_SANITIZE=ON: AddressSanitizer and UndefinedBehaviorSanitizer everywhere, halting on
+# the first report (scripts/test.sh builds this in build-asan for the core, fuzz and CLI tests).
+option(RIGSTUDIO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(RIGSTUDIO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Rebuilds from another checkout of the same sources are cache hits where ccache is installed.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
