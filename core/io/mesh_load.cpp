@@ -1,7 +1,11 @@
 #include "core/io/mesh_load.h"
 #include "core/io/gltf_load.h"
-#include "core/io/openmesh_load.h"
+#include "core/io/obj_load.h"
+#include "core/io/off_load.h"
+#include "core/io/ply_load.h"
+#include "core/io/stl_load.h"
 
+#include "core/base/atomic_write.h"
 #include "core/base/input_error.h"
 
 #include <algorithm>
@@ -17,6 +21,23 @@ std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     return ext;
+}
+
+// Larger than any character mesh; refused before reading, so a file cannot exhaust memory.
+constexpr uintmax_t kMaxMeshFileBytes = uintmax_t(1) << 30;
+
+Mesh read_by_extension(const std::string& path, const std::string& ext) {
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw InputError(path, "cannot read the file (" + ec.message() + ")");
+    if (size > kMaxMeshFileBytes) throw InputError(path, "the file is larger than 1 GiB");
+    if (ext == ".gltf" || ext == ".glb") return read_gltf(path);
+    const std::string bytes = read_text_file(path);
+    if (bytes.empty()) throw InputError(path, "the file is empty");
+    if (ext == ".obj") return read_obj(bytes, path);
+    if (ext == ".ply") return read_ply(bytes, path);
+    if (ext == ".off") return read_off(bytes, path);
+    return read_stl(bytes, path);
 }
 
 void apply_rotation(Mesh& mesh, const glm::mat3& r) {
@@ -61,7 +82,7 @@ Mesh load_mesh(const std::string& path, const Axes& axes) {
         throw InputError(path, e.what());
     }
     const std::string ext = lower_extension(path);
-    Mesh mesh = (ext == ".gltf" || ext == ".glb") ? read_gltf(path) : read_with_openmesh(path);
+    Mesh mesh = read_by_extension(path, ext);
     mesh.source = path;
     validate_mesh(mesh, path);
     if (mesh.normals.size() != mesh.positions.size()) compute_normals(mesh);

@@ -1,5 +1,6 @@
-// Loading a character mesh from glTF 2.0 (.gltf, .glb) or, through OpenMesh's reader, from
-// OBJ, PLY, OFF and STL. Every problem is an InputError naming the file.
+// Loading a character mesh from glTF 2.0 (.gltf, .glb), OBJ, PLY, OFF or STL (RigStudio's own
+// readers: obj_load, ply_load, off_load, stl_load). Every problem is an InputError naming the
+// file; no count, index or length in a file is used before it is checked.
 #pragma once
 #include "core/mesh/axes.h"
 #include "core/mesh/mesh.h"
