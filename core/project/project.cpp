@@ -30,17 +30,16 @@ json widget_json(const Widget& w) {
     return j;
 }
 
-Widget widget_from_json(const json& j, const std::string& file) {
-    if (!j.is_object() || !j.contains("name") || !j["name"].is_string())
-        throw InputError(file, "a widget has no name");
+Widget widget_from_json(const json& j, size_t index, const std::string& file) {
     Widget w;
-    w.def.name = j["name"].get<std::string>();
-    w.def.parent = j.value("parent", "");
-    w.def.module = j.value("module", "");
-    w.def.mirror = j.value("mirror", "");
-    w.def.side = parse_side(j.value("side", "C"), file);
-    w.def.pivot_only = j.value("pivot", false);
-    w.position = read_vec3(j.value("position", json()), file, "widget '" + w.def.name + "' position");
+    w.def.name = json_string(j, "name", {file, "widget " + std::to_string(index)});
+    const JsonPlace place{file, "widget '" + w.def.name + "'"};
+    w.def.parent = json_string_or(j, "parent", "", place);
+    w.def.module = json_string_or(j, "module", "", place);
+    w.def.mirror = json_string_or(j, "mirror", "", place);
+    w.def.side = parse_side(json_string_or(j, "side", "C", place), file);
+    w.def.pivot_only = json_bool_or(j, "pivot", false, place);
+    w.position = read_vec3(json_member(j, "position", place), file, "widget '" + w.def.name + "' position");
     return w;
 }
 
@@ -64,11 +63,9 @@ std::vector<LibraryPose> library_from_json(const json& j, const std::string& fil
     if (!j.is_array()) throw InputError(file, "\"poses\" must be an array");
     std::vector<LibraryPose> library;
     for (const json& entry : j) {
-        if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string())
-            throw InputError(file, "a library pose has no name");
         LibraryPose p;
-        p.name = entry["name"].get<std::string>();
-        p.pose = named_pose_from_json(entry.value("pose", json()), file);
+        p.name = json_string(entry, "name", {file, "library pose " + std::to_string(library.size())});
+        p.pose = named_pose_from_json(json_member(entry, "pose", {file, "library pose '" + p.name + "'"}), file);
         if (entry.contains("thumbnail")) {
             const auto png = entry["thumbnail"].is_string() ? base64_decode(entry["thumbnail"].get<std::string>()) : std::nullopt;
             if (!png) throw InputError(file, "library pose '" + p.name + "' has a thumbnail that is not base64");
@@ -107,25 +104,28 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
 
 Project project_from_json(const std::string& text, const std::string& file) {
     const json j = parse_json(text, file);
-    if (!j.is_object() || j.value("format", "") != "rigstudio-project")
+    if (!j.is_object() || !j.contains("format") || j["format"] != "rigstudio-project")
         throw InputError(file, "not a RigStudio project (no \"format\": \"rigstudio-project\")");
-    if (j.value("version", 0) > kFormatVersion)
-        throw InputError(file, "made by a newer RigStudio (format version " + std::to_string(j.value("version", 0)) + ")");
+    const JsonPlace top{file, ""};
+    const int version = json_int_or(j, "version", 0, 0, 1 << 30, top);
+    if (version > kFormatVersion)
+        throw InputError(file, "made by a newer RigStudio (format version " + std::to_string(version) + ")");
     Project p;
-    const std::string mesh = j.value("mesh", "");
+    const std::string mesh = json_string_or(j, "mesh", "", top);
     if (!mesh.empty()) p.mesh_path = (fs::absolute(file).parent_path() / mesh).lexically_normal().string();
     if (j.contains("axes")) {
-        p.axes.front = j["axes"].value("front", "+Z");
-        p.axes.up = j["axes"].value("up", "+Y");
+        p.axes.front = json_string_or(j["axes"], "front", "+Z", {file, "\"axes\""});
+        p.axes.up = json_string_or(j["axes"], "up", "+Y", {file, "\"axes\""});
     }
-    p.template_name = j.value("template", "");
-    const json options = j.value("options", json::object());
-    p.widgets.mirror.enabled = options.value("mirror", true);
-    p.widgets.mirror.centre_on_plane = options.value("centre_on_plane", true);
-    p.options.xray = options.value("xray", true);
+    p.template_name = json_string_or(j, "template", "", top);
+    const json options = j.contains("options") ? j["options"] : json::object();
+    const JsonPlace in_options{file, "\"options\""};
+    p.widgets.mirror.enabled = json_bool_or(options, "mirror", true, in_options);
+    p.widgets.mirror.centre_on_plane = json_bool_or(options, "centre_on_plane", true, in_options);
+    p.options.xray = json_bool_or(options, "xray", true, in_options);
     if (!j.contains("widgets") || !j["widgets"].is_array() || j["widgets"].empty())
         throw InputError(file, "the project has no widgets");
-    for (const json& w : j["widgets"]) p.widgets.widgets.push_back(widget_from_json(w, file));
+    for (const json& w : j["widgets"]) p.widgets.widgets.push_back(widget_from_json(w, p.widgets.widgets.size(), file));
     p.widgets.rebuild_index();
     if (j.contains("pose")) p.pose = named_pose_from_json(j["pose"], file);
     if (j.contains("poses")) p.library = library_from_json(j["poses"], file);

@@ -14,16 +14,17 @@ std::vector<Bone> load_skeleton_bones(const std::string& path) {
     if (!j.is_object() || !j.contains("joints") || !j["joints"].is_array() || j["joints"].empty())
         throw InputError(path, "not a skeleton file (no \"joints\" array)");
     std::vector<Bone> bones;
-    for (const json& b : j["joints"]) {
+    const json& joints = j["joints"];
+    for (const json& b : joints) {
+        const JsonPlace place{path, "joint " + std::to_string(bones.size())};
         Bone bone;
-        bone.name = b.value("name", "");
+        bone.name = json_string_or(b, "name", "", place);
         if (bone.name.empty()) throw InputError(path, "joint " + std::to_string(bones.size()) + " has no name");
-        bone.head = read_vec3(b.value("head", json()), path, "joint '" + bone.name + "' head");
-        bone.tail = read_vec3(b.value("tail", json()), path, "joint '" + bone.name + "' tail");
-        bone.deform = b.value("deform", true);
-        const int parent = b.value("parent", -1);
-        if (parent >= int(j["joints"].size()) || parent < -1)
-            throw InputError(path, "joint '" + bone.name + "' has parent index " + std::to_string(parent) + " out of range");
+        const JsonPlace named{path, "joint '" + bone.name + "'"};
+        bone.head = read_vec3(json_member(b, "head", named), path, "joint '" + bone.name + "' head");
+        bone.tail = read_vec3(json_member(b, "tail", named), path, "joint '" + bone.name + "' tail");
+        bone.deform = json_bool_or(b, "deform", true, named);
+        json_int_or(b, "parent", -1, -1, int(joints.size()) - 1, named);  // checked; the bones' order carries no hierarchy here
         bones.push_back(bone);
     }
     return bones;
@@ -50,16 +51,21 @@ void save_weights_file(const std::string& path, const std::vector<Bone>& bones, 
 
 std::vector<std::vector<std::pair<std::string, float>>> load_weights_by_name(const std::string& path) {
     const json j = parse_json(read_text_file(path), path);
-    if (!j.contains("bones") || !j.contains("weights")) throw InputError(path, "not a weights file (no \"bones\" and \"weights\")");
-    const std::vector<std::string> names = j["bones"].get<std::vector<std::string>>();
+    if (!j.is_object() || !j.contains("bones") || !j.contains("weights"))
+        throw InputError(path, "not a weights file (no \"bones\" and \"weights\")");
+    const JsonPlace top{path, ""};
+    std::vector<std::string> names;
+    for (const json& n : json_array_member(j, "bones", top)) names.push_back(json_as_string(n, {path, "bone " + std::to_string(names.size())}));
     std::vector<std::vector<std::pair<std::string, float>>> out;
-    for (const json& v : j["weights"]) {
+    for (const json& v : json_array_member(j, "weights", top)) {
+        const JsonPlace place{path, "vertex " + std::to_string(out.size())};
         out.emplace_back();
         if (v.is_null()) continue;
+        if (!v.is_array()) place.fail("the weights must be an array of [bone, weight] pairs");
         for (const json& pair : v) {
-            const int b = pair[0].get<int>();
-            if (b < 0 || b >= int(names.size())) throw InputError(path, "bone index " + std::to_string(b) + " out of range");
-            out.back().emplace_back(names[b], pair[1].get<float>());
+            if (!pair.is_array() || pair.size() != 2) place.fail("each weight must be a [bone, weight] pair");
+            const int b = json_as_int(pair[0], 0, int(names.size()) - 1, place.at("bone index"));
+            out.back().emplace_back(names[b], json_as_float(pair[1], place.at("weight")));
         }
     }
     return out;

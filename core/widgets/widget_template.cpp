@@ -3,6 +3,7 @@
 #include "core/widgets/widget_template.h"
 
 #include "core/base/input_error.h"
+#include "core/base/json_util.h"
 #include "core/base/names.h"
 #include "core/widgets/validate_template.h"
 
@@ -136,6 +137,8 @@ int WidgetTemplate::find(const std::string& widget_name) const {
 }
 
 WidgetTemplate parse_template(const std::string& json_text, const std::string& file) {
+    if (json_nesting_depth(json_text) > kMaxJsonDepth)
+        throw InputError(file, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     json root;
     try {
         root = json::parse(json_text);

@@ -24,11 +24,13 @@ void apply_widgets_file(WidgetSet& set, const std::string& path) {
         throw InputError(path, "not a widgets file (no \"widgets\" array)");
     // Validate everything before changing anything, so a bad file leaves the widgets as they were.
     std::vector<std::pair<int, glm::vec3>> moves;
-    for (const json& w : j["widgets"]) {
-        const std::string name = w.is_object() ? w.value("name", "") : "";
+    const json& list = j["widgets"];
+    for (size_t i = 0; i < list.size(); ++i) {
+        const JsonPlace place{path, "widget " + std::to_string(i)};
+        const std::string name = json_string(list[i], "name", place);
         const int index = set.find(name);
         if (index < 0) throw InputError(path, "widget '" + name + "' is not in the template");
-        moves.emplace_back(index, read_vec3(w.value("position", json()), path, "widget '" + name + "' position"));
+        moves.emplace_back(index, read_vec3(json_member(list[i], "position", place), path, "widget '" + name + "' position"));
     }
     for (const auto& [index, p] : moves) set.widgets[index].position = p;
 }
