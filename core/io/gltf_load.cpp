@@ -4,6 +4,7 @@
 // read_gltf_skin reads it back (joints, inverse binds, weights in the same vertex order).
 // read_gltf_project_extras reads a RigStudio export's project from asset.extras.rigstudio.
 #include "core/io/gltf_load.h"
+#include "core/base/atomic_write.h"
 #include "core/base/input_error.h"
 #include "core/base/json_util.h"
 #include "core/io/mesh_load.h"
@@ -16,6 +17,7 @@
 
 #include <array>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <functional>
@@ -58,22 +60,31 @@ glm::mat4 local_matrix(const tinygltf::Node& node) {
 // Reads accessor element `i` component-wise as floats (handles normalized integer types).
 class AccessorReader {
 public:
-    AccessorReader(const tinygltf::Model& model, int accessor_index, const std::string& path)
-        : accessor_(model.accessors.at(accessor_index)) {
+    // `min_components`: what the caller reads of each element (3 for a POSITION), checked here.
+    AccessorReader(const tinygltf::Model& model, int accessor_index, const std::string& path, int min_components = 1)
+        : accessor_(checked_accessor(model, accessor_index, path)) {
+        const std::string name = "accessor " + std::to_string(accessor_index);
         if (accessor_.bufferView < 0 || accessor_.bufferView >= int(model.bufferViews.size()))
-            throw InputError(path, "accessor " + std::to_string(accessor_index) + " has no buffer view");
+            throw InputError(path, name + " has no buffer view");
         const tinygltf::BufferView& view = model.bufferViews[accessor_.bufferView];
-        const tinygltf::Buffer& buffer = model.buffers.at(view.buffer);
+        if (view.buffer < 0 || view.buffer >= int(model.buffers.size()))
+            throw InputError(path, "buffer view " + std::to_string(accessor_.bufferView) + " has no buffer");
+        const tinygltf::Buffer& buffer = model.buffers[view.buffer];
         components_ = tinygltf::GetNumComponentsInType(accessor_.type);
         component_size_ = tinygltf::GetComponentSizeInBytes(accessor_.componentType);
-        if (components_ <= 0 || component_size_ <= 0)
-            throw InputError(path, "accessor " + std::to_string(accessor_index) + " has an unknown type");
+        if (components_ <= 0 || component_size_ <= 0) throw InputError(path, name + " has an unknown type");
+        if (components_ < min_components)
+            throw InputError(path, name + " has " + std::to_string(components_) + " components per element, " +
+                                       std::to_string(min_components) + " are needed here");
         stride_ = view.byteStride ? view.byteStride : size_t(components_ * component_size_);
-        const size_t start = view.byteOffset + accessor_.byteOffset;
-        const size_t need = accessor_.count ? start + stride_ * (accessor_.count - 1) + components_ * component_size_ : start;
-        if (need > buffer.data.size() || view.byteOffset + view.byteLength > buffer.data.size())
-            throw InputError(path, "accessor " + std::to_string(accessor_index) + " reads past the end of its buffer (truncated file?)");
-        data_ = buffer.data.data() + start;
+        // Every offset and length is the file's word: sum them in 128 bits, so none can wrap.
+        using u128 = unsigned __int128;
+        const u128 start = u128(view.byteOffset) + accessor_.byteOffset;
+        const u128 element = u128(components_) * u128(component_size_);
+        const u128 end = accessor_.count ? start + u128(stride_) * (accessor_.count - 1) + element : start;
+        if (end > u128(view.byteOffset) + view.byteLength || u128(view.byteOffset) + view.byteLength > buffer.data.size())
+            throw InputError(path, name + " reads past the end of its buffer view or buffer (truncated file?)");
+        data_ = buffer.data.data() + size_t(start);
     }
     size_t count() const { return accessor_.count; }
     int components() const { return components_; }
@@ -99,12 +110,27 @@ public:
         }
     }
 
+    // Indices are unsigned bytes, shorts or ints (glTF 2.0, 3.7.2.1); anything else would be
+    // read with the wrong size.
+    void require_index_type(const std::string& path) const {
+        const int t = accessor_.componentType;
+        if (components_ != 1 || (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                 t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+            throw InputError(path, "the indices are not unsigned byte, short or int scalars");
+    }
+
 private:
+    static const tinygltf::Accessor& checked_accessor(const tinygltf::Model& model, int index, const std::string& path) {
+        if (index < 0 || index >= int(model.accessors.size())) throw InputError(path, "accessor " + std::to_string(index) + " does not exist");
+        return model.accessors[index];
+    }
     const tinygltf::Accessor& accessor_;
     const unsigned char* data_ = nullptr;
     size_t stride_ = 0;
     int components_ = 0, component_size_ = 0;
 };
+
+constexpr int kMaxNodeDepth = 1000;  // far past any character's hierarchy; bounds the recursion
 
 struct GltfReader {
     const tinygltf::Model& model;
@@ -126,7 +152,7 @@ struct GltfReader {
         if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES) return;  // points/lines/strips: not a surface we rig
         const auto pos_it = prim.attributes.find("POSITION");
         if (pos_it == prim.attributes.end()) return;
-        AccessorReader pos(model, pos_it->second, path);
+        AccessorReader pos(model, pos_it->second, path, 3);
         const std::array<int, 5> key{node_index, pos_it->second, attribute(prim, "NORMAL"), attribute(prim, "TEXCOORD_0"),
                                      attribute(prim, "JOINTS_0")};
         const auto known = shared_vertices.find(key);
@@ -144,6 +170,7 @@ struct GltfReader {
         const bool flip = glm::determinant(glm::mat3(world)) < 0.0f;  // mirrored node: keep CCW outward
         if (prim.indices >= 0) {
             AccessorReader idx(model, prim.indices, path);
+            idx.require_index_type(path);
             for (size_t i = 0; i + 2 < idx.count(); i += 3) push_triangle(base, idx.get_index(i), idx.get_index(i + 1), idx.get_index(i + 2), flip);
         } else {
             for (uint32_t i = 0; i + 2 < pos.count(); i += 3) push_triangle(base, i, i + 1, i + 2, flip);
@@ -163,7 +190,7 @@ struct GltfReader {
         // Normals are all-or-nothing across primitives; a gap is filled by compute_normals later.
         if (it == prim.attributes.end()) { mesh.normals.clear(); missing_normals = true; return; }
         if (missing_normals) return;
-        AccessorReader n(model, it->second, path);
+        AccessorReader n(model, it->second, path, 3);
         if (n.count() != count) throw InputError(path, "NORMAL count differs from POSITION count");
         mesh.normals.resize(base);
         for (size_t i = 0; i < count; ++i) {
@@ -182,7 +209,7 @@ struct GltfReader {
             const auto j = prim.attributes.find("JOINTS_" + std::to_string(set));
             const auto w = prim.attributes.find("WEIGHTS_" + std::to_string(set));
             if (j == prim.attributes.end() || w == prim.attributes.end()) continue;
-            AccessorReader joints(model, j->second, path), values(model, w->second, path);
+            AccessorReader joints(model, j->second, path, 4), values(model, w->second, path, 4);
             if (joints.count() != count || values.count() != count) throw InputError(path, "JOINTS or WEIGHTS count differs from POSITION count");
             for (size_t i = 0; i < count; ++i)
                 for (int k = 0; k < 4; ++k) {
@@ -197,13 +224,20 @@ struct GltfReader {
         const auto it = prim.attributes.find("TEXCOORD_0");
         mesh.uvs.resize(base, glm::vec2(0.0f));
         if (it == prim.attributes.end()) { mesh.uvs.resize(base + count, glm::vec2(0.0f)); return; }
-        AccessorReader uv(model, it->second, path);
+        AccessorReader uv(model, it->second, path, 2);
         for (size_t i = 0; i < count; ++i) mesh.uvs.push_back(glm::vec2(uv.get(i, 0), uv.get(i, 1)));
     }
 
+    // The nodes form trees (glTF 2.0, 3.5.3): a node reached twice is a cycle or a shared child,
+    // which could otherwise make the walk exponential in the number of nodes.
     void visit(int node_index, const glm::mat4& parent, int depth) {
-        if (node_index < 0 || node_index >= int(model.nodes.size()) || depth > int(model.nodes.size()))  // a longer path repeats a node
-            throw InputError(path, "node " + std::to_string(node_index) + " is out of range or the node tree has a cycle");
+        if (node_index < 0 || node_index >= int(model.nodes.size()))
+            throw InputError(path, "node " + std::to_string(node_index) + " does not exist");
+        visited.resize(model.nodes.size(), false);
+        if (visited[node_index])
+            throw InputError(path, "node " + std::to_string(node_index) + " is reached twice (the node tree has a cycle or a shared child)");
+        visited[node_index] = true;
+        if (depth > kMaxNodeDepth) throw InputError(path, "the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
         const tinygltf::Node& node = model.nodes[node_index];
         const glm::mat4 world = parent * local_matrix(node);
         if (node.mesh >= 0) {
@@ -220,7 +254,8 @@ struct GltfReader {
             const auto& f = m.pbrMetallicRoughness.baseColorFactor;
             if (f.size() == 4) out.base_color = glm::vec4(f[0], f[1], f[2], f[3]);
             const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
-            if (tex >= 0 && tex < int(model.textures.size())) out.base_color_texture = model.textures[tex].source;
+            if (tex >= 0 && tex < int(model.textures.size()) && model.textures[tex].source < int(model.images.size()))
+                out.base_color_texture = std::max(model.textures[tex].source, -1);
             mesh.materials.push_back(out);
         }
         for (const tinygltf::Image& img : model.images)
@@ -228,16 +263,56 @@ struct GltfReader {
     }
 
     bool missing_normals = false;
+    std::vector<bool> visited;
 };
 
+// External buffers and images (a .gltf's "uri"): only regular files of a sane size are read, so a
+// uri naming a device or a huge file cannot hang or exhaust memory.
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& file, void*) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec) || std::filesystem::file_size(file, ec) > (uintmax_t(1) << 30) || ec) {
+        if (err) *err += "external file '" + file + "' is not a regular file under 1 GiB. ";
+        return false;
+    }
+    return tinygltf::ReadWholeFile(out, err, file, nullptr);
+}
+
+// The GLB container (glTF 2.0, 4.4): magic, version 2, a length within the file, a JSON chunk
+// within that length. tinygltf checks most of this too; here every refusal names the field.
+std::string_view glb_json_chunk(const std::string& bytes, const std::string& path) {
+    if (bytes.size() < 20) throw InputError(path, "not a readable glTF file (shorter than a GLB header)");
+    uint32_t magic, version, length, chunk_length, chunk_type;
+    std::memcpy(&magic, bytes.data(), 4);
+    std::memcpy(&version, bytes.data() + 4, 4);
+    std::memcpy(&length, bytes.data() + 8, 4);
+    std::memcpy(&chunk_length, bytes.data() + 12, 4);
+    std::memcpy(&chunk_type, bytes.data() + 16, 4);
+    if (magic != 0x46546C67u) throw InputError(path, "not a readable glTF file (no 'glTF' magic)");
+    if (version != 2) throw InputError(path, "not a readable glTF file (GLB version " + std::to_string(version) + ", only 2 is read)");
+    if (length > bytes.size()) throw InputError(path, "not a readable glTF file (the header says " + std::to_string(length) +
+                                                          " bytes, the file has " + std::to_string(bytes.size()) + ": truncated?)");
+    if (chunk_type != 0x4E4F534Au || uint64_t(chunk_length) + 20 > length)
+        throw InputError(path, "not a readable glTF file (the first chunk is not JSON within the file's length)");
+    return std::string_view(bytes).substr(20, chunk_length);
+}
+
 tinygltf::Model load_model(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) > (uintmax_t(1) << 30) && !ec) throw InputError(path, "the file is larger than 1 GiB");
+    const std::string bytes = read_text_file(path);
+    const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const std::string_view json_text = binary ? glb_json_chunk(bytes, path) : std::string_view(bytes);
+    if (json_nesting_depth(json_text) > kMaxJsonDepth)
+        throw InputError(path, "not a readable glTF file (JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels)");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(keep_encoded_image, nullptr);
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile, nullptr});
     tinygltf::Model model;
     std::string err, warn;
-    const bool binary = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
-    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                           : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    const std::string base_dir = std::filesystem::path(path).parent_path().string();
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                         unsigned(bytes.size()), base_dir)
+                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir);
     if (!ok) throw InputError(path, "not a readable glTF file (" + one_line(err.empty() ? "unknown error" : err) + ")");
     return model;
 }
@@ -308,7 +383,7 @@ std::vector<GltfClip> read_clips(const tinygltf::Model& model, const std::vector
         for (const tinygltf::AnimationChannel& ch : anim.channels) {
             if (ch.target_node < 0 || ch.target_node >= int(joint_of_node.size()) || joint_of_node[ch.target_node] < 0) continue;
             if (ch.sampler < 0 || ch.sampler >= int(anim.samplers.size())) throw InputError(path, "animation '" + anim.name + "' has a channel without a sampler");
-            AccessorReader out(model, anim.samplers[ch.sampler].output, path);
+            AccessorReader out(model, anim.samplers[ch.sampler].output, path, ch.target_path == "rotation" ? 4 : 3);
             if (out.count() == 0) continue;
             GltfJointPose& p = clip.joints[joint_of_node[ch.target_node]];
             if (ch.target_path == "translation") p.translation = glm::vec3(out.get(0, 0), out.get(0, 1), out.get(0, 2));
@@ -344,10 +419,23 @@ GltfSkin read_gltf_skin(const std::string& path) {
     }
     out.inverse_bind.assign(skin.joints.size(), glm::mat4(1.0f));
     if (skin.inverseBindMatrices >= 0) {
-        AccessorReader ibm(model, skin.inverseBindMatrices, path);
+        AccessorReader ibm(model, skin.inverseBindMatrices, path, 16);
         if (ibm.count() < skin.joints.size() || ibm.components() != 16) throw InputError(path, "the skin's inverse bind matrices do not match its joints");
         for (size_t j = 0; j < skin.joints.size(); ++j)
             for (int c = 0; c < 16; ++c) out.inverse_bind[j][c / 4][c % 4] = ibm.get(j, c);
+    }
+    // gltf_joint_world follows parents recursively: a cycle among the joints is refused here, in
+    // one pass (each joint is walked once: 1 on the current chain, 2 known to reach a root).
+    std::vector<char> state(out.parents.size(), 0);
+    std::vector<int> chain;
+    for (size_t j = 0; j < out.parents.size(); ++j) {
+        chain.clear();
+        for (int k = int(j); k >= 0 && state[k] != 2; k = out.parents[k]) {
+            if (state[k] == 1) throw InputError(path, "the skin's joints have a cycle of parents");
+            state[k] = 1;
+            chain.push_back(k);
+        }
+        for (int k : chain) state[k] = 2;
     }
     out.skeleton = skin.skeleton >= 0 && skin.skeleton < node_count ? joint_of_node[skin.skeleton] : -1;
 
@@ -400,6 +488,7 @@ std::string read_gltf_project_extras(const std::string& path) {
         in.seekg(0);
         text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
+    if (json_nesting_depth(text) > kMaxJsonDepth) return "";  // load_mesh names the problem
     const json j = json::parse(text, nullptr, false);
     if (!j.is_object() || !j.contains("asset") || !j["asset"].is_object()) return "";
     const json& asset = j["asset"];
