@@ -131,6 +131,7 @@ private:
 };
 
 constexpr int kMaxNodeDepth = 1000;  // far past any character's hierarchy; bounds the recursion
+constexpr size_t kMaxElements = size_t(1) << 25;
 
 struct GltfReader {
     const tinygltf::Model& model;
@@ -158,6 +159,9 @@ struct GltfReader {
         const auto known = shared_vertices.find(key);
         const uint32_t base = known != shared_vertices.end() ? known->second : uint32_t(mesh.positions.size());
         if (known == shared_vertices.end()) {
+            // Nodes may share one large accessor: a cap on what is read keeps the time and the
+            // memory bounded whatever the file repeats.
+            if (mesh.positions.size() + pos.count() > kMaxElements) throw InputError(path, "the scene has more than 32M vertices");
             shared_vertices.emplace(key, base);
             const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(world));
             for (size_t i = 0; i < pos.count(); ++i)
@@ -171,6 +175,7 @@ struct GltfReader {
         if (prim.indices >= 0) {
             AccessorReader idx(model, prim.indices, path);
             idx.require_index_type(path);
+            if (mesh.indices.size() + idx.count() > kMaxElements) throw InputError(path, "the scene has more than 32M triangle corners");
             for (size_t i = 0; i + 2 < idx.count(); i += 3) push_triangle(base, idx.get_index(i), idx.get_index(i + 1), idx.get_index(i + 2), flip);
         } else {
             for (uint32_t i = 0; i + 2 < pos.count(); i += 3) push_triangle(base, i, i + 1, i + 2, flip);
@@ -214,7 +219,8 @@ struct GltfReader {
             for (size_t i = 0; i < count; ++i)
                 for (int k = 0; k < 4; ++k) {
                     const size_t slot = (base + i) * weights->slots + set * 4 + k;
-                    weights->bones[slot] = uint16_t(joints.get(i, k));
+                    const float joint = joints.get(i, k);  // read_gltf_skin checks it against the joints
+                    weights->bones[slot] = joint >= 0.0f && joint <= 65535.0f ? uint16_t(joint) : uint16_t(65535);
                     weights->weights[slot] = values.get(i, k);
                 }
         }
@@ -448,6 +454,10 @@ GltfSkin read_gltf_skin(const std::string& path) {
     reader.skin = 0;
     reader.weights = &out.weights;
     read_scene(reader);
+    for (size_t slot = 0; slot < out.weights.bones.size(); ++slot)
+        if (out.weights.weights[slot] != 0.0f && out.weights.bones[slot] >= out.names.size())
+            throw InputError(path, "vertex " + std::to_string(slot / out.weights.slots) + " uses joint " +
+                                       std::to_string(out.weights.bones[slot]) + " but the skin has " + std::to_string(out.names.size()));
     out.clips = read_clips(model, joint_of_node, out, path);
     return out;
 }
