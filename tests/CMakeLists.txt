@@ -29,6 +29,10 @@ rs_test(gl rs_ui GLOBS gl/*.cpp NEEDS_APP)
 # End-to-end tests of the command line and GUI tests driving the window with xdotool.
 rs_test(e2e rs_render GLOBS e2e/*.cpp gui/*.cpp NEEDS_APP SUPPORT support/app_process.cpp support/gui_session.cpp)
 
+# The loaders under a deterministic mutation fuzzer (in-process, every input format), and the
+# ../shared/fuzz/ regression files through the real binary.
+rs_test(fuzz rs_core GLOBS fuzz/test_*.cpp NEEDS_APP SUPPORT fuzz/mutate.cpp fuzz/seed_corpus.cpp fuzz/fuzz_targets.cpp)
+
 # Benchmarks (Google Benchmark), one program per file. They link rs_render (which brings
 # rs_core) so that a benchmark can draw, as interactive_bench does under xvfb-run.
 file(GLOB BENCHES CONFIGURE_DEPENDS bench/*.cpp)
