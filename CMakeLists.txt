@@ -12,7 +12,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # the first report (scripts/test.sh builds this in build-asan for the core, fuzz and CLI tests).
 option(RIGSTUDIO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(RIGSTUDIO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1 -g1: a quicker build that still gives sanitizer reports with file and line.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # Rebuilds from another checkout of the same sources are cache hits where ccache is installed.
