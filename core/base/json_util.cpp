@@ -51,13 +51,15 @@ int json_nesting_depth(std::string_view text) {
 
 json parse_json(const std::string& text, const std::string& file) {
     if (json_nesting_depth(text) > kMaxJsonDepth)
-        throw InputError(file, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels)");
+        throw InputError(file, "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     try {
         return json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
         std::string msg = e.what();
         for (char& c : msg)
             if (c == '\n') c = ' ';
+        if (msg.rfind("[json.exception.", 0) == 0 && msg.find("] ") != std::string::npos) msg.erase(0, msg.find("] ") + 2);
+        if (msg.size() > 160) msg = msg.substr(0, 160) + "...";
         throw InputError(file, "not valid JSON (" + msg + ")");
     }
 }

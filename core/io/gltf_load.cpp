@@ -42,6 +42,15 @@ std::string one_line(std::string text) {
     return text;
 }
 
+// tinygltf's words for a refusal, made one short line: nlohmann's "[json.exception...] " tag
+// dropped, and cut (its messages can quote a whole base64 buffer).
+std::string library_reason(const std::string& err) {
+    std::string text = one_line(err);
+    for (size_t tag = text.find("[json.exception."); tag != std::string::npos; tag = text.find("[json.exception."))
+        text.erase(tag, text.find("] ", tag) == std::string::npos ? text.size() : text.find("] ", tag) + 2 - tag);
+    return text.size() > 160 ? text.substr(0, 160) + "..." : text;
+}
+
 glm::mat4 local_matrix(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) {
         glm::dmat4 m = glm::make_mat4(node.matrix.data());
@@ -319,7 +328,7 @@ tinygltf::Model load_model(const std::string& path) {
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                          unsigned(bytes.size()), base_dir)
                            : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir);
-    if (!ok) throw InputError(path, "not a readable glTF file (" + one_line(err.empty() ? "unknown error" : err) + ")");
+    if (!ok) throw InputError(path, "not a readable glTF file (" + library_reason(err.empty() ? "unknown error" : err) + ")");
     return model;
 }
 

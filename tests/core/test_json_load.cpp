@@ -53,6 +53,8 @@ TEST(JsonLoad, DeepNestingIsRefusedBeforeParsing) {
     EXPECT_EQ(json_nesting_depth(R"({"a": [1, {"b": "[[[[["}]})"), 3);  // brackets in strings do not count
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
     EXPECT_EQ(refusal([&] { parse_json(deep, "deep.json"); }), "deep.json: JSON nested deeper than 64 levels");
+    // nlohmann throws out_of_range, not parse_error, for a number past a double (fuzz case 15095).
+    EXPECT_EQ(refusal([&] { parse_json("[1e340]", "n.json"); }).rfind("n.json: not valid JSON (number overflow parsing '1e340'", 0), 0u);
 }
 
 TEST(JsonLoad, ProjectWithANumberForANameNamesTheWidget) {
