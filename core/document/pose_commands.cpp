@@ -14,14 +14,19 @@ namespace rs {
 const RigModule* limb_of_control(const Rig& rig, int control) {
     if (control < 0 || control >= int(rig.controls.size())) return nullptr;
     const RigControl& c = rig.controls[control];
-    const RigModule* hand_arm = nullptr;
-    for (const RigModule& m : rig.modules) {
-        if (m.name == c.module && m.is_limb()) return &m;
-        // A hand's controls switch the arm they sit on.
-        if (m.is_limb() && m.side == c.side && (m.type == "arm" || m.type == "frontLeg") && c.module.find("hand") != std::string::npos)
-            hand_arm = &m;
-    }
-    return hand_arm;
+    for (const RigModule& m : rig.modules)
+        if (m.name == c.module && m.has_ik()) return &m;
+    // A control of a part carried by a limb's end (a hand on a wrist) switches that limb: walk up
+    // from the part's first joint to the first joint of an IK module.
+    const int first = [&] {
+        for (size_t j = 0; j < rig.skeleton.joints.size(); ++j)
+            if (rig.skeleton.joints[j].module == c.module) return int(j);
+        return -1;
+    }();
+    for (int j = first >= 0 ? rig.skeleton.joints[first].parent : -1; j >= 0; j = rig.skeleton.joints[j].parent)
+        for (const RigModule& m : rig.modules)
+            if (m.has_ik() && m.name == rig.skeleton.joints[j].module) return &m;
+    return nullptr;
 }
 
 RigPose switched_ikfk(const Rig& rig, const RigPose& pose, const RigModule& limb, bool* to_fk) {

@@ -81,7 +81,6 @@ struct RigModule {
     int first_step = 0, step_count = 0;  // the steps its build appended: Rig::steps[first, first + count)
     // An IK/FK limb (its LimbRoles are set). Not "limb-like": hands bend in a plane but have no IK.
     bool has_ik() const { return limb.ik_control >= 0; }
-    bool is_limb() const { return has_ik(); }  // the old name, still used by the editor's pose commands
 };
 
 // ---- evaluation steps ----------------------------------------------------------------------

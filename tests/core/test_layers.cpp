@@ -1,7 +1,7 @@
 // The layers are written once, in the README's code layout: core's folders bottom up, then
 // render, ui and app. These tests read that list and every source file's includes, and fail
 // naming the file and the line when a file includes from a layer above its own, or when a folder
-// is missing from the list.
+// is missing from the list; and one .cpp, one header of the same name.
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
@@ -115,4 +115,16 @@ TEST(Layers, TheCheckCatchesAnUpwardInclude) {
     EXPECT_GT(ranks.at(layer_of("core/rig/rig.h")), ranks.at(layer_of("core/widgets/widget_set.h")));
     EXPECT_EQ(layer_of("core/rig/modules/arm/arm_module.cpp"), "core/rig");
     EXPECT_EQ(layer_of("ui/panels.cpp"), "ui");
+}
+
+// As in libigl: each .cpp has the header of the same name beside it (main.cpp excepted).
+TEST(Layers, EveryCppHasItsHeader) {
+    size_t sources = 0;
+    for (const std::string& f : source_files()) {
+        if (!f.ends_with(".cpp") || f == "app/main.cpp") continue;
+        ++sources;
+        const std::string header = f.substr(0, f.size() - 4) + ".h";
+        EXPECT_TRUE(fs::exists(kRoot / header)) << f << " has no " << header;
+    }
+    EXPECT_GT(sources, 100u);
 }

@@ -126,7 +126,7 @@ TEST(RigBuild, RestPoseGivesTheSkeletonExactlyInIkAndInFk) {
     for (float ikfk : {0.0f, 100.0f}) {
         Built b = build(sample);
         for (const RigModule& m : b.rig.modules)
-            if (m.is_limb()) b.pose.attributes[m.limb.ikfk] = ikfk;  // no pop when switching at rest
+            if (m.has_ik()) b.pose.attributes[m.limb.ikfk] = ikfk;  // no pop when switching at rest
         evaluate(b.rig, b.pose, b.state);
         for (size_t j = 0; j < b.rig.skeleton.joints.size(); ++j) {
             const glm::mat4& w = b.state.world[b.rig.deform_nodes[j]];
