@@ -365,6 +365,7 @@ TEST(RigBuild, BuildsOnTheSharedCharactersFromTemplatePlacedWidgets) {
         OpenOptions options;
         options.template_name = c.template_name;
         options.axes = c.axes;
+        options.fit = false;  // the bounds placement; the fitted rigs are tested in test_fit_score.cpp
         const Scene scene = open_scene(test::shared_asset(c.file), options);
         const RigBuildOutput out = build_scene_rig(scene);
         const Rig& rig = out.result.rig;
