@@ -24,8 +24,10 @@ if [ "${SANITIZE:-1}" != 0 ]; then
   # Any report fails the run: ASan and UBSan halt with exit status 1 (leaks included).
   export ASAN_OPTIONS=detect_leaks=1
   export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+  # The command-line tests run the binary, whose pose thumbnails open a GL context: Mesa's and
+  # GLFW's own allocations are not ours, so leak checking stays with the in-process tests there.
   (cd "$ASAN_DIR/tests" && ./core_tests && ./fuzz_tests &&
-     "${XVFB[@]}" ./e2e_tests --gtest_filter='Cli*') || status=1
+     ASAN_OPTIONS=detect_leaks=0 "${XVFB[@]}" ./e2e_tests --gtest_filter='Cli*') || status=1
   echo "test.sh: sanitizer step: build $((built - started)) s, tests $(($(date +%s) - built)) s"
 fi
 exit $status
