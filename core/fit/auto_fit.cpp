@@ -130,6 +130,10 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
         add_part(set, load_template(template_path("tail")), "C_hips_wdg", "", bounds);
         report.notes.push_back("tail part added under C_hips_wdg: the body reaches far behind the legs");
     }
+    if (parts.kind == "biped" && parts.ears.found && set.find("C_head_wdg") >= 0 && set.find("L_ear1_wdg") < 0) {
+        add_part(set, load_template(template_path("ear")), "C_head_wdg", "", bounds);
+        report.notes.push_back("ear part added under C_head_wdg (one a side): long appendages rise from the skull");
+    }
     const WidgetSet placed = set;
     FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {}, params);
     fitted.notes.insert(fitted.notes.begin(), report.notes.begin(), report.notes.end());

@@ -91,6 +91,7 @@ BodyParts find_body_parts(const MeshSlicer& slicer) {
     parts.kind = four ? "quadruped" : "biped";
     const float hind_z = 0.5f * (lf.back().centre.z + rf.back().centre.z);
     parts.tail = hind_z - b.min.z > kTailReachFraction * parts.height;
+    if (!four) parts.ears = find_head_appendages(slicer, parts.step, parts.link);
     return parts;
 }
 

@@ -3,6 +3,7 @@
 // tail. The template is chosen from this, not from the bounds' proportions: a long-necked
 // quadruped can be taller than long, and a T-rex is a biped with a tail.
 #pragma once
+#include "core/fit/head_appendages.h"
 #include "core/fit/track_limb.h"
 
 #include <string>
@@ -17,6 +18,7 @@ struct BodyParts {
     // right; a biped has one per side, a quadruped the front (index 0) and the hind (1).
     std::vector<LimbTrack> left_legs, right_legs;
     bool tail = false;  // the body reaches far behind the (hind) legs
+    HeadAppendages ears;  // a biped's long ears or horns rising from the skull (head_appendages.h)
     float ground = 0.0f, height = 0.0f, link = 0.0f, step = 0.0f;
 };
 

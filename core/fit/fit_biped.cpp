@@ -126,12 +126,7 @@ float fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts
         for (const char* n : {"L_clavicle_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"}) t.put(n, t.at(n), kConfidenceTemplate);
         return t.at("L_shoulder_wdg").y;
     }
-    std::vector<glm::vec3> line;
-    const size_t n = std::min(l.line.size(), r.line.size());
-    for (size_t i = 0; i < n; ++i) {
-        const float f = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
-        line.push_back(symmetric(along_polyline(l.line, f), along_polyline(r.line, f)));
-    }
+    const std::vector<glm::vec3> line = symmetric_polyline(l.line, r.line);
     const std::vector<std::string> chain = {"L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg", "L_middleTip_wdg"};
     const std::vector<float> f = chain_fractions(t, chain);
     const glm::vec3 shoulder = line.front(), tip = line.back();
@@ -145,6 +140,31 @@ float fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts
     t.put("L_wrist_wdg", wrist, kConfidenceMeasured);
     carry_subtree(t, "L_wrist_wdg", "L_wrist_wdg", "L_middleTip_wdg", wrist, tip, kConfidenceDerived);
     return shoulder.y;
+}
+
+// An appendage's line from its base (where it leaves the skull) to the top of the mesh.
+std::vector<glm::vec3> appendage_line(const LimbTrack& track, float top) {
+    std::vector<glm::vec3> line;
+    for (size_t i = track.samples.size(); i-- > 0;) line.push_back(track.samples[i].piece.centre);
+    line.push_back({line.back().x, top, line.back().z});
+    return line;
+}
+
+// The ear chains (ear.json, added by place_and_fit) along the appendages, their first joint
+// inside the skull between the head joint and the appendage's base.
+void fit_ears(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, const glm::vec3& head) {
+    const std::vector<std::string> chain = {"L_ear1_wdg", "L_ear2_wdg", "L_ear3_wdg", "L_earTip_wdg"};
+    for (const std::string& n : chain)
+        if (!t.has(n)) return;
+    if (!parts.ears.found || parts.ears.left.samples.empty() || parts.ears.right.samples.empty()) {
+        t.report.notes.push_back("no ears or horns rise from the skull: the ear chains keep the template placement");
+        return;
+    }
+    const float top = s.bounds().max.y;
+    std::vector<glm::vec3> line = symmetric_polyline(appendage_line(parts.ears.left, top), appendage_line(parts.ears.right, top));
+    line.insert(line.begin(), glm::mix(head, line.front(), kEarRootFraction));
+    put_chain(t, chain, line, kConfidenceMeasured);
+    t.put(chain.front(), t.at(chain.front()), kConfidenceDerived);
 }
 
 }  // namespace
@@ -183,6 +203,7 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
         if (torso_width(s, parts, y) <= 0.0f) break;
         skull = y;
     }
+    if (parts.ears.found) skull = std::min(skull, parts.ears.base);
     top = std::min(top, skull + parts.step);
     const auto centred = [&](float y) { return torso_centre(s, parts, y, z, found); };
     t.put("C_neck1_wdg", centred(glm::mix(shoulder_y, neck_y, 0.4f)), kConfidenceMeasured);
@@ -194,6 +215,7 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
     const float head_scale = (top - head.y) / std::max(t.template_at("C_headEnd_wdg").y - t.template_at("C_head_wdg").y, 1e-6f);
     for (const char* n : {"C_jaw_wdg", "C_jawEnd_wdg"})
         t.put(n, head + head_scale * (t.template_at(n) - t.template_at("C_head_wdg")), kConfidenceDerived);
+    fit_ears(t, s, parts, head);
 }
 
 }  // namespace rs

@@ -14,5 +14,8 @@ void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 // Constants (the tuned ones are in FitParams, fit_params.h).
 constexpr float kArmStepFraction = 0.01f;  // of the height, between arm sections
 constexpr float kArmTallestSection = 0.2f; // of the height: a taller section across the arm is the torso
+// An ear chain's first joint: this fraction of the way from the head joint to the ear's base.
+// Not tuned (one of the 14 characters has ears): halfway, inside the skull under the ear.
+constexpr float kEarRootFraction = 0.5f;
 
 }  // namespace rs

@@ -56,6 +56,16 @@ glm::vec3 along_polyline(const std::vector<glm::vec3>& points, float fraction) {
     return points.back();
 }
 
+std::vector<glm::vec3> symmetric_polyline(const std::vector<glm::vec3>& left, const std::vector<glm::vec3>& right) {
+    std::vector<glm::vec3> line;
+    const size_t n = std::min(left.size(), right.size());
+    for (size_t i = 0; i < n; ++i) {
+        const float f = n > 1 ? static_cast<float>(i) / static_cast<float>(n - 1) : 0.0f;
+        line.push_back(0.5f * (along_polyline(left, f) + mirror_point(along_polyline(right, f))));
+    }
+    return line;
+}
+
 std::vector<float> chain_fractions(const FitTarget& t, const std::vector<std::string>& chain) {
     std::vector<glm::vec3> pts;
     for (const std::string& n : chain) pts.push_back(t.template_at(n));

@@ -31,6 +31,10 @@ struct FitTarget {
 glm::vec3 along_polyline(const std::vector<glm::vec3>& points, float fraction);
 float polyline_length(const std::vector<glm::vec3>& points);
 
+// A left polyline averaged with the mirror image of its right counterpart, point by point at
+// equal arc-length fractions (as many points as the shorter has): one symmetric line.
+std::vector<glm::vec3> symmetric_polyline(const std::vector<glm::vec3>& left, const std::vector<glm::vec3>& right);
+
 // Arc-length fractions of each widget of `chain` along the template's chain (first 0, last 1).
 std::vector<float> chain_fractions(const FitTarget& t, const std::vector<std::string>& chain);
 
