@@ -4,9 +4,13 @@
 // asymmetric mesh still gets one symmetric rig.
 #include "core/fit/fit_biped.h"
 
+#include "core/fit/hanging_arm.h"
+#include "core/fit/horizontal_torso.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace rs {
 
@@ -39,7 +43,9 @@ struct Legs {
     glm::vec3 hip{0.0f};
 };
 
-Legs fit_legs(FitTarget& t, const BodyParts& parts) {
+// `hip_joint_y`: where the hip joints go when the body says (a horizontal torso: its middle over
+// the legs); otherwise above the crotch. The knee and ankle follow the free leg either way.
+Legs fit_legs(FitTarget& t, const BodyParts& parts, std::optional<float> hip_joint_y) {
     const LimbTrack& l = parts.left_legs[0];
     const LimbTrack& r = parts.right_legs[0];
     const float crotch = 0.5f * (l.end_value + r.end_value);
@@ -55,6 +61,7 @@ Legs fit_legs(FitTarget& t, const BodyParts& parts) {
         return p;
     };
     legs.hip = leg_point("L_hip_wdg");
+    if (hip_joint_y) legs.hip.y = *hip_joint_y;
     t.put("L_hip_wdg", legs.hip, kConfidenceMeasured);
     t.put("L_knee_wdg", leg_point("L_knee_wdg"), kConfidenceMeasured);
     const glm::vec3 ankle = leg_point("L_ankle_wdg");
@@ -119,12 +126,29 @@ Arm find_arm(const MeshSlicer& s, const BodyParts& parts, float crotch, float si
     return arm;
 }
 
-float fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float crotch) {
-    const Arm l = find_arm(s, parts, crotch, 1.0f, t.params.shoulder_inset), r = find_arm(s, parts, crotch, -1.0f, t.params.shoulder_inset);
+// An arm hanging from the torso (hanging_arm.h), as find_arm returns one.
+Arm find_arm_hanging(const MeshSlicer& s, const BodyParts& parts, float crotch, float sign) {
+    Arm arm;
+    arm.line = find_hanging_arm(s, parts, crotch, sign);
+    arm.found = !arm.line.empty();
+    if (arm.found) arm.shoulder = arm.line.front(), arm.tip = arm.line.back();
+    return arm;
+}
+
+// Both arms, reaching out (find_arm) or else hanging; `found` false when neither way finds both.
+std::pair<Arm, Arm> find_arms(const MeshSlicer& s, const BodyParts& parts, float crotch, float shoulder_inset) {
+    std::pair<Arm, Arm> arms{find_arm(s, parts, crotch, 1.0f, shoulder_inset), find_arm(s, parts, crotch, -1.0f, shoulder_inset)};
+    if (arms.first.found && arms.second.found) return arms;
+    return {find_arm_hanging(s, parts, crotch, 1.0f), find_arm_hanging(s, parts, crotch, -1.0f)};
+}
+
+// The arms fitted; returns the shoulder, or nothing when no arms were found.
+std::optional<glm::vec3> fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float crotch) {
+    const auto [l, r] = find_arms(s, parts, crotch, t.params.shoulder_inset);
     if (!l.found || !r.found) {
         t.report.notes.push_back("arms not found (no limb reaching out from the torso): template placement kept");
         for (const char* n : {"L_clavicle_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"}) t.put(n, t.at(n), kConfidenceTemplate);
-        return t.at("L_shoulder_wdg").y;
+        return std::nullopt;
     }
     const std::vector<glm::vec3> line = symmetric_polyline(l.line, r.line);
     const std::vector<std::string> chain = {"L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg", "L_middleTip_wdg"};
@@ -139,7 +163,7 @@ float fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts
     t.put("L_elbow_wdg", elbow, kConfidenceMeasured);
     t.put("L_wrist_wdg", wrist, kConfidenceMeasured);
     carry_subtree(t, "L_wrist_wdg", "L_wrist_wdg", "L_middleTip_wdg", wrist, tip, kConfidenceDerived);
-    return shoulder.y;
+    return shoulder;
 }
 
 // An appendage's line from its base (where it leaves the skull) to the top of the mesh.
@@ -170,9 +194,20 @@ void fit_ears(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, const g
 }  // namespace
 
 void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
-    const Legs legs = fit_legs(t, parts);
     const float crotch = 0.5f * (parts.left_legs[0].end_value + parts.right_legs[0].end_value);
-    const float shoulder_y = fit_arms_to_mesh(t, s, parts, crotch);
+    if (torso_is_horizontal(s, parts, crotch)) {
+        t.report.notes.push_back("the torso lies horizontally: the spine follows its front-to-back sections");
+        const float z = 0.5f * (track_centre(parts.left_legs[0], crotch).z + track_centre(parts.right_legs[0], crotch).z);
+        bool found = false;
+        const glm::vec3 hips = body_section_middle(s, parts.link, z, crotch, found);
+        fit_legs(t, parts, hips.y);
+        const std::optional<glm::vec3> shoulder = fit_arms_to_mesh(t, s, parts, crotch);
+        fit_horizontal_spine(t, s, parts, crotch, hips, shoulder ? &*shoulder : nullptr);
+        return;
+    }
+    const Legs legs = fit_legs(t, parts, std::nullopt);
+    const std::optional<glm::vec3> shoulder = fit_arms_to_mesh(t, s, parts, crotch);
+    const float shoulder_y = shoulder ? shoulder->y : t.at("L_shoulder_wdg").y;
     float top = s.bounds().max.y;
     // Spine: hips above the hip joints by the template's offset, the chest at the template's
     // fraction of the way to the shoulder line, each centred in the torso's section.
