@@ -1,5 +1,6 @@
 // The fit's contract: exact mirror images, confidences in range, locked widgets kept, the
 // bounds placement (with a note) on meshes without legs, and Fit chain's proportions.
+#include "core/base/json_util.h"
 #include "core/fit/auto_fit.h"
 #include "core/fit/fit_report_json.h"
 #include "core/fit/place_template.h"
@@ -137,3 +138,69 @@ TEST(Fit, FitChainKeepsTheTemplateProportionsFromTheMovedEnd) {
 }
 
 }  // namespace
+
+namespace {
+
+// The artist joint `name` of a shared character (NAME.joints.json).
+glm::vec3 artist_joint(const std::string& character, const std::string& name) {
+    const std::string file = test::shared_asset(character + ".joints.json");
+    const json all = parse_json(test::read_file(file), file);
+    for (const json& j : all.at("joints"))
+        if (j.at("name").get<std::string>() == name) return {j.at("position")[0].get<float>(), j.at("position")[1].get<float>(), j.at("position")[2].get<float>()};
+    ADD_FAILURE() << name << " not in " << file;
+    return glm::vec3(0.0f);
+}
+
+}  // namespace
+
+// The chibi platformer character's long ears get an ear chain a side along them; the head chain
+// stays in the skull below them; the other characters of the table get none (but George, whose
+// antennae are followed the same way).
+TEST(Fit, LongEarsGetAnEarChainAndTheHeadStaysInTheSkull) {
+    RS_REQUIRE_SHARED_ASSET(glb, "Quaternius_platformer_game_Character.glb");
+    const Scene scene = open_scene(glb);
+    const WidgetSet& w = scene.project.widgets;
+    const float h = scene.bounds.size().y;
+    const auto at = [&](const char* n) {
+        EXPECT_GE(w.find(n), 0) << n;
+        return w.find(n) >= 0 ? w.widgets[w.find(n)].position : glm::vec3(0.0f);
+    };
+    EXPECT_EQ(w.widgets[w.find("L_ear1_wdg")].def.parent, "C_head_wdg");
+    EXPECT_EQ(at("R_ear3_wdg"), mirror_point(at("L_ear3_wdg")));
+    EXPECT_NEAR(at("L_earTip_wdg").y, scene.bounds.max.y, 0.01f * h);  // the ear's tip is the mesh's top
+    for (const char* n : {"Ear2.L", "Ear3.L"}) {
+        float nearest = 1e9f;
+        for (const char* e : {"L_ear1_wdg", "L_ear2_wdg", "L_ear3_wdg", "L_earTip_wdg"}) nearest = std::min(nearest, glm::length(at(e) - artist_joint("Quaternius_platformer_game_Character", n)));
+        EXPECT_LT(nearest, 0.03f * h) << n;
+    }
+    EXPECT_LT(at("C_headEnd_wdg").y, at("L_ear3_wdg").y);  // the head chain ends at the skull, under the ears
+    EXPECT_NEAR(glm::length(at("C_head_wdg") - artist_joint("Quaternius_platformer_game_Character", "Head")), 0.0f, 0.02f * h);
+    for (const char* name : {"CesiumMan", "Quaternius_ModularMen_Casual", "Quaternius_Trex"}) {
+        RS_REQUIRE_SHARED_ASSET(other, std::string(name) + ".glb");
+        EXPECT_LT(open_scene(other).project.widgets.find("L_ear1_wdg"), 0) << name;
+    }
+}
+
+// The T-rex: a biped with a tail, its spine along the horizontal body and its small arms found.
+TEST(Fit, TrexSpineFollowsItsHorizontalBodyAndItsSmallArmsAreFound) {
+    RS_REQUIRE_SHARED_ASSET(glb, "Quaternius_Trex.glb");
+    const Scene scene = open_scene(glb);
+    const WidgetSet& w = scene.project.widgets;
+    const float diag = glm::length(scene.bounds.size());
+    const auto at = [&](const char* n) { return w.widgets[w.find(n)].position; };
+    // Each artist joint has a widget of its part near it (fractions of the diagonal).
+    const auto near_artist = [&](std::vector<const char*> widgets, const char* joint, float within) {
+        float nearest = 1e9f;
+        for (const char* wdg : widgets) nearest = std::min(nearest, glm::length(at(wdg) - artist_joint("Quaternius_Trex", joint)));
+        EXPECT_LT(nearest, within * diag) << joint;
+    };
+    ASSERT_GE(w.find("C_tail1_wdg"), 0);
+    EXPECT_GT(at("C_chest_wdg").z - at("C_hips_wdg").z, 2.0f * std::abs(at("C_chest_wdg").y - at("C_hips_wdg").y));
+    const std::vector<const char*> spine = {"C_hips_wdg", "C_spine1_wdg", "C_spine2_wdg", "C_spine3_wdg", "C_chest_wdg",
+                                            "C_neck1_wdg", "C_neck2_wdg", "C_head_wdg"};
+    for (const char* joint : {"Back", "Torso", "Neck", "Head"}) near_artist(spine, joint, 0.025f);
+    const std::vector<const char*> arm = {"L_clavicle_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"};
+    for (const char* joint : {"FrontUpLeg.L", "FrontLowLeg.L", "FrontFoot.L"}) near_artist(arm, joint, 0.03f);
+    near_artist({"L_hip_wdg"}, "BackUpLeg.L", 0.02f);
+    for (const std::string& n : scene.fit.notes) EXPECT_EQ(n.find("arms not found"), std::string::npos) << n;
+}

@@ -3,8 +3,9 @@
 // then for every artist joint marked deforming in NAME.joints.json the distance to the nearest
 // joint of the built skeleton, averaged, as a fraction of the mesh's bounding-box diagonal.
 //
-// The expected scores are the measured ones (see README "Auto-fit") with a margin of 0.3% of the
-// diagonal: a change that makes any character noticeably worse fails here.
+// The expected scores are the measured ones (see README "Auto-fit") with a margin of 0.1% of the
+// diagonal: a change that makes any character noticeably worse fails here. The average and the
+// worst must also meet the targets (2.5% and 4%).
 #include "core/base/json_util.h"
 #include "core/fit/auto_fit.h"
 #include "core/project/scene.h"
@@ -39,11 +40,14 @@ const Character kCharacters[] = {
     {"Quaternius_Donkey", "quadruped", 0.0296f},
     {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
     {"Quaternius_Rat", "quadruped", 0.0289f},
-    {"Quaternius_Trex", "biped", 0.0523f},
+    {"Quaternius_Trex", "biped", 0.0266f},
     {"Quaternius_George", "biped", 0.0227f},
-    {"Quaternius_platformer_game_Character", "biped", 0.0566f},
+    {"Quaternius_platformer_game_Character", "biped", 0.0241f},
 };
-constexpr float kMargin = 0.003f;
+constexpr float kMargin = 0.001f;
+// The targets (#11): average and worst character.
+constexpr double kTargetAverage = 0.025;
+constexpr float kTargetWorst = 0.04f;
 
 struct Measured {
     std::string template_name;
@@ -82,8 +86,8 @@ Measured measure(const std::string& glb, const std::string& joints_file, const r
     return m;
 }
 
-// Prints the table; returns the average score (0 when ../shared is absent).
-double score_table(const rs::OpenOptions& options, bool assert_scores) {
+// Prints the table; returns the average score (0 when ../shared is absent) and the worst in `worst_out`.
+double score_table(const rs::OpenOptions& options, bool assert_scores, float* worst_out = nullptr) {
     double total = 0.0;
     float worst = 0.0f;
     int outside = 0, n = 0;
@@ -103,12 +107,17 @@ double score_table(const rs::OpenOptions& options, bool assert_scores) {
         EXPECT_EQ(m.outside, 0) << c.name;
     }
     std::printf("average %.2f%%, worst %.2f%%, %d joints outside\n", 100.0 * total / n, 100.0f * worst, outside);
+    if (worst_out) *worst_out = worst;
     return total / n;
 }
 
 TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
-    EXPECT_LE(score_table({}, true), 0.0274 + 0.001);
+    float worst = 1.0f;
+    const double average = score_table({}, true, &worst);
+    EXPECT_LE(average, 0.0232 + 0.001);
+    EXPECT_LE(average, kTargetAverage);
+    EXPECT_LE(worst, kTargetWorst);
 }
 
 // The bounds placement (--no-fit), as it was before the fit: the 5.8% average, with
@@ -228,6 +237,8 @@ TEST(FitScore, LeaveOneOut) {
     std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
                 100.0f * worst);
     EXPECT_LE(held_out / n, in_sample / n + 0.001);
+    EXPECT_NEAR(held_out / n, 0.0234, 0.0005);  // the figure the README gives
+    EXPECT_LE(held_out / n, kTargetAverage);
 }
 
 }  // namespace
