@@ -1,6 +1,9 @@
-// The tail's line: the hips, then the centres of the tail's sections from its base to its tip,
-// then the rearmost point; the tail widgets go at the template's arc-length fractions along it.
+// The tail's line: the hips, then the centres of the tail's sections from its base to its free
+// end (follow_thin_limb: a hanging or curled tail is cut across, not along); the tail widgets go
+// at the template's arc-length fractions along it.
 #include "core/fit/fit_tail.h"
+
+#include "core/fit/follow_thin_limb.h"
 
 #include <cmath>
 
@@ -24,14 +27,21 @@ bool fit_tail(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, const s
     o.link = parts.link;
     o.grow_limit = 2.5f;
     const glm::vec3 seed(0.0f, tip->y, tip->z);
-    const LimbTrack track = track_limb(s, o, seed);
     std::vector<glm::vec3> line{t.at(chain.front())};
-    for (size_t i = track.samples.size(); i-- > 0;) {
-        glm::vec3 c = track.samples[i].piece.centre;
-        c.x = 0.0f;
-        line.push_back(c);
+    // The tail followed whichever way it runs; failing that (it never met the body), straight
+    // forward in Z sections from the rearmost point.
+    const ThinLimb limb = follow_thin_limb(s, seed, o.step, o.link, o.grow_limit, 2 * o.max_steps);
+    if (limb.joined) {
+        line.insert(line.end(), limb.line.rbegin(), limb.line.rend());
+    } else {
+        const LimbTrack track = track_limb(s, o, seed);
+        for (size_t i = track.samples.size(); i-- > 0;) {
+            glm::vec3 c = track.samples[i].piece.centre;
+            c.x = 0.0f;
+            line.push_back(c);
+        }
+        line.push_back({0.0f, tip->y, tip->z});
     }
-    line.push_back({0.0f, tip->y, tip->z});
     const std::vector<float> f = chain_fractions(t, chain);
     for (size_t i = 1; i < chain.size(); ++i) t.put(chain[i], along_polyline(line, f[i]), kConfidenceMeasured);
     return true;

@@ -30,17 +30,17 @@ struct Character {
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
     {"Fox", "quadruped", 0.0235f},
-    {"Quaternius_Wolf", "quadruped", 0.0205f},
-    {"Quaternius_ShibaInu", "quadruped", 0.0277f},
+    {"Quaternius_Wolf", "quadruped", 0.0212f},
+    {"Quaternius_ShibaInu", "quadruped", 0.0236f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
     {"Quaternius_ModularMen_Casual", "biped", 0.0118f},
-    {"Quaternius_Bull", "quadruped", 0.0326f},
-    {"Quaternius_Husky", "quadruped", 0.0241f},
-    {"Quaternius_Donkey", "quadruped", 0.0296f},
+    {"Quaternius_Bull", "quadruped", 0.0306f},
+    {"Quaternius_Husky", "quadruped", 0.0230f},
+    {"Quaternius_Donkey", "quadruped", 0.0232f},
     {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
-    {"Quaternius_Rat", "quadruped", 0.0289f},
-    {"Quaternius_Trex", "biped", 0.0266f},
+    {"Quaternius_Rat", "quadruped", 0.0290f},
+    {"Quaternius_Trex", "biped", 0.0270f},
     {"Quaternius_George", "biped", 0.0227f},
     {"Quaternius_platformer_game_Character", "biped", 0.0241f},
 };
@@ -115,7 +115,7 @@ TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     float worst = 1.0f;
     const double average = score_table({}, true, &worst);
-    EXPECT_LE(average, 0.0232 + 0.001);
+    EXPECT_LE(average, 0.0223 + 0.001);
     EXPECT_LE(average, kTargetAverage);
     EXPECT_LE(worst, kTargetWorst);
 }
@@ -237,7 +237,7 @@ TEST(FitScore, LeaveOneOut) {
     std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
                 100.0f * worst);
     EXPECT_LE(held_out / n, in_sample / n + 0.001);
-    EXPECT_NEAR(held_out / n, 0.0234, 0.0005);  // the figure the README gives
+    EXPECT_NEAR(held_out / n, 0.0225, 0.0005);  // the figure the README gives
     EXPECT_LE(held_out / n, kTargetAverage);
 }
 

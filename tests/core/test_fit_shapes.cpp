@@ -1,5 +1,6 @@
 // The fit's shape readers on small meshes made of boxes, where the right answer is known:
-// appendages rising from a skull, a horizontal torso, arms that hang.
+// appendages rising from a skull, a horizontal torso, arms that hang, a hanging tail.
+#include "core/fit/follow_thin_limb.h"
 #include "core/fit/hanging_arm.h"
 #include "core/fit/head_appendages.h"
 #include "core/fit/horizontal_torso.h"
@@ -114,6 +115,29 @@ TEST(FitShapes, SmallHangingArmsAreFollowedUpToTheBody) {
     }
     EXPECT_NEAR(right.front().x, -0.3f, 1e-3f);
     EXPECT_TRUE(find_hanging_arm(MeshSlicer(box_trex(false)), parts, crotch, 1.0f).empty());
+}
+
+// A rump with a tail that leaves its top going back, then hangs down: followed from a point
+// halfway down the hanging part, the line runs from the tail's lower end up to the rump, cut
+// across (never along) all the way.
+TEST(FitShapes, AHangingTailIsFollowedFromItsEndToTheBody) {
+    Mesh m;
+    add_box(m, {-0.4f, 1.0f, -1.0f}, {0.4f, 2.0f, 1.0f});       // rump
+    add_box(m, {-0.03f, 1.8f, -1.15f}, {0.03f, 1.9f, -0.95f});  // the tail's root, going back
+    add_box(m, {-0.03f, 0.8f, -1.2f}, {0.03f, 1.9f, -1.1f});    // hanging down
+    const MeshSlicer s(m);
+    const ThinLimb tail = follow_thin_limb(s, {0.0f, 1.35f, -1.2f}, 0.02f, 0.005f, 2.5f, 200);
+    ASSERT_TRUE(tail.joined);
+    ASSERT_GE(tail.line.size(), 40u);
+    EXPECT_NEAR(tail.line.front().y, 0.81f, 0.03f);  // the free end, below the start
+    EXPECT_NEAR(tail.line.front().z, -1.15f, 0.01f);
+    for (const glm::vec3& p : tail.line) {
+        EXPECT_EQ(p.x, 0.0f);
+        EXPECT_NEAR(p.z, -1.15f, 0.01f) << p.y;  // the hanging part's middle, cut across
+    }
+    for (size_t i = 1; i < tail.line.size(); ++i) EXPECT_GT(tail.line[i].y, tail.line[i - 1].y);
+    // Up to where its horizontal section first reaches the rump (the root box enters it at 1.8).
+    EXPECT_NEAR(tail.line.back().y, 1.8f, 0.025f);
 }
 
 }  // namespace
