@@ -1,5 +1,6 @@
 #include "core/fit/auto_fit.h"
 
+#include "core/base/input_error.h"
 #include "core/fit/body_parts.h"
 #include "core/fit/fit_biped.h"
 #include "core/fit/fit_quadruped.h"
@@ -131,8 +132,13 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
         report.notes.push_back("tail part added under C_hips_wdg: the body reaches far behind the legs");
     }
     if (parts.kind == "biped" && parts.ears.found && set.find("C_head_wdg") >= 0 && set.find("L_ear1_wdg") < 0) {
-        add_part(set, load_template(template_path("ear")), "C_head_wdg", "", bounds);
-        report.notes.push_back("ear part added under C_head_wdg (one a side): long appendages rise from the skull");
+        // The ears are a bonus: a missing or broken ear template must not fail the load.
+        try {
+            add_part(set, load_template(template_path("ear")), "C_head_wdg", "", bounds);
+            report.notes.push_back("ear part added under C_head_wdg (one a side): long appendages rise from the skull");
+        } catch (const InputError& e) {
+            report.notes.push_back(std::string("ear part not added: ") + e.what());
+        }
     }
     const WidgetSet placed = set;
     FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {}, params);

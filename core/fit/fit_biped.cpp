@@ -146,7 +146,7 @@ std::pair<Arm, Arm> find_arms(const MeshSlicer& s, const BodyParts& parts, float
 std::optional<glm::vec3> fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float crotch) {
     const auto [l, r] = find_arms(s, parts, crotch, t.params.shoulder_inset);
     if (!l.found || !r.found) {
-        t.report.notes.push_back("arms not found (no limb reaching out from the torso): template placement kept");
+        t.report.notes.push_back("arms not found (no limb reaching out from the torso or hanging beside it): template placement kept");
         for (const char* n : {"L_clavicle_wdg", "L_shoulder_wdg", "L_elbow_wdg", "L_wrist_wdg"}) t.put(n, t.at(n), kConfidenceTemplate);
         return std::nullopt;
     }
@@ -198,11 +198,12 @@ void fit_biped(FitTarget& t, const MeshSlicer& s, const BodyParts& parts) {
     if (torso_is_horizontal(s, parts, crotch)) {
         t.report.notes.push_back("the torso lies horizontally: the spine follows its front-to-back sections");
         const float z = 0.5f * (track_centre(parts.left_legs[0], crotch).z + track_centre(parts.right_legs[0], crotch).z);
-        bool found = false;
+        bool found = false;  // without a section there, the hips stay at the crotch
         const glm::vec3 hips = body_section_middle(s, parts.link, z, crotch, found);
         fit_legs(t, parts, hips.y);
         const std::optional<glm::vec3> shoulder = fit_arms_to_mesh(t, s, parts, crotch);
         fit_horizontal_spine(t, s, parts, crotch, hips, shoulder ? &*shoulder : nullptr);
+        fit_ears(t, s, parts, t.at("C_head_wdg"));
         return;
     }
     const Legs legs = fit_legs(t, parts, std::nullopt);

@@ -6,9 +6,12 @@
 namespace rs {
 
 // Legs along their column centres, the pelvis above the crotch, the spine through the torso's
-// middle, the arms along their sections from the hand tip to the armpit (the hand carried
-// onto the arm), the neck at the narrowest section above the shoulders and the head above it.
-// Parts not found keep the template placement, with a note. `parts.kind` must be "biped".
+// middle, the arms along their sections from the hand tip to the armpit (or, for arms that
+// hang, from the hand's end up to the torso; the hand carried onto the arm), the neck at the
+// narrowest section above the shoulders, the head above it and the ear chains (if the set has
+// them) along the appendages rising from the skull. A torso carried horizontally (a T-rex)
+// takes its spine, neck and head from horizontal_torso.h instead. Parts not found keep the
+// template placement, with a note. `parts.kind` must be "biped".
 void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 
 // Constants (the tuned ones are in FitParams, fit_params.h).
