@@ -46,8 +46,11 @@ int command_weights(const std::vector<std::string>& argv) {
                 pieces.push_back({{"vertices", p.vertices}, {"method", p.method}, {"reason", p.reason}});
             json timings = json::object();
             for (const auto& [stage, ms] : report.timings_ms) timings[stage] = ms;
-            write_file_atomic(args.get("--report"), json({{"pieces", pieces}, {"timings_ms", timings},
-                                                          {"vertices", mesh.vertex_count()}, {"bones", bones.size()}}).dump(2) + "\n");
+            json treated = json::array();
+            for (const BoneTreatment& t : report.bones) treated.push_back({{"bone", t.bone}, {"treatment", t.treatment}});
+            write_file_atomic(args.get("--report"), json({{"pieces", pieces}, {"timings_ms", timings}, {"vertices", mesh.vertex_count()},
+                                                          {"bones", bones.size()}, {"bones_treated", treated},
+                                                          {"symmetric", report.symmetric}}).dump(2) + "\n");
         }
         std::printf("wrote weights of %zu vertices for %zu bones to %s\n", mesh.vertex_count(), bones.size(), args.get("--out").c_str());
     } catch (const std::invalid_argument& e) {

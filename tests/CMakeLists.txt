@@ -21,7 +21,7 @@ function(rs_test name library)
 endfunction()
 
 # Unit tests of core, one file per module.
-rs_test(core rs_core GLOBS core/*.cpp)
+rs_test(core rs_core GLOBS core/*.cpp SUPPORT support/weight_meshes.cpp support/weight_references.cpp)
 # The document (what the editor edits: undo, saving, the rig, posing, the pose library, the
 # background weights, the export, revisions) with no display: it links rs_core only.
 rs_test(document rs_core GLOBS document/*.cpp)
@@ -46,3 +46,9 @@ foreach(b ${BENCHES})
   target_compile_definitions(${name} PRIVATE ${TEST_DEFS})
   target_link_libraries(${name} PRIVATE rs_render benchmark::benchmark_main)
 endforeach()
+
+# The weights study (tests/study/weights_study.cpp): how core/skin/weight_params.h was chosen.
+add_executable(weights_study study/weights_study.cpp support/weight_references.cpp support/test_support.cpp)
+target_compile_definitions(weights_study PRIVATE ${TEST_DEFS})
+target_include_directories(weights_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(weights_study PRIVATE rs_core GTest::gtest)

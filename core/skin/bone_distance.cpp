@@ -114,6 +114,20 @@ glm::vec3 reaimed_tail(const Bone& b, const glm::vec3& parent, const TriangleBvh
     return b.head + best_dir * std::min(len, 0.9f * best_run);
 }
 
+// The leaf [head, tail] shortened to where it comes nearer another deform bone's head than
+// its own head: on P = h + t (tail - h), |P - h_j| = |P - h| at t = |h_j - h|^2 / (2 D.(h_j - h)).
+glm::vec3 stopped_at_heads(const Bone& b, const std::vector<Bone>& bones, float tol) {
+    const glm::vec3 d = b.tail - b.head;
+    float t = 1.0f;
+    for (const Bone& o : bones) {
+        const glm::vec3 e = o.head - b.head;
+        const float along = glm::dot(d, e);
+        if (!o.deform || &o == &b || glm::length(e) <= tol || along <= 0.0f) continue;
+        t = std::min(t, glm::dot(e, e) / (2.0f * along));
+    }
+    return b.head + t * d;
+}
+
 }  // namespace
 
 SegmentPoint point_segment_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b) {
@@ -126,26 +140,58 @@ SegmentPoint point_segment_distance(const glm::vec3& p, const glm::vec3& a, cons
     return s;
 }
 
-std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh& surface, const InsideMesh& inside) {
+namespace {
+
+// Whether bone i is a leaf (no deform bone starts at its tail), and the unit direction of the
+// deform bone ending at its head (zero when none).
+struct Ends {
+    bool leaf = true;
+    glm::vec3 parent{0.0f};
+};
+Ends ends_of(size_t i, const std::vector<Bone>& bones, float tol) {
+    Ends e;
+    const Bone& b = bones[i];
+    for (size_t j = 0; j < bones.size(); ++j) {
+        if (j == i || !bones[j].deform) continue;
+        if (glm::length(bones[j].head - b.tail) <= tol) e.leaf = false;
+        if (glm::length(bones[j].tail - b.head) <= tol && glm::length(bones[j].tail - bones[j].head) > tol)
+            e.parent = glm::normalize(bones[j].tail - bones[j].head);
+    }
+    return e;
+}
+
+}  // namespace
+
+std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh& surface, const InsideMesh& inside,
+                               const WeightParams& params, std::vector<BoneTreatment>* treated) {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const Bone& b : bones) lo = glm::min(lo, glm::min(b.head, b.tail)), hi = glm::max(hi, glm::max(b.head, b.tail));
     const float tol = 1e-4f * glm::length(hi - lo);
     std::vector<Bone> out = bones;
+    auto note = [&](size_t i, const char* how) {
+        if (treated) treated->push_back({bones[i].name, how});
+    };
     for (size_t i = 0; i < bones.size(); ++i) {
         const Bone& b = bones[i];
-        if (!b.deform || glm::length(b.tail - b.head) <= tol) continue;
-        bool leaf = true;
-        glm::vec3 parent(0.0f);
-        for (size_t j = 0; j < bones.size(); ++j) {
-            if (j == i || !bones[j].deform) continue;
-            if (glm::length(bones[j].head - b.tail) <= tol) leaf = false;
-            if (glm::length(bones[j].tail - b.head) <= tol && glm::length(bones[j].tail - bones[j].head) > tol)
-                parent = glm::normalize(bones[j].tail - bones[j].head);
+        if (!b.deform) continue;
+        const Ends ends = ends_of(i, bones, tol);
+        const bool head_inside = inside.inside(b.head);
+        const float entry = head_inside ? 0.0f : surface.first_hit(b.head, b.tail, 0.0f, 1.0f);
+        if (!ends.leaf && params.drop_outside_parents && entry >= params.outside_entry && entry < 1.0f) {
+            out[i].deform = false;
+            note(i, "starts outside the mesh and enters it late (a root on the ground): no heat, its children carry the flesh");
+            continue;
         }
-        if (!leaf || !inside.inside(b.head) || inside_fraction(b, inside) >= 0.5f) continue;
-        const bool midline = std::abs(b.head.x) <= tol && std::abs(b.tail.x) <= tol;
-        out[i].tail = reaimed_tail(b, parent, surface, midline);
+        if (glm::length(b.tail - b.head) <= tol || !ends.leaf || !head_inside || inside_fraction(b, inside) >= 0.5f) continue;
+        out[i].tail = reaimed_tail(b, ends.parent, surface, std::abs(b.head.x) <= tol && std::abs(b.tail.x) <= tol);
+        note(i, "leaf mostly outside the mesh: re-aimed through it");
+        const glm::vec3 stopped = stopped_at_heads(out[i], bones, tol);
+        if (params.leaf_stops_at_heads && glm::length(stopped - out[i].tail) > tol) {
+            out[i].tail = stopped;
+            note(i, "re-aimed leaf stopped where another bone's head is nearer than its own");
+        }
     }
+    if (std::none_of(out.begin(), out.end(), [](const Bone& b) { return b.deform; })) return bones;
     return out;
 }
 

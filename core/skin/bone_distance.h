@@ -23,18 +23,26 @@ struct SegmentPoint {
 };
 SegmentPoint point_segment_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b);
 
-// The bones as heat sources: the same segments, except that a leaf bone (no bone starts at
-// its tail) lying mostly outside the mesh is re-aimed through it. Importers guess the tail of
-// a leaf bone by extending its parent (a shin ending in a separate foot bone, a toe, an ear
-// tip), and such a tail often points out of the body: the bone would heat nothing of the limb
-// it moves. Re-aimed bones keep their head and length (at most 90% of the run through the
-// mesh) and turn to the direction, among 800 mirror-symmetric ones, that maximises
-//     run(d) * (1 + cos(d, original)) / 2,
-// run(d) being the distance from the head to the surface along d; directions back along the
-// parent bone (within 60 degrees) are excluded, and a bone on the x = 0 mirror plane keeps to
-// it. A bone whose head is outside the mesh is left alone.
+// The bones as heat sources: the same segments, treated where they are not where the flesh
+// is (each treatment goes to `treated`, for the report):
+//  * A leaf bone (no bone starts at its tail) lying mostly outside the mesh is re-aimed
+//    through it. Importers guess the tail of a leaf bone by extending its parent (a shin
+//    ending in a separate foot bone, a toe, an ear tip), and such a tail often points out of
+//    the body: the bone would heat nothing of the limb it moves. Re-aimed bones keep their
+//    head and length (at most 90% of the run through the mesh) and turn to the direction,
+//    among 800 mirror-symmetric ones, that maximises run(d) * (1 + cos(d, original)) / 2,
+//    run(d) being the distance from the head to the surface along d; directions back along
+//    the parent bone (within 60 degrees) are excluded, and a bone on the x = 0 mirror plane
+//    keeps to it. A bone whose head is outside the mesh is left alone.
+//  * With params.leaf_stops_at_heads, the re-aimed leaf then ends where it comes nearer
+//    another deform bone's head than its own head (a shin re-aimed into a paw whose own bone,
+//    hung from the root, starts at the toe).
+//  * With params.drop_outside_parents, a bone with children that starts outside the mesh and
+//    enters it late (a root from the ground up into the belly) is no source at all.
+// Bones of zero length are points; bones on one spot tie and share (VertexSources).
 // `surface` is the mesh's triangles, `inside` its point-in-mesh test. Shapes: one per bone.
-std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh& surface, const InsideMesh& inside);
+std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh& surface, const InsideMesh& inside,
+                               const WeightParams& params = {}, std::vector<BoneTreatment>* treated = nullptr);
 
 // What one vertex gets from its bones: the bones heating it (Baran's p_j = 1/count for each,
 // so on a mirror plane the left and right bones share it) and the distance for H = c / d^2.
@@ -52,9 +60,8 @@ struct SourceOptions {
     // Blender's normal bias, softened: distances are ranked as d / (1 - b + b (cos + 1) / 2),
     // cos between the vertex normal and the direction from the bone to the vertex. A bone the
     // vertex faces (across a gap, or an ear bone seen from the scalp beside it) ranks farther
-    // than one behind its surface. b = 1 is Blender's; b = 0.4 matches artists best on the
-    // reference characters (shared/assets, see tests/core/test_skin_weights.cpp).
-    float normal_bias = 0.4f;
+    // than one behind its surface. b = 1 is Blender's; b is WeightParams::normal_bias.
+    float normal_bias = 0.6f;
 };
 
 // For each vertex v in `query` (indices into positions, normals and the occluders' vertices):

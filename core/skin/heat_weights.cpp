@@ -13,16 +13,17 @@
 //   H    diagonal, H_ii = c / d_i^2, d_i the distance from vertex i to its nearest bone when
 //        the segment to that bone's closest point crosses no triangle, and H_ii = 0 when it
 //        does (the vertex then takes its heat from its neighbours). Which bone is nearest, and
-//        what "sees" means, is core/skin/bone_distance.h. c = 4: Baran suggests c ~ 1, which
-//        in this normalisation blends over twice the width artists paint (the blend length
-//        scales as d / sqrt(c)); c = 4 is closest to the artists' weights of the reference
-//        characters (tests/core/test_skin_weights.cpp), c = 2 and c = 8 are both farther.
+//        what "sees" means, is core/skin/bone_distance.h. c = WeightParams::heat = 4: Baran
+//        suggests c ~ 1, which in this normalisation blends over twice the width artists
+//        paint (the blend length scales as d / sqrt(c)); leave-one-out over the 14 reference
+//        characters chooses c = 4 among 3, 4 and 5 (core/skin/weight_params.h).
 //   p_j  p_ij = 1/k when bone j is one of the k (tied) bones heating vertex i, else 0.
 //
 // Since sum_j p_j = 1 wherever H > 0, the weights of a piece sum to 1 everywhere; and since
 // -L has non-negative edge weights (intrinsic Delaunay), -L + MH is an M-matrix: w_j >= 0.
-// The bones heat through their source segments (source_bones, core/skin/bone_distance.h): a
-// leaf bone whose guessed tail points out of the body is re-aimed through it first.
+// The bones heat through their source segments (source_bones, core/skin/bone_distance.h):
+// leaves whose guessed tail points out of the body, and roots standing outside it, are
+// treated first; the report lists each treated bone.
 //
 // Solving. The matrix is the same for every bone, so it is factored once (sparse LDL^T with
 // an approximate-minimum-degree ordering, over every heated piece at once: pieces are
@@ -65,10 +66,14 @@
 //    diagonal on every piece): each piece is factored alone, and a piece that still fails is
 //    weighted by proximity, with the reason in the report.
 //  * Non-deform bones are never sources, so their weight is 0 everywhere.
+// On a mirror-symmetric mesh with mirror-symmetric bones the solved weights are averaged with
+// their mirror image (core/skin/mirror_weights.h): the solve is symmetric only up to the
+// order of floating-point sums and ties, this makes the result symmetric by construction.
 // Every vertex then keeps its options.max_influences largest weights, pruned of tiny ones and
 // renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
 #include "core/skin/bone_distance.h"
 #include "core/skin/cotan_laplacian.h"
+#include "core/skin/mirror_weights.h"
 #include "core/skin/prune_weights.h"
 #include "core/skin/skin_weights.h"
 
@@ -92,10 +97,10 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kHeat = 4.0;       // Baran's c in H = c / d^2 (see the top of this file)
 constexpr double kSkip = 1e-5;      // backward solve: subtrees below this are left at 0
 constexpr double kKeep = 1e-4;      // solved weights below this are not kept per vertex
 constexpr float kWeldTolerance = 1e-6f;  // of the bounding box diagonal
+constexpr float kMirrorTolerance = 1e-4f;  // of the diagonal: a vertex or bone and its mirror image
 
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -529,13 +534,13 @@ void validate(const Mesh& mesh, const std::vector<Bone>& bones) {
 // no triangle, in a piece whose factorisation failed) are weighted by proximity first.
 SkinWeights final_weights(const Mesh& mesh, const Welded& w, const Pieces& pieces, const std::vector<char>& proximity_piece,
                           std::vector<std::vector<std::pair<int, float>>>& dense, const std::vector<Bone>& sources,
-                          float min_distance, int slots) {
+                          float min_distance, int slots, float prune) {
     std::vector<uint16_t> wb(w.positions.size() * size_t(slots));
     std::vector<float> ww(w.positions.size() * size_t(slots));
     for (size_t v = 0; v < w.positions.size(); ++v) {
         const int piece = pieces.label[v];
         if (piece < 0 || proximity_piece[size_t(piece)] || dense[v].empty()) dense[v] = proximity_weights(w.positions[v], sources, min_distance);
-        prune_and_normalize(dense[v], slots, &wb[v * size_t(slots)], &ww[v * size_t(slots)]);
+        prune_and_normalize(dense[v], slots, &wb[v * size_t(slots)], &ww[v * size_t(slots)], prune);
     }
     SkinWeights out;
     out.slots = slots;
@@ -583,11 +588,12 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
         return l;
     });
     const TriangleBvh bvh(w.positions, w.triangles);
-    const std::vector<Bone> sources = source_bones(bones, bvh, InsideMesh(mesh));
+    const std::vector<Bone> sources = source_bones(bones, bvh, InsideMesh(mesh), options.params, &r.bones);
     stage("bones");
     SourceOptions so;
     so.start_offset = 1e-3f * mean_edge_length(w);
     so.min_distance = 1e-4f * w.diagonal;
+    so.normal_bias = options.params.normal_bias;
     const std::vector<VertexSources> src = heat_sources(w, normals, bvh, pieces, sources, so, options);
     stage("visibility");
     report_progress(options, 0.15f);
@@ -597,7 +603,7 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     t = Clock::now();
     std::vector<double> h(w.positions.size(), 0.0);
     for (size_t v = 0; v < h.size(); ++v)
-        if (src[v].count > 0) h[v] = kHeat / (double(src[v].distance) * double(src[v].distance));
+        if (src[v].count > 0) h[v] = options.params.heat / (double(src[v].distance) * double(src[v].distance));
     check_cancel(options);
     std::vector<char> proximity_piece(size_t(pieces.count), 0);
     const Systems systems = factor_systems(lap, h, pieces, proximity_piece);
@@ -607,7 +613,11 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
 
     auto dense = solve_bones(systems, src, lap, h, bones.size(), w.positions.size(), options, 0.3f);
     stage("solve");
-    SkinWeights out = final_weights(mesh, w, pieces, proximity_piece, dense, sources, so.min_distance, options.max_influences > 4 ? 8 : 4);
+    if (options.params.symmetrize)
+        r.symmetric = symmetrize_weights(dense, mirror_points(w.positions, kMirrorTolerance * w.diagonal),
+                                         mirror_bones(sources, 10.0f * kMirrorTolerance * w.diagonal));
+    SkinWeights out = final_weights(mesh, w, pieces, proximity_piece, dense, sources, so.min_distance, options.max_influences > 4 ? 8 : 4,
+                                   options.params.prune);
     r.pieces = piece_reports(w, pieces);
     stage("prune");
     r.timings_ms["total"] = ms_since(start);

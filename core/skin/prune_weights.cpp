@@ -5,7 +5,7 @@
 //  1. Entries naming the same bone are summed; NaN and negative weights count as 0.
 //  2. Sort by weight, largest first; equal weights by the lower bone index, so a symmetric
 //     input keeps its symmetry in the order (and in which entries survive step 4).
-//  3. Weights below kPrune of the total are dropped: they are the long, smooth tails of heat
+//  3. Weights below `prune` (WeightParams::prune) of the total are dropped: they are the long, smooth tails of heat
 //     diffusion that an artist would never paint, and keeping them would only spread each
 //     vertex over bones that barely move it. The largest weight always survives.
 //  4. At most the first `slots` entries are kept. A near-tie across the cut (the first entry
@@ -24,11 +24,11 @@
 namespace rs {
 
 namespace {
-constexpr float kPrune = 0.01f;  // of the vertex's total weight
 constexpr float kTie = 0.01f;    // relative difference below which two weights tie at the cut
 }
 
-void prune_and_normalize(const std::vector<std::pair<int, float>>& dense, int slots, uint16_t* bones_out, float* weights_out) {
+void prune_and_normalize(const std::vector<std::pair<int, float>>& dense, int slots, uint16_t* bones_out, float* weights_out,
+                         float prune) {
     std::vector<std::pair<int, float>> w;
     w.reserve(dense.size());
     for (auto [bone, weight] : dense) {
@@ -41,7 +41,7 @@ void prune_and_normalize(const std::vector<std::pair<int, float>>& dense, int sl
     double total = 0.0;
     for (const auto& e : w) total += e.second;
     size_t keep = 0;
-    while (keep < w.size() && keep < size_t(slots) && (keep == 0 || w[keep].second >= kPrune * total)) ++keep;
+    while (keep < w.size() && keep < size_t(slots) && (keep == 0 || w[keep].second >= prune * total)) ++keep;
     if (keep < w.size() && keep > 0 && w[keep].second > 0.0f && w[keep].second >= (1.0f - kTie) * w[keep - 1].second) {
         size_t first = keep - 1;  // the start of the tie group among the kept
         while (first > 0 && w[first - 1].second <= w[keep - 1].second * (1.0f + kTie)) --first;

@@ -9,6 +9,7 @@ namespace rs {
 
 // Keeps the `slots` largest weights of a dense per-vertex list, renormalised (ties broken by
 // the lower bone index, so symmetric inputs stay symmetric).
-void prune_and_normalize(const std::vector<std::pair<int, float>>& dense, int slots, uint16_t* bones_out, float* weights_out);
+void prune_and_normalize(const std::vector<std::pair<int, float>>& dense, int slots, uint16_t* bones_out, float* weights_out,
+                         float prune = 0.01f);
 
 }  // namespace rs

@@ -4,6 +4,7 @@
 #pragma once
 #include "core/mesh/mesh.h"
 #include "core/mesh/vertex_weights.h"
+#include "core/skin/weight_params.h"
 
 #include <atomic>
 #include <cstdint>
@@ -26,6 +27,7 @@ struct WeightOptions {
     int threads = 2;                             // right-hand sides solved in parallel
     std::function<void(float)> progress;         // 0..1, called from worker threads too
     const std::atomic<bool>* cancel = nullptr;   // set to stop early (throws WeightsCancelled)
+    WeightParams params;                         // the chosen constants (weight_params.h)
 };
 
 struct WeightsCancelled : std::exception {
@@ -39,8 +41,16 @@ struct PieceReport {
     std::string reason;       // why a fallback was taken ("" for heat)
 };
 
+// A bone whose segment is not where the flesh is, and what was done about it.
+struct BoneTreatment {
+    std::string bone;
+    std::string treatment;
+};
+
 struct WeightReport {
     std::vector<PieceReport> pieces;
+    std::vector<BoneTreatment> bones;          // bones treated before the heat (bone_distance.h)
+    bool symmetric = false;                    // the weights were made mirror-symmetric
     std::map<std::string, double> timings_ms;  // per stage
 };
 

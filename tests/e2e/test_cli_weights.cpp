@@ -52,6 +52,25 @@ TEST(CliWeights, WeightsEveryVertexForASharedSkeleton) {
     EXPECT_TRUE(rep["timings_ms"].contains("load"));
 }
 
+TEST(CliWeights, TheReportNamesTheTreatedBones) {
+    // Stegosaurus: a root from the ground up into the belly, and IK feet hung from it.
+    RS_REQUIRE_SHARED_ASSET(mesh, "Quaternius_Stegosaurus.glb");
+    RS_REQUIRE_SHARED_ASSET(skel, "Quaternius_Stegosaurus.skel.json");
+    const std::string dir = test::temp_dir();
+    const auto r = test::run_rigstudio("weights '" + mesh + "' --skeleton '" + skel + "' --out '" + dir + "/w.json' --report '" + dir + "/r.json'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json rep = parse_json(test::read_file(dir + "/r.json"), "r.json");
+    std::map<std::string, std::string> treated;
+    for (const json& t : rep["bones_treated"]) treated[t["bone"].get<std::string>()] += t["treatment"].get<std::string>() + "; ";
+    EXPECT_NE(treated["root"].find("no heat"), std::string::npos) << treated["root"];
+    EXPECT_NE(treated["BackFoot.L"].find("re-aimed"), std::string::npos) << treated["BackFoot.L"];
+    EXPECT_EQ(treated.count("Body"), 0u);
+    // The root heats nothing: no vertex has weight on it.
+    const json w = parse_json(test::read_file(dir + "/w.json"), "w.json");
+    for (const json& v : w["weights"])
+        for (const json& pair : v) ASSERT_NE(w["bones"][pair[0].get<int>()].get<std::string>(), "root");
+}
+
 TEST(CliWeights, BadSkeletonAndUsage) {
     const std::string dir = test::temp_dir();
     test::write_file(dir + "/s.json", R"({"joints":[{"name":"a","head":[0,0,0],"tail":[0,"x",0]}]})");

@@ -1,0 +1,77 @@
+#include "core/skin/mirror_weights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace rs {
+
+std::vector<int> mirror_points(std::span<const glm::vec3> points, float tolerance) {
+    // Hash grid of cell `tolerance`: the image of p is searched in the 27 cells around -p.
+    const float cell = std::max(tolerance, 1e-30f);
+    auto cell_of = [&](const glm::vec3& p) { return glm::ivec3(glm::floor(p / cell)); };
+    auto key = [](glm::ivec3 c) { return (uint64_t(uint32_t(c.x)) * 73856093u) ^ (uint64_t(uint32_t(c.y)) * 19349663u) ^ (uint64_t(uint32_t(c.z)) * 83492791u); };
+    std::unordered_multimap<uint64_t, int> grid;
+    grid.reserve(points.size());
+    for (size_t i = 0; i < points.size(); ++i) grid.emplace(key(cell_of(points[i])), int(i));
+    std::vector<int> out(points.size(), -1);
+    for (size_t i = 0; i < points.size(); ++i) {
+        const glm::vec3 image(-points[i].x, points[i].y, points[i].z);
+        const glm::ivec3 c = cell_of(image);
+        float best = tolerance;
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    auto range = grid.equal_range(key(c + glm::ivec3(dx, dy, dz)));
+                    for (auto it = range.first; it != range.second; ++it) {
+                        const float d = glm::length(points[size_t(it->second)] - image);
+                        if (d <= best) best = d, out[i] = it->second;
+                    }
+                }
+    }
+    return out;
+}
+
+std::vector<int> mirror_bones(const std::vector<Bone>& bones, float tolerance) {
+    auto image = [](glm::vec3 p) { return glm::vec3(-p.x, p.y, p.z); };
+    std::vector<int> out(bones.size(), -1);
+    for (size_t i = 0; i < bones.size(); ++i) {
+        float best = tolerance;
+        for (size_t j = 0; j < bones.size(); ++j) {
+            if (bones[j].deform != bones[i].deform) continue;
+            const float d = std::max(glm::length(bones[j].head - image(bones[i].head)), glm::length(bones[j].tail - image(bones[i].tail)));
+            if (d <= best) best = d, out[i] = int(j);
+        }
+    }
+    return out;
+}
+
+bool symmetrize_weights(std::vector<std::vector<std::pair<int, float>>>& dense, const std::vector<int>& vertex_mirror,
+                        const std::vector<int>& bone_mirror) {
+    for (const auto& list : dense)
+        for (auto [bone, weight] : list)
+            if (bone_mirror[size_t(bone)] < 0) return false;
+    std::vector<std::vector<std::pair<int, float>>> out(dense.size());
+    for (size_t v = 0; v < dense.size(); ++v) {
+        const int m = vertex_mirror[v];
+        if (m < 0) {
+            out[v] = dense[v];
+            continue;
+        }
+        for (auto [bone, weight] : dense[v]) out[v].emplace_back(bone, 0.5f * weight);
+        for (auto [bone, weight] : dense[size_t(m)]) out[v].emplace_back(bone_mirror[size_t(bone)], 0.5f * weight);
+        // Merge entries of the same bone, in bone order so that the result does not depend
+        // on which side was listed first.
+        std::sort(out[v].begin(), out[v].end());
+        size_t k = 0;
+        for (size_t i = 0; i < out[v].size(); ++i) {
+            if (k > 0 && out[v][k - 1].first == out[v][i].first) out[v][k - 1].second += out[v][i].second;
+            else out[v][k++] = out[v][i];
+        }
+        out[v].resize(k);
+    }
+    dense = std::move(out);
+    return true;
+}
+
+}  // namespace rs

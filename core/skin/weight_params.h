@@ -1,0 +1,31 @@
+// The chosen constants and bone treatments of the automatic weights, in one place. They were
+// chosen by leave-one-out over the 14 skinned characters of ../shared/assets (choose on 13,
+// score the 14th; tests/core/test_weights_loo.cpp asserts that these defaults are the choice,
+// tests/study/weights_study.cpp prints the whole grid), never for one character.
+#pragma once
+
+namespace rs {
+
+struct WeightParams {
+    // Baran's c in H = c / d^2: larger is a sharper blend at the joints (the blend length
+    // scales as d / sqrt(c)).
+    double heat = 4.0;
+    // Blender's normal bias, softened (core/skin/bone_distance.h): 0 ranks bones by distance
+    // alone, 1 is Blender's.
+    float normal_bias = 0.6f;
+    // Weights below this fraction of a vertex's total are dropped before renormalising.
+    float prune = 0.01f;
+    // A re-aimed leaf ends where it comes nearer another deform bone's head than its own (an
+    // IK foot hung from the root, a toe): it must not run into the flesh that bone moves.
+    bool leaf_stops_at_heads = true;
+    // A bone with children that starts outside the mesh and enters it only past this fraction
+    // of its length (a root standing on the ground under the body) heats nothing: its children
+    // carry the flesh. A bone that never enters (an open sheet's) is left alone.
+    bool drop_outside_parents = true;
+    float outside_entry = 0.25f;
+    // On a mirror-symmetric mesh with mirror-symmetric bones (plane x = 0), the weights are
+    // averaged with their mirror image, so they are symmetric by construction.
+    bool symmetrize = true;
+};
+
+}  // namespace rs

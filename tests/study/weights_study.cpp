@@ -1,0 +1,110 @@
+// The study behind core/skin/weight_params.h: scores WeightParams on the 14 skinned shared
+// characters (mean L1 to the artist's weights, Blender's figure beside) and chooses them by
+// leave-one-out over a grid. Not a test: run it when changing the weights.
+//   weights_study                     the defaults, per character, with the treated bones
+//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym)
+//   weights_study --grid              the grid, the all-in choice and the leave-one-out figures
+#include "support/weight_references.h"
+
+#include "core/skin/heat_weights.h"
+#include "core/skin/weights_files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <cstdlib>
+#include <string>
+
+using namespace rs;
+
+namespace {
+
+bool set(WeightParams& p, const std::string& kv) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) return false;
+    const std::string k = kv.substr(0, eq);
+    const double v = std::atof(kv.c_str() + eq + 1);
+    if (k == "heat") p.heat = v;
+    else if (k == "bias") p.normal_bias = float(v);
+    else if (k == "prune") p.prune = float(v);
+    else if (k == "stop") p.leaf_stops_at_heads = v != 0.0;
+    else if (k == "entry") p.outside_entry = float(v);
+    else if (k == "drop") p.drop_outside_parents = v != 0.0;
+    else if (k == "sym") p.symmetrize = v != 0.0;
+    else return false;
+    return true;
+}
+
+// Per bone, the summed weight over the vertices (artist, ours), largest differences first.
+void print_masses(const test::WeightCase& c, const WeightParams& p) {
+    WeightOptions o;
+    o.params = p;
+    const auto ours = weights_by_name(c.bones, compute_skin_weights(c.mesh, c.bones, o));
+    std::map<std::string, std::pair<double, double>> mass;
+    for (size_t v = 0; v < ours.size(); ++v) {
+        if (c.artist[v].empty()) continue;
+        double total = 0.0;
+        for (const auto& [b, w] : c.artist[v]) total += w;
+        for (const auto& [b, w] : c.artist[v]) mass[b].first += w / total;
+        for (const auto& [b, w] : ours[v]) mass[b].second += w;
+    }
+    std::vector<std::pair<std::string, std::pair<double, double>>> rows(mass.begin(), mass.end());
+    std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+        return std::abs(a.second.first - a.second.second) > std::abs(b.second.first - b.second.second);
+    });
+    for (size_t i = 0; i < std::min<size_t>(rows.size(), 12); ++i)
+        std::printf("    %-24s artist %7.1f  ours %7.1f\n", rows[i].first.c_str(), rows[i].second.first, rows[i].second.second);
+}
+
+void print_one(const std::vector<test::WeightCase>& cases, const WeightParams& p) {
+    double sum = 0.0;
+    int better = 0;
+    for (const auto& c : cases) {
+        WeightReport r;
+        const double l1 = test::weight_score(c, p, &r);
+        sum += l1, better += l1 < c.blender_l1;
+        std::printf("%-40s %.4f  (Blender %.3f)%s%s\n", c.name.c_str(), l1, c.blender_l1, l1 < c.blender_l1 ? "" : "  WORSE",
+                    r.symmetric ? "  (symmetrized)" : "");
+        for (const BoneTreatment& t : r.bones) std::printf("    %s: %s\n", t.bone.c_str(), t.treatment.c_str());
+        if (std::getenv("DETAIL") && c.name.find(std::getenv("DETAIL")) != std::string::npos) print_masses(c, p);
+    }
+    std::printf("mean %.4f, below Blender on %d of %zu\n", sum / double(cases.size()), better, cases.size());
+}
+
+void grid(const std::vector<test::WeightCase>& cases) {
+    const std::vector<WeightParams> settings = test::weight_grid();
+    std::vector<std::vector<double>> scores;
+    for (const WeightParams& p : settings) {
+        scores.emplace_back();
+        double sum = 0.0;
+        for (const auto& c : cases) sum += scores.back().emplace_back(test::weight_score(c, p));
+        std::printf("%-80s mean %.4f\n", test::describe(p).c_str(), sum / double(cases.size()));
+    }
+    const test::LeaveOneOut loo = test::leave_one_out(scores, cases);
+    std::printf("\nchosen on all 14: %s\n", test::describe(settings[loo.all_in]).c_str());
+    std::printf("%-40s %8s %8s %8s\n", "character", "all-in", "LOO", "Blender");
+    double all = 0.0, held = 0.0;
+    int below_all = 0, below_held = 0;
+    for (size_t c = 0; c < cases.size(); ++c) {
+        const double a = scores[loo.all_in][c], h = loo.held_out[c];
+        all += a, held += h, below_all += a < cases[c].blender_l1, below_held += h < cases[c].blender_l1;
+        std::printf("%-40s %8.3f %8.3f %8.3f   (LOO chose: %s)\n", cases[c].name.c_str(), a, h, cases[c].blender_l1,
+                    test::describe(settings[loo.chosen[c]]).c_str());
+    }
+    std::printf("mean %.4f all-in (%d below Blender), %.4f leave-one-out (%d below)\n", all / double(cases.size()), below_all,
+                held / double(cases.size()), below_held);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<test::WeightCase> cases = test::load_weight_cases();
+    if (cases.empty()) return std::printf("../shared/assets is absent\n"), 1;
+    if (argc == 2 && std::string(argv[1]) == "--grid") return grid(cases), 0;
+    WeightParams p;
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) != "--grid" && !set(p, argv[i])) return std::printf("bad argument %s\n", argv[i]), 1;
+    print_one(cases, p);
+    return 0;
+}

@@ -1,0 +1,83 @@
+#include "support/weight_references.h"
+
+#include "core/io/mesh_load.h"
+#include "core/skin/heat_weights.h"
+#include "core/skin/weights_files.h"
+#include "support/test_support.h"
+
+#include <cstdio>
+
+namespace rs::test {
+
+const std::vector<WeightReference>& weight_references() {
+    static const std::vector<WeightReference> r = {
+        {"CesiumMan", 0.239},         {"Quaternius_ModularMen_Casual", 0.238}, {"Quaternius_Wolf", 0.483},
+        {"Quaternius_ShibaInu", 0.450}, {"Fox", 0.521},                        {"RiggedFigure", 0.670},
+        {"Quaternius_Donkey", 0.499}, {"Quaternius_George", 0.623},            {"Quaternius_Husky", 0.341},
+        {"Quaternius_Bull", 0.354},   {"Quaternius_Rat", 0.308},               {"Quaternius_Stegosaurus", 0.260},
+        {"Quaternius_Trex", 0.260},   {"Quaternius_platformer_game_Character", 0.653}};
+    return r;
+}
+
+std::vector<WeightCase> load_weight_cases() {
+    std::vector<WeightCase> out;
+    if (shared_asset("CesiumMan.glb").empty()) return out;
+    for (const WeightReference& r : weight_references()) {
+        WeightCase c;
+        c.name = r.name, c.blender_l1 = r.blender_l1;
+        c.mesh = load_mesh(shared_asset(c.name + ".glb"));
+        c.bones = load_skeleton_bones(shared_asset(c.name + ".skel.json"));
+        c.artist = load_weights_by_name(shared_asset(c.name + ".artist.json"));
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+double weight_score(const WeightCase& c, const WeightParams& params, WeightReport* report) {
+    WeightOptions o;
+    o.params = params;
+    return mean_l1_distance(weights_by_name(c.bones, compute_skin_weights(c.mesh, c.bones, o, report)), c.artist);
+}
+
+std::vector<WeightParams> weight_grid() {
+    std::vector<WeightParams> out;
+    for (double heat : {3.0, 4.0, 5.0})
+        for (float bias : {0.4f, 0.45f, 0.5f, 0.55f, 0.6f, 0.7f})
+            for (bool stop : {false, true})
+                for (bool drop : {false, true}) {
+                    WeightParams p;
+                    p.heat = heat, p.normal_bias = bias, p.leaf_stops_at_heads = stop, p.drop_outside_parents = drop;
+                    out.push_back(p);
+                }
+    return out;
+}
+
+std::string describe(const WeightParams& p) {
+    char s[200];
+    std::snprintf(s, sizeof s, "heat %.1f, bias %.2f, leaves stop at heads %s, outside roots dropped %s", p.heat, p.normal_bias,
+                  p.leaf_stops_at_heads ? "on" : "off", p.drop_outside_parents ? "on" : "off");
+    return s;
+}
+
+LeaveOneOut leave_one_out(const std::vector<std::vector<double>>& scores, const std::vector<WeightCase>& cases) {
+    auto best_without = [&](size_t left_out) {
+        size_t best = 0;
+        double best_cost = 1e300;
+        for (size_t s = 0; s < scores.size(); ++s) {
+            double cost = 0.0;
+            for (size_t c = 0; c < cases.size(); ++c)
+                if (c != left_out) cost += scores[s][c] / cases[c].blender_l1;
+            if (cost < best_cost) best_cost = cost, best = s;
+        }
+        return best;
+    };
+    LeaveOneOut out;
+    out.all_in = best_without(cases.size());
+    for (size_t c = 0; c < cases.size(); ++c) {
+        out.chosen.push_back(best_without(c));
+        out.held_out.push_back(scores[out.chosen.back()][c]);
+    }
+    return out;
+}
+
+}  // namespace rs::test

@@ -1,0 +1,46 @@
+// The 14 skinned characters of ../shared/assets with Blender 3.4.1's bone heat figure on the
+// same bones (mean L1 to the artist's weights, exact, from ../shared/assets/README.md), and the
+// score of RigStudio's weights on them for a set of WeightParams.
+#pragma once
+#include "core/skin/skin_weights.h"
+
+#include <string>
+#include <vector>
+
+namespace rs::test {
+
+struct WeightReference {
+    const char* name;   // NAME.glb, NAME.skel.json, NAME.artist.json in ../shared/assets
+    double blender_l1;  // Blender's bone heat on NAME.skel.json
+};
+const std::vector<WeightReference>& weight_references();
+
+// A loaded character: mesh, artist bones, artist weights by name.
+struct WeightCase {
+    std::string name;
+    double blender_l1 = 0.0;
+    Mesh mesh;
+    std::vector<Bone> bones;
+    std::vector<std::vector<std::pair<std::string, float>>> artist;
+};
+std::vector<WeightCase> load_weight_cases();  // empty when ../shared is absent
+
+// Mean L1 to the artist of compute_skin_weights with `params` (4 influences).
+double weight_score(const WeightCase& c, const WeightParams& params, WeightReport* report = nullptr);
+
+// The settings leave-one-out chooses among: every combination of the heat constant, the
+// normal bias, and the two bone treatments on or off (the rest at their defaults).
+std::vector<WeightParams> weight_grid();
+std::string describe(const WeightParams& p);
+
+// scores[s][c]: the score of setting s on case c. The setting chosen on all cases (least mean
+// of score / Blender's figure), and per case the score it gets when the setting is chosen on
+// the other cases only (leave-one-out).
+struct LeaveOneOut {
+    size_t all_in = 0;                // the setting chosen on every case
+    std::vector<size_t> chosen;       // per case, the setting chosen without it
+    std::vector<double> held_out;     // per case, its score under that setting
+};
+LeaveOneOut leave_one_out(const std::vector<std::vector<double>>& scores, const std::vector<WeightCase>& cases);
+
+}  // namespace rs::test
