@@ -1,0 +1,178 @@
+// The weights on RigStudio's own skeleton (the main path: open, fit, Build Rig, bind), posed.
+// Every shared character's rig takes a fixed set of poses, found from the rig's structure, not
+// from names: arms raised 60 degrees (FK), knees bent (the leg IK controls lifted and moved
+// forward), the head turned 45 degrees, the tail curled (each tail control 25 degrees), the
+// chest bent 30 degrees. On the skinned mesh (linear blend skinning, as the viewport draws
+// it) no region may collapse or tear: a triangle is bad when its area grows or shrinks by more
+// than 10x, or when it flips (its normal turns against its rest normal carried by its first
+// vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
+// same joint motions: each artist bone moves with the RigStudio joint nearest its head. The
+// figures are printed.
+#include "core/project/scene.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
+#include "core/skin/rig_binding.h"
+#include "core/skin/rig_skinning.h"
+#include "core/skin/prune_weights.h"
+#include "core/skin/skinning.h"
+#include "core/skin/weights_files.h"
+#include "support/test_support.h"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+
+using namespace rs;
+
+namespace {
+
+// Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
+// regressions: folds at a quadruped's lifted hind legs and a long neck turned.
+const std::map<std::string, double> kNotWithinYet = {
+    {"Fox.glb, knees bent", 31}, {"Quaternius_Stegosaurus.glb, head turned", 38}, {"spot.obj, knees bent", 366}};
+
+struct TestPose {
+    const char* name;
+    RigPose pose;
+};
+
+std::vector<TestPose> fixed_poses(const Rig& rig) {
+    std::vector<TestPose> out;
+    out.reserve(5);  // the references below stay valid
+    auto pose = [&](const char* name) -> RigPose& { return out.emplace_back(TestPose{name, rest_pose(rig)}).pose; };
+    RigPose& arms = pose("arms up");
+    RigPose& knees = pose("knees bent");
+    RigPose& head = pose("head turned");
+    RigPose& tail = pose("tail curled");
+    RigPose& chest = pose("chest bent");
+    for (const RigModule& m : rig.modules) {
+        const LimbRoles& l = m.limb;
+        // Arms start in FK, legs in IK (the rig's defaults).
+        if (m.type == "arm" && l.fk_controls[0] >= 0) {
+            arms.channels[size_t(l.fk_controls[0])].rotate.z = 60.0f;
+        }
+        if ((m.type == "leg" || m.type == "hindLeg" || m.type == "frontLeg") && l.ik_control >= 0) {
+            knees.channels[size_t(l.ik_control)].translate = glm::vec3(0.0f, 0.15f, 0.1f) * rig.height;
+        }
+        if (m.type == "tail")
+            for (int c : m.controls)
+                if (rig.controls[size_t(c)].kind == "fk") tail.channels[size_t(c)].rotate.x = 25.0f;
+    }
+    for (size_t c = 0; c < rig.controls.size(); ++c) {
+        if (rig.controls[c].kind == "head") head.channels[c].rotate.y = 45.0f;
+        if (rig.controls[c].kind == "chest") chest.channels[c].rotate.x = 30.0f;
+    }
+    return out;
+}
+
+struct Damage {
+    size_t collapsed = 0, torn = 0, flipped = 0, triangles = 0;
+    size_t bad() const { return collapsed + torn + flipped; }
+};
+
+Damage measure(const Mesh& mesh, const SkinWeights& w, const std::vector<glm::mat4>& skin, const std::vector<glm::vec3>& posed) {
+    Damage d;
+    const float diagonal = glm::length(compute_bounds(mesh).size());
+    for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
+        const uint32_t a = mesh.indices[f], b = mesh.indices[f + 1], c = mesh.indices[f + 2];
+        const glm::vec3 n0 = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+        const glm::vec3 n1 = glm::cross(posed[b] - posed[a], posed[c] - posed[a]);
+        const float a0 = glm::length(n0), a1 = glm::length(n1);
+        if (a0 < 1e-8f * diagonal * diagonal) continue;  // degenerate at rest already
+        ++d.triangles;
+        d.collapsed += a1 < 0.1f * a0;
+        d.torn += a1 > 10.0f * a0;
+        const glm::mat3 r(skin[w.bones[size_t(a) * size_t(w.slots)]]);  // the heaviest joint's rotation
+        d.flipped += a1 >= 0.1f * a0 && glm::dot(n1, r * n0) < 0.0f;
+    }
+    return d;
+}
+
+// The artist's weights (NAME.artist.json) on the same pose: each artist bone moves with the
+// RigStudio joint nearest its head, so both skins take the same joint motions. Empty when
+// the character has no artist weights.
+struct ArtistSkin {
+    SkinWeights weights;
+    std::vector<int> joint_of_bone;  // artist bone -> RigStudio skeleton joint
+};
+std::optional<ArtistSkin> artist_skin(const std::string& name, const Mesh& mesh, const Rig& rig) {
+    const std::string stem = name.substr(0, name.rfind('.'));
+    const std::string weights = test::shared_asset(stem + ".artist.json"), skel = test::shared_asset(stem + ".skel.json");
+    if (weights.empty() || !std::filesystem::exists(weights) || !std::filesystem::exists(skel)) return std::nullopt;
+    const std::vector<Bone> bones = load_skeleton_bones(skel);
+    const auto dense = load_weights_by_name(weights);
+    if (dense.size() != mesh.vertex_count()) return std::nullopt;
+    ArtistSkin a;
+    std::map<std::string, int> index;
+    for (size_t b = 0; b < bones.size(); ++b) {
+        index[bones[b].name] = int(b);
+        int best = 0;
+        float best_d = 1e30f;
+        for (size_t j = 0; j < rig.skeleton.joints.size(); ++j) {
+            const float d = glm::length(glm::vec3(rig.skeleton.joints[j].rest[3]) - bones[b].head);
+            if (rig.skeleton.joints[j].deform && d < best_d) best_d = d, best = int(j);
+        }
+        a.joint_of_bone.push_back(best);
+    }
+    a.weights.slots = 8;
+    a.weights.bones.assign(mesh.vertex_count() * 8, 0);
+    a.weights.weights.assign(mesh.vertex_count() * 8, 0.0f);
+    for (size_t v = 0; v < dense.size(); ++v) {
+        std::vector<std::pair<int, float>> list;
+        for (const auto& [bone, w] : dense[v]) list.emplace_back(index.at(bone), w);
+        prune_and_normalize(list, 8, &a.weights.bones[v * 8], &a.weights.weights[v * 8], 0.0f);
+    }
+    return a;
+}
+
+}  // namespace
+
+TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
+    const std::vector<test::SharedCharacter> characters = test::shared_characters();
+    if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    for (const test::SharedCharacter& ch : characters) {
+        SCOPED_TRACE(ch.name);
+        OpenOptions options;
+        options.axes = Axes{ch.front, "+Y"};
+        Scene scene = open_scene(ch.path, options);
+        const Rig rig = build_scene_rig(scene).result.rig;
+        const SkinWeights w = bind_skin(scene.mesh, rig.skeleton);
+        RigState state;
+        state.resize(rig);
+        std::vector<glm::vec3> posed(scene.mesh.vertex_count());
+        const std::optional<ArtistSkin> artist = artist_skin(ch.name, scene.mesh, rig);
+        const RigPose rest = rest_pose(rig);
+        for (const TestPose& p : fixed_poses(rig)) {
+            bool posed_any = false;
+            for (size_t c = 0; c < rig.controls.size(); ++c)
+                posed_any = posed_any || p.pose.channels[c].rotate != rest.channels[c].rotate ||
+                            p.pose.channels[c].translate != rest.channels[c].translate;
+            if (!posed_any) continue;  // a biped has no tail
+            evaluate(rig, p.pose, state);
+            const std::vector<glm::mat4> skin = rig_skinning_matrices(rig, state);
+            skin_linear(w, skin, scene.mesh.positions, {}, posed, {});
+            const Damage d = measure(scene.mesh, w, skin, posed);
+            float moved = 0.0f;
+            for (size_t v = 0; v < posed.size(); ++v) moved = std::max(moved, glm::length(posed[v] - scene.mesh.positions[v]));
+            std::cout << ch.name << ", " << p.name << " (moves the skin up to " << moved / rig.height << " of the height): ours "
+                      << d.collapsed << " collapsed, " << d.torn << " torn, " << d.flipped << " flipped of " << d.triangles;
+            // The bound: the artist's own weights on the same joint motions, plus 0.2% of the
+            // triangles and 2; without artist weights, 1% of the triangles and 2.
+            double bound = 0.01 * double(d.triangles) + 2.0;
+            if (artist) {
+                std::vector<glm::mat4> moves;
+                for (int j : artist->joint_of_bone) moves.push_back(skin[size_t(j)]);
+                skin_linear(artist->weights, moves, scene.mesh.positions, {}, posed, {});
+                const Damage a = measure(scene.mesh, artist->weights, moves, posed);
+                std::cout << "; the artist's " << a.collapsed << ", " << a.torn << ", " << a.flipped;
+                bound = double(a.bad()) + 0.002 * double(d.triangles) + 2.0;
+            }
+            std::cout << "\n";
+            EXPECT_GT(moved, 0.05f * rig.height) << p.name << ": the pose must move the skin";
+            const auto today = kNotWithinYet.find(ch.name + ", " + p.name);
+            if (today == kNotWithinYet.end()) EXPECT_LE(double(d.bad()), bound) << p.name;
+            else EXPECT_LE(double(d.bad()), 1.1 * today->second) << p.name << ": worse than today";
+        }
+    }
+}
