@@ -1,6 +1,7 @@
 #include "core/document/document.h"
 
 #include "core/document/pose_commands.h"
+#include "core/fit/auto_fit.h"
 #include "core/pose/pose_file.h"
 #include "core/pose/pose_ops.h"
 #include "core/pose/pose_transfer.h"
@@ -59,8 +60,11 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
     defaults_ = default_widgets(scene_);
     checks_dirty_ = true;
     update_checks();
+    std::string fit_note;  // why the fit was skipped (a sphere, a robe), when it was
+    for (const std::string& n : scene_.fit.notes)
+        if (n.rfind("fit skipped", 0) == 0) fit_note = "; " + n;
     report("Opened " + path + " (" + std::to_string(scene_.mesh.vertex_count()) + " vertices, template " +
-           scene_.project.template_name + ")");
+           scene_.project.template_name + ")" + fit_note);
     if (!scene_.project.pose.controls.empty() && build_rig()) dirty_ = false;
     return true;
 }
@@ -127,6 +131,7 @@ void Document::begin_edit() {
 void Document::move_widget(int index, const glm::vec3& position) {
     if (index < 0 || index >= int(scene_.project.widgets.size())) return;
     scene_.project.widgets.move(index, position);
+    set_locked(scene_.project.widgets, index, true);  // placed by the user: Auto-fit keeps it
     widgets_edited();
 }
 
@@ -175,6 +180,14 @@ void Document::add_part(const std::string& part_template, const std::string& par
     } catch (const std::exception& e) {
         report(e.what(), true);
     }
+}
+
+void Document::replace_widgets(WidgetSet next, const std::string& message) {
+    end_edit();
+    history_.push(scene_.project.widgets, next);
+    scene_.project.widgets = std::move(next);
+    widgets_edited();
+    report(message);
 }
 
 void Document::update_checks() {

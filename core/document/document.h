@@ -56,7 +56,7 @@ public:
 
     // ---- widgets (a drag is one undo step however many moves it makes) ----
     void begin_edit();
-    void move_widget(int index, const glm::vec3& position);  // mirrored as the options say
+    void move_widget(int index, const glm::vec3& position);  // mirrored as the options say; locks it (and its partner)
     void end_edit();
     void set_widget_position(int index, const glm::vec3& position);  // one step
     void mirror_now(Side from);
@@ -66,6 +66,10 @@ public:
     void set_xray(bool xray);                // a project option
     void update_checks();                    // after widgets moved (cheap: the mesh context is kept)
     const std::vector<GuideIssue>& checks() const { return checks_; }
+    // Replaces every widget at once as one undo step (Auto-fit, Fit chain, Markers: see
+    // core/document/document_fit.h), with the fit's confidence; reports `message`.
+    void replace_widgets(WidgetSet next, const std::string& message);
+    void set_fit_report(FitReport report) { scene_.fit = std::move(report); }
     void undo();  // the pose in rig mode, the widgets otherwise
     void redo();
 

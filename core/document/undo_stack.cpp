@@ -7,7 +7,8 @@ bool same_widgets(const WidgetSet& a, const WidgetSet& b) {
         a.mirror.centre_on_plane != b.mirror.centre_on_plane)
         return false;
     for (size_t i = 0; i < a.size(); ++i)
-        if (a.widgets[i].def.name != b.widgets[i].def.name || a.widgets[i].position != b.widgets[i].position)
+        if (a.widgets[i].def.name != b.widgets[i].def.name || a.widgets[i].position != b.widgets[i].position ||
+            a.widgets[i].locked != b.widgets[i].locked)
             return false;
     return true;
 }

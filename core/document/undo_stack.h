@@ -10,7 +10,7 @@
 
 namespace rs {
 
-bool same_widgets(const WidgetSet& a, const WidgetSet& b);  // names, parents and exact positions
+bool same_widgets(const WidgetSet& a, const WidgetSet& b);  // names, exact positions and locks
 bool same_pose(const RigPose& a, const RigPose& b);         // exact channels and attributes
 
 inline bool same_state(const WidgetSet& a, const WidgetSet& b) { return same_widgets(a, b); }

@@ -163,4 +163,34 @@ std::vector<std::string> refit_chain(WidgetSet& set, const WidgetSet& placed, co
     return moved;
 }
 
+std::vector<std::string> locked_widgets(const WidgetSet& set) {
+    std::vector<std::string> names;
+    for (const Widget& w : set.widgets)
+        if (w.locked) names.push_back(w.def.name);
+    return names;
+}
+
+void set_locked(WidgetSet& set, int index, bool locked) {
+    if (index < 0 || index >= int(set.size())) return;
+    set.widgets[index].locked = locked;
+    if (const int m = set.mirror_of(index); m >= 0) set.widgets[m].locked = locked;
+}
+
+WidgetSet placed_for(const WidgetSet& set, const WidgetTemplate& t, const Bounds& bounds) {
+    WidgetSet placed = place_template(t, bounds);
+    if (set.find("C_tail1_wdg") >= 0 && placed.find("C_tail1_wdg") < 0 && placed.find("C_hips_wdg") >= 0)
+        add_part(placed, load_template(template_path("tail")), "C_hips_wdg", "", bounds);
+    for (const Widget& w : set.widgets)  // parents first in `set`, so they are first here too
+        if (placed.find(w.def.name) < 0) placed.widgets.push_back(w);
+    placed.rebuild_index();
+    placed.mirror = set.mirror;
+    return placed;
+}
+
+FitReport refit_unlocked(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const FitParams& params) {
+    for (Widget& w : set.widgets)
+        if (const int q = placed.find(w.def.name); q >= 0 && !w.locked) w.position = placed.widgets[q].position;
+    return fit_widgets(set, placed, mesh, locked_widgets(set), params);
+}
+
 }  // namespace rs

@@ -46,4 +46,20 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
 // mirror partners. Returns the names moved; empty when `end` has no chain.
 std::vector<std::string> refit_chain(WidgetSet& set, const WidgetSet& placed, const std::string& end);
 
+// ---- locks: widgets the user placed, which Auto-fit keeps ----
+std::vector<std::string> locked_widgets(const WidgetSet& set);  // names, for fit_widgets' `locked`
+// Locks or unlocks a widget together with its mirror partner (a pair shares one lock).
+void set_locked(WidgetSet& set, int index, bool locked);
+
+// The template `t` as placed on `bounds` for the widgets of `set` (what fit_widgets and
+// refit_chain take as `placed`): place_template, the tail part under the hips when `set` has
+// one that `t` lacks (as place_and_fit adds it), and any other widget `t` lacks (a part the
+// user added) at its position in `set`.
+WidgetSet placed_for(const WidgetSet& set, const WidgetTemplate& t, const Bounds& bounds);
+
+// Auto-fit: every unlocked widget goes back to its placement in `placed`, then fit_widgets
+// refits it with the locked ones kept. On an unlocked set this gives exactly what opening the
+// mesh gave (place_and_fit).
+FitReport refit_unlocked(WidgetSet& set, const WidgetSet& placed, const Mesh& mesh, const FitParams& params = {});
+
 }  // namespace rs

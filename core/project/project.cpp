@@ -27,6 +27,7 @@ json widget_json(const Widget& w) {
               {"side", side_name(w.def.side)}, {"position", vec3_json(w.position)}};
     if (!w.def.mirror.empty()) j["mirror"] = w.def.mirror;
     if (w.def.pivot_only) j["pivot"] = true;
+    if (w.locked) j["locked"] = true;
     return j;
 }
 
@@ -43,6 +44,7 @@ Widget widget_from_json(const json& j, size_t index, const std::string& file) {
     w.def.side = parse_side(json_string_or(j, "side", "C", place), file);
     w.def.pivot_only = json_bool_or(j, "pivot", false, place);
     w.position = read_vec3(json_member(j, "position", place), file, "widget '" + w.def.name + "' position");
+    w.locked = json_bool_or(j, "locked", false, place);  // projects before locks: none locked
     return w;
 }
 

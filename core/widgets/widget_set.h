@@ -12,6 +12,7 @@ namespace rs {
 struct Widget {
     WidgetDef def;
     glm::vec3 position{0.0f};
+    bool locked = false;  // the user placed it (dragged or typed): Auto-fit keeps it where it is
 };
 
 struct MirrorOptions {
