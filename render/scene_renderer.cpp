@@ -82,8 +82,18 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     } else if (o.show_widgets) {
         if (o.xray) glClear(GL_DEPTH_BUFFER_BIT);  // widgets over the body, still sorted among themselves
         draw_widgets(widgets, bounds, camera, view_proj, o.selected_widget);
+        if (o.marks) draw_marks(*o.marks, bounds, camera, view_proj);
     }
     if (o.overlay && !o.overlay->empty()) draw_overlay(*o.overlay, view_proj);
+}
+
+void SceneRenderer::draw_marks(const WidgetMarks& marks, const Bounds& bounds, const Camera& camera, const glm::mat4& view_proj) {
+    glClear(GL_DEPTH_BUFFER_BIT);  // marks over the widgets they mark
+    batch_.clear();
+    add_widget_marks(batch_, marks, camera, widget_radius(bounds, WidgetDef{}));
+    lines_.use();
+    lines_.set(l_view_proj_, view_proj);
+    batch_.draw();
 }
 
 void SceneRenderer::draw_overlay(const std::vector<OverlayLine>& overlay, const glm::mat4& view_proj) {

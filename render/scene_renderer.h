@@ -8,6 +8,7 @@
 #include "render/gpu_mesh.h"
 #include "render/line_batch.h"
 #include "render/shader.h"
+#include "render/widget_marks.h"
 
 namespace rs {
 
@@ -27,6 +28,7 @@ struct DrawOptions {
     bool show_widgets = true;
     bool show_grid = true;
     int selected_widget = -1;
+    const WidgetMarks* marks = nullptr;  // low-confidence rings, markers (over the widgets)
     glm::vec4 mesh_color{0.72f, 0.74f, 0.78f, 1.0f};
     glm::vec3 background{0.20f, 0.21f, 0.23f};
 };
@@ -52,6 +54,7 @@ public:
 private:
     void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected);
     void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);
+    void draw_marks(const WidgetMarks& marks, const Bounds& bounds, const Camera& camera, const glm::mat4& view_proj);
     void draw_grid(const Bounds& bounds, const glm::mat4& view_proj);
     void draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
                       const glm::mat4& view_proj, int selected);

@@ -6,11 +6,13 @@
 #include "render/pose_thumbnail.h"
 #include "render/scene_renderer.h"
 #include "ui/export_panel.h"
+#include "ui/fit_panel.h"
 #include "ui/panels.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
+#include "ui/window_screenshot.h"
 #include "ui/viewport_input.h"
 
 #include <GLFW/glfw3.h>
@@ -131,8 +133,11 @@ void run_loop(GLFWwindow* window, Document& doc) {
         save_requested_pose(doc, view);
 
         view.follow(doc);  // a file opened or an undo made this frame
+        view.markers.follow(doc);
         buffers.sync(doc, renderer);
+        const WidgetMarks marks = fit_marks(doc, view);
         DrawOptions draw;
+        draw.marks = &marks;
         draw.xray = doc.scene().project.options.xray;
         draw.selected_widget = view.selected_widget;
         if (doc.rig_mode()) {
@@ -147,6 +152,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (test_hooks) save_screenshot_on_key(doc, width, height);
         glfwSwapBuffers(window);
 
         for (const std::string& m : doc.take_messages()) std::printf("rigstudio: %s\n", m.c_str());  // saves, errors too

@@ -4,6 +4,7 @@
 #include "core/widgets/add_part.h"
 #include "core/widgets/widget_template.h"
 #include "ui/export_panel.h"
+#include "ui/fit_panel.h"
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
@@ -37,6 +38,7 @@ void draw_main_menu(Document& doc, ViewState& view) {
         ImGui::Separator();
         if (ImGui::MenuItem("Mirror left to right", "M")) doc.mirror_now(Side::Left);
         if (ImGui::MenuItem("Mirror right to left")) doc.mirror_now(Side::Right);
+        draw_fit_menu_items(doc, view);
         ImGui::EndMenu();
     }
     if (doc.rig_mode() && ImGui::BeginMenu("Pose")) {
@@ -85,7 +87,7 @@ void draw_widget_list(const Document& doc, ViewState& view) {
         if (!ImGui::TreeNodeEx(module.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) continue;
         for (int i : members) {
             const Widget& w = set.widgets[i];
-            const std::string label = w.def.name + (w.def.pivot_only ? "  (pivot)" : "");
+            const std::string label = w.def.name + (w.def.pivot_only ? "  (pivot)" : "") + (w.locked ? "  [locked]" : "");
             if (ImGui::Selectable(label.c_str(), view.selected_widget == i)) view.selected_widget = i;
         }
         ImGui::TreePop();
@@ -197,6 +199,7 @@ void draw_widget_panel(Document& doc, ViewState& view) {
     }
     if (ImGui::Button("Build Rig (B)", ImVec2(-1, 0))) doc.build_rig();
     ImGui::Text("Template: %s  (%zu widgets)", doc.scene().project.template_name.c_str(), doc.widgets().size());
+    draw_fit_panel(doc, view);
     draw_mirror_options(doc);
     ImGui::Separator();
     draw_widget_list(doc, view);

@@ -5,6 +5,7 @@
 #include "core/document/document.h"
 #include "render/camera.h"
 #include "ui/export_panel.h"
+#include "ui/marker_mode.h"
 #include "ui/picker_layout.h"
 
 #include <optional>
@@ -22,6 +23,8 @@ struct ViewState {
     std::optional<std::string> request_save_pose;  // a name: the app renders the thumbnail and saves
 
     bool show_picker = true;
+    bool show_confidence = true;  // amber rings on the widgets the fit is least sure of
+    MarkerMode markers;           // the Markers mode (ui/fit_panel.h)
     char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
     char pose_name[64] = "pose";  // the pose library's fields
     float pose_blend = 50.0f;     // percent

@@ -1,6 +1,7 @@
 #include "ui/viewport_input.h"
 
 #include "ui/control_picking.h"
+#include "ui/fit_panel.h"
 #include "ui/widget_picking.h"
 
 #include <GLFW/glfw3.h>
@@ -22,6 +23,7 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     const WidgetSet& widgets = doc.widgets();
     const Scene& scene = doc.scene();
     Camera& camera = view.camera;
+    if (drag_ == Drag::None && !doc.rig_mode() && view.markers.handle_mouse(doc, camera, mouse, width, height)) return;
 
     if (drag_ == Drag::None) {
         if (io.MouseWheel != 0.0f) camera.zoom(std::pow(0.88f, io.MouseWheel));
@@ -119,6 +121,7 @@ void ViewportInput::handle_rig_keys(Document& doc) {
 void ViewportInput::handle_keys(Document& doc, ViewState& view) {
     const ImGuiIO& io = ImGui::GetIO();
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (!doc.rig_mode() && handle_fit_keys(doc, view)) return;
     if (io.KeyCtrl) {
         if (pressed(GLFW_KEY_Z)) io.KeyShift ? doc.redo() : doc.undo();
         if (pressed(GLFW_KEY_Y)) doc.redo();

@@ -1,0 +1,158 @@
+// A user refitting: start the app on the bundled quadruped under Xvfb, drag two left widgets with
+// the mouse (xdotool), unlock the second in the panel, save, press Ctrl+F (Auto-fit), save
+// again, and read both projects: the widget still locked kept its position bit for bit, the
+// unlocked one and everything not hanging from the kept one are back at the fitted positions.
+// Screenshots (F12) show the amber rings on the low-confidence widgets, and none once the
+// panel's checkbox hides them.
+#include "core/project/project.h"
+#include "core/project/scene.h"
+#include "support/gui_session.h"
+#include "support/png_image.h"
+#include "support/test_support.h"
+#include "ui/panels.h"
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace rs;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::map<std::string, glm::vec2> widget_screen_positions(const test::AppProcess& app) {
+    std::map<std::string, glm::vec2> out;
+    for (const std::string& line : app.lines()) {
+        std::istringstream in(line);
+        std::string tag, name;
+        glm::vec2 p;
+        if (in >> tag >> name >> p.x >> p.y && tag == "widget") out[name] = p;
+    }
+    return out;
+}
+
+// Left widgets in the view, farthest from any other widget on screen first (a click picks one alone).
+std::vector<std::string> clear_left_widgets(const std::map<std::string, glm::vec2>& screen) {
+    std::vector<std::pair<float, std::string>> scored;
+    for (const auto& [name, p] : screen) {
+        if (name.rfind("L_", 0) != 0 || p.x < kPanelWidth + 80 || p.x > 1200 || p.y < 80 || p.y > 720) continue;
+        float clearance = 1e9f;
+        for (const auto& [other, q] : screen)
+            if (other != name) clearance = std::min(clearance, glm::length(p - q));
+        if (clearance > 14.0f) scored.push_back({-clearance, name});
+    }
+    std::sort(scored.begin(), scored.end());
+    std::vector<std::string> names;
+    for (const auto& s : scored) names.push_back(s.second);
+    return names;
+}
+
+// The widgets whose fit can read `name`'s position: its module (both sides) and all below it.
+std::set<std::string> depending_on(const WidgetSet& set, const std::string& name) {
+    const Widget& w = set.widgets[set.find(name)];
+    const std::string other = set.widgets[set.mirror_of(set.find(name))].def.module;
+    std::set<std::string> out;
+    for (const Widget& x : set.widgets) {
+        bool below = false;
+        for (int p = set.find(x.def.parent); p >= 0 && !below; p = set.find(set.widgets[p].def.parent))
+            below = set.widgets[p].def.name == name || set.widgets[p].def.name == w.def.mirror;
+        if (below || x.def.module == w.def.module || x.def.module == other) out.insert(x.def.name);
+    }
+    return out;
+}
+
+bool amber(glm::ivec3 c) { return c.r > 220 && c.g > 120 && c.g < 185 && c.b < 60; }
+
+int amber_in_viewport(const std::string& png_path) {
+    const test::PngImage img = test::load_png(png_path);
+    EXPECT_EQ(img.w, 1280) << png_path;
+    int n = 0;
+    for (int y = 30; y < img.h - 30; ++y)
+        for (int x = int(kPanelWidth) + 4; x < img.w; ++x) n += amber(img.at(x, y));
+    return n;
+}
+
+}  // namespace
+
+TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/dog.glb";
+    fs::copy_file(bundled_sample("quadruped"), mesh);
+    test::GuiSession s(mesh, dir);
+    ASSERT_TRUE(s.start());
+    const auto screen = widget_screen_positions(s.app);
+    const Scene fitted = open_scene(mesh);
+    const std::vector<std::string> clear = clear_left_widgets(screen);
+    ASSERT_GE(clear.size(), 2u) << "no two left widgets clear enough to click";
+    const std::string kept = clear[0];
+    std::string freed;  // a second one, not hanging from the first
+    const std::set<std::string> kept_depends = depending_on(fitted.project.widgets, kept);
+    for (size_t i = 1; i < clear.size() && freed.empty(); ++i)
+        if (!kept_depends.count(clear[i])) freed = clear[i];
+    ASSERT_FALSE(freed.empty());
+
+    auto drag = [&](const std::string& name, glm::vec2 by) {
+        const glm::vec2 from = screen.at(name);
+        s.move(from);
+        test::xdotool("mousedown 1");
+        s.app.wait_frames();
+        for (int step = 1; step <= 4; ++step) s.move(from + by * (step / 4.0f));
+        test::xdotool("mouseup 1");
+        s.app.wait_frames();
+    };
+    drag(kept, {40.0f, -30.0f});
+    drag(freed, {-30.0f, 25.0f});  // selected by the drag: the panel unlocks it
+    ASSERT_TRUE(s.click_hook("button:LockSelected"));
+    ASSERT_TRUE(s.app.wait_for("rigstudio: Unlocked " + freed).has_value());
+    s.press("ctrl+s");
+    s.press("Return");
+    ASSERT_TRUE(s.app.wait_for("rigstudio: Saved ").has_value());
+    const std::string project = dir + "/dog.rig.json";
+    fs::copy_file(project, dir + "/before.rig.json");
+
+    s.press("ctrl+f");
+    const auto fit = s.app.wait_for("rigstudio: Auto-fit: ");
+    ASSERT_TRUE(fit.has_value());
+    EXPECT_NE(fit->find(" kept (locked)"), std::string::npos) << *fit;
+    EXPECT_NE(fit->find(", 2 kept"), std::string::npos) << *fit;  // the kept widget and its partner
+    s.press("F12");
+    const auto shot = s.app.wait_for("rigstudio: screenshot ");
+    ASSERT_TRUE(shot.has_value());
+    ASSERT_TRUE(s.click_hook("checkbox:Rings"));
+    s.press("F12");
+    const auto shot_off = s.app.wait_for("rigstudio: screenshot ");
+    ASSERT_TRUE(shot_off.has_value());
+    s.press("ctrl+s");
+    ASSERT_TRUE(s.app.wait_for("rigstudio: Saved " + project).has_value());
+    s.quit();
+
+    const Project before = load_project(dir + "/before.rig.json"), after = load_project(project);
+    const WidgetSet& f = fitted.project.widgets;
+    auto at = [](const Project& p, const std::string& n) { return p.widgets.widgets[p.widgets.find(n)]; };
+    // The kept widget: locked, moved by the drag, and bit-identical after Auto-fit (its partner too).
+    const std::string kept_partner = at(before, kept).def.mirror;
+    EXPECT_TRUE(at(before, kept).locked && at(after, kept).locked);
+    EXPECT_GT(glm::length(at(before, kept).position - f.widgets[f.find(kept)].position), 0.01f * fitted.bounds.size().y);
+    EXPECT_EQ(at(after, kept).position, at(before, kept).position);
+    EXPECT_EQ(at(after, kept_partner).position, at(before, kept_partner).position);
+    // The unlocked one was away from the fit before and is back on it after.
+    EXPECT_FALSE(at(before, freed).locked);
+    EXPECT_GT(glm::length(at(before, freed).position - f.widgets[f.find(freed)].position), 0.01f * fitted.bounds.size().y);
+    EXPECT_EQ(at(after, freed).position, f.widgets[f.find(freed)].position);
+    // Everything the kept widget does not feed is at the fitted position.
+    int compared = 0;
+    for (const Widget& w : f.widgets) {
+        if (kept_depends.count(w.def.name)) continue;
+        EXPECT_EQ(at(after, w.def.name).position, w.position) << w.def.name;
+        ++compared;
+    }
+    EXPECT_GT(compared, int(f.size()) / 2);
+
+    // The rings: amber pixels in the view while shown, none once hidden.
+    const int rings = amber_in_viewport(shot->substr(std::string("rigstudio: screenshot ").size()));
+    const int hidden = amber_in_viewport(shot_off->substr(std::string("rigstudio: screenshot ").size()));
+    EXPECT_GT(rings, 150) << "low-confidence rings drawn";
+    EXPECT_EQ(hidden, 0);
+}

@@ -1,0 +1,135 @@
+#include "ui/fit_panel.h"
+
+#include "core/document/document_fit.h"
+#include "ui/test_hooks.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <string>
+
+namespace rs {
+
+namespace {
+
+const ImVec4 kAmber(1.0f, 0.62f, 0.05f, 1.0f);
+
+bool has_selection(const Document& doc, const ViewState& view) {
+    return view.selected_widget >= 0 && view.selected_widget < int(doc.widgets().size());
+}
+
+void toggle_markers(Document& doc, ViewState& view) {
+    if (view.markers.active()) view.markers.cancel();
+    else view.markers.start(doc);
+}
+
+void draw_marker_mode(Document& doc, ViewState& view) {
+    ImGui::TextColored(ImVec4(0.15f, 0.95f, 0.45f, 1.0f), "Markers: drag them onto the body");
+    for (const Marker& m : view.markers.markers())
+        if (m.widget.rfind("R_", 0) != 0) ImGui::BulletText("%s", m.label.c_str());
+    if (ImGui::Button("Apply markers (Enter)")) view.markers.apply(doc);
+    test_hook_item("button:ApplyMarkers");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)")) view.markers.cancel();
+}
+
+void draw_locks(Document& doc, ViewState& view) {
+    const WidgetSet& set = doc.widgets();
+    const int locked = locked_count(set);
+    ImGui::Text("Locked (moved by you): %d", locked);
+    ImGui::SameLine();
+    if (locked == 0) ImGui::BeginDisabled();
+    if (ImGui::SmallButton("Unlock all")) unlock_all(doc);
+    if (locked == 0) ImGui::EndDisabled();
+    if (!has_selection(doc, view)) return;
+    const bool is_locked = set.widgets[view.selected_widget].locked;
+    ImGui::SameLine();
+    if (ImGui::SmallButton(is_locked ? "Unlock selected" : "Lock selected")) set_widget_locked(doc, view.selected_widget, !is_locked);
+    test_hook_item("button:LockSelected");
+}
+
+// The least sure widgets of the last fit; a click selects and frames one.
+void draw_confidence(const Document& doc, ViewState& view) {
+    const FitReport& fit = doc.scene().fit;
+    if (!fit.fitted) {
+        for (const std::string& n : fit.notes)
+            if (n.rfind("fit skipped", 0) == 0) ImGui::TextColored(kAmber, "%s", n.c_str());
+        if (fit.notes.empty()) ImGui::TextDisabled("No fit measured yet: Auto-fit measures it.");
+        return;
+    }
+    ImGui::Text("Least sure (look here first):");
+    ImGui::Checkbox("Ring them in the view", &view.show_confidence);
+    test_hook_item("checkbox:Rings");
+    for (const auto& [i, c] : least_sure_widgets(doc, 5)) {
+        const std::string label = doc.widgets().widgets[i].def.name + "  " + std::to_string(int(c * 100.0f + 0.5f)) + "%";
+        ImGui::PushStyleColor(ImGuiCol_Text, c < kLowConfidence ? kAmber : ImVec4(0.8f, 0.8f, 0.8f, 1.0f));
+        if (ImGui::Selectable(label.c_str(), view.selected_widget == i)) {
+            view.selected_widget = i;
+            view.frame_selected(doc);
+        }
+        ImGui::PopStyleColor();
+        test_hook_item("confidence:" + doc.widgets().widgets[i].def.name);
+    }
+}
+
+}  // namespace
+
+void draw_fit_panel(Document& doc, ViewState& view) {
+    if (!ImGui::CollapsingHeader("Fit", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (view.markers.active()) return draw_marker_mode(doc, view);
+    if (ImGui::Button("Auto-fit (Ctrl+F)")) auto_fit(doc);
+    test_hook_item("button:Auto-fit");
+    ImGui::SameLine();
+    const bool selected = has_selection(doc, view);
+    if (!selected) ImGui::BeginDisabled();
+    if (ImGui::Button("Fit chain")) fit_chain(doc, view.selected_widget);
+    if (!selected) ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Markers")) toggle_markers(doc, view);
+    draw_locks(doc, view);
+    draw_confidence(doc, view);
+}
+
+void draw_fit_menu_items(Document& doc, ViewState& view) {
+    if (doc.rig_mode()) return;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Auto-fit", "Ctrl+F")) auto_fit(doc);
+    if (ImGui::MenuItem("Fit chain to selected end", "Ctrl+Shift+F", false, has_selection(doc, view))) fit_chain(doc, view.selected_widget);
+    if (ImGui::MenuItem("Markers", "Ctrl+L", view.markers.active())) toggle_markers(doc, view);
+    if (ImGui::MenuItem("Unlock all widgets")) unlock_all(doc);
+}
+
+bool handle_fit_keys(Document& doc, ViewState& view) {
+    const ImGuiIO& io = ImGui::GetIO();
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (view.markers.active()) {
+        if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) view.markers.apply(doc);
+        else if (pressed(GLFW_KEY_ESCAPE)) view.markers.cancel();
+        else if (!(io.KeyCtrl && pressed(GLFW_KEY_L))) return false;
+        else view.markers.cancel();
+        return true;
+    }
+    if (!io.KeyCtrl) return false;
+    if (pressed(GLFW_KEY_F)) {
+        if (io.KeyShift) fit_chain(doc, view.selected_widget);
+        else auto_fit(doc);
+        return true;
+    }
+    if (pressed(GLFW_KEY_L)) {
+        view.markers.start(doc);
+        return true;
+    }
+    return false;
+}
+
+WidgetMarks fit_marks(const Document& doc, const ViewState& view) {
+    WidgetMarks marks;
+    if (doc.rig_mode()) return marks;
+    if (view.show_confidence)
+        for (int i : low_confidence_widgets(doc)) marks.low_confidence.push_back(doc.widgets().widgets[i].position);
+    for (const Marker& m : view.markers.markers()) marks.markers.push_back(m.position);
+    marks.active_marker = view.markers.dragged();
+    return marks;
+}
+
+}  // namespace rs
