@@ -36,8 +36,7 @@ void draw_marker_mode(Document& doc, ViewState& view) {
 void draw_locks(Document& doc, ViewState& view) {
     const WidgetSet& set = doc.widgets();
     const int locked = locked_count(set);
-    ImGui::Text("Locked (moved by you): %d", locked);
-    ImGui::SameLine();
+    ImGui::Text("Locked (placed by you): %d", locked);
     if (locked == 0) ImGui::BeginDisabled();
     if (ImGui::SmallButton("Unlock all")) unlock_all(doc);
     if (locked == 0) ImGui::EndDisabled();
@@ -57,8 +56,9 @@ void draw_confidence(const Document& doc, ViewState& view) {
         if (fit.notes.empty()) ImGui::TextDisabled("No fit measured yet: Auto-fit measures it.");
         return;
     }
-    ImGui::Text("Least sure (look here first):");
-    ImGui::Checkbox("Ring them in the view", &view.show_confidence);
+    ImGui::Text("Least sure:");
+    ImGui::SameLine();
+    ImGui::Checkbox("ring them in the view", &view.show_confidence);
     test_hook_item("checkbox:Rings");
     for (const auto& [i, c] : least_sure_widgets(doc, 5)) {
         const std::string label = doc.widgets().widgets[i].def.name + "  " + std::to_string(int(c * 100.0f + 0.5f)) + "%";

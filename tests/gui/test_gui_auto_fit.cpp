@@ -6,6 +6,7 @@
 // panel's checkbox hides them.
 #include "core/project/project.h"
 #include "core/project/scene.h"
+#include "render/camera.h"
 #include "support/gui_session.h"
 #include "support/png_image.h"
 #include "support/test_support.h"
@@ -13,6 +14,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -62,6 +64,17 @@ std::set<std::string> depending_on(const WidgetSet& set, const std::string& name
     return out;
 }
 
+// Waits until the app has printed `n` lines starting with `prefix` (counting those read already);
+// returns the n-th.
+std::optional<std::string> nth_line(test::AppProcess& app, const std::string& prefix, size_t n) {
+    for (;;) {
+        size_t seen = 0;
+        for (const std::string& line : app.lines())
+            if (line.rfind(prefix, 0) == 0 && ++seen == n) return line;
+        if (!app.next_line()) return std::nullopt;
+    }
+}
+
 bool amber(glm::ivec3 c) { return c.r > 220 && c.g > 120 && c.g < 185 && c.b < 60; }
 
 int amber_in_viewport(const std::string& png_path) {
@@ -105,27 +118,31 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
     drag(kept, {40.0f, -30.0f});
     drag(freed, {-30.0f, 25.0f});  // selected by the drag: the panel unlocks it
     ASSERT_TRUE(s.click_hook("button:LockSelected"));
-    ASSERT_TRUE(s.app.wait_for("rigstudio: Unlocked " + freed).has_value());
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Unlocked " + freed).has_value()) << [&] {
+        std::string all;
+        for (const auto& l : s.app.lines()) if (l.rfind("frame", 0) && l.rfind("widget", 0)) all += l + "\n";
+        return all;
+    }();
     s.press("ctrl+s");
     s.press("Return");
-    ASSERT_TRUE(s.app.wait_for("rigstudio: Saved ").has_value());
+    ASSERT_TRUE(nth_line(s.app, "rigstudio: Saved ", 1).has_value());
     const std::string project = dir + "/dog.rig.json";
     fs::copy_file(project, dir + "/before.rig.json");
 
     s.press("ctrl+f");
-    const auto fit = s.app.wait_for("rigstudio: Auto-fit: ");
+    const auto fit = s.app.seen_or_wait("rigstudio: Auto-fit: ");
     ASSERT_TRUE(fit.has_value());
     EXPECT_NE(fit->find(" kept (locked)"), std::string::npos) << *fit;
     EXPECT_NE(fit->find(", 2 kept"), std::string::npos) << *fit;  // the kept widget and its partner
     s.press("F12");
-    const auto shot = s.app.wait_for("rigstudio: screenshot ");
+    const auto shot = nth_line(s.app, "rigstudio: screenshot ", 1);
     ASSERT_TRUE(shot.has_value());
     ASSERT_TRUE(s.click_hook("checkbox:Rings"));
     s.press("F12");
-    const auto shot_off = s.app.wait_for("rigstudio: screenshot ");
+    const auto shot_off = nth_line(s.app, "rigstudio: screenshot ", 2);
     ASSERT_TRUE(shot_off.has_value());
     s.press("ctrl+s");
-    ASSERT_TRUE(s.app.wait_for("rigstudio: Saved " + project).has_value());
+    ASSERT_TRUE(nth_line(s.app, "rigstudio: Saved ", 2).has_value());
     s.quit();
 
     const Project before = load_project(dir + "/before.rig.json"), after = load_project(project);
@@ -155,4 +172,55 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
     const int hidden = amber_in_viewport(shot_off->substr(std::string("rigstudio: screenshot ").size()));
     EXPECT_GT(rings, 150) << "low-confidence rings drawn";
     EXPECT_EQ(hidden, 0);
+}
+
+// The Markers mode with the mouse: Ctrl+L, drag the left wrist's marker, Enter. The saved
+// project has the wrist where the cursor left the marker (at its depth), the hand carried with
+// it, the right side mirrored exactly, and the wrist pair locked.
+TEST(GuiMarkers, DraggedWristMarkerCarriesTheHand) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/human.glb";
+    fs::copy_file(bundled_sample("biped"), mesh);
+    test::GuiSession s(mesh, dir);
+    ASSERT_TRUE(s.start());
+    const auto screen = widget_screen_positions(s.app);
+    ASSERT_TRUE(screen.count("L_wrist_wdg"));
+    s.press("ctrl+l");
+    ASSERT_TRUE(s.app.seen_or_wait("hook button:ApplyMarkers").has_value()) << "the Markers mode did not open";
+    const glm::vec2 from = screen.at("L_wrist_wdg"), to = from + glm::vec2(20.0f, 40.0f);
+    s.move(from);
+    test::xdotool("mousedown 1");
+    s.app.wait_frames();
+    for (int step = 1; step <= 4; ++step) s.move(from + (to - from) * (step / 4.0f));
+    test::xdotool("mouseup 1");
+    s.app.wait_frames();
+    s.press("Return");
+    const auto applied = s.app.seen_or_wait("rigstudio: Markers applied: ");
+    ASSERT_TRUE(applied.has_value());
+    EXPECT_EQ(*applied, "rigstudio: Markers applied: 42 widgets moved");  // both wrists and hands
+    s.press("ctrl+s");
+    s.press("Return");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved ").has_value());
+    s.quit();
+
+    const Project saved = load_project(dir + "/human.rig.json");
+    const Scene fitted = open_scene(mesh);
+    auto at = [](const WidgetSet& set, const std::string& n) { return set.widgets[set.find(n)]; };
+    Camera camera;
+    camera.set_view(View::Persp);
+    camera.frame(fitted.bounds);
+    const glm::vec3 wrist = at(saved.widgets, "L_wrist_wdg").position;
+    const glm::vec3 on_screen = camera.project(wrist, 1280, 800);
+    EXPECT_NEAR(on_screen.x, to.x, 1.5f);
+    EXPECT_NEAR(on_screen.y, to.y, 1.5f);
+    EXPECT_NEAR(on_screen.z, camera.project(at(fitted.project.widgets, "L_wrist_wdg").position, 1280, 800).z, 1e-4f);
+    EXPECT_TRUE(at(saved.widgets, "L_wrist_wdg").locked && at(saved.widgets, "R_wrist_wdg").locked);
+    EXPECT_EQ(at(saved.widgets, "R_wrist_wdg").position, mirror_point(wrist));
+    // The hand went with the wrist; the elbow, whose marker stayed, did not move.
+    const glm::vec3 moved = wrist - at(fitted.project.widgets, "L_wrist_wdg").position;
+    const glm::vec3 finger = at(saved.widgets, "L_middle1_wdg").position - at(fitted.project.widgets, "L_middle1_wdg").position;
+    EXPECT_GT(glm::dot(finger, moved), 0.5f * glm::dot(moved, moved));
+    EXPECT_EQ(at(saved.widgets, "L_elbow_wdg").position, at(fitted.project.widgets, "L_elbow_wdg").position);
+    EXPECT_FALSE(at(saved.widgets, "L_elbow_wdg").locked);
 }
