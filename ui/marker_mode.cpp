@@ -58,7 +58,7 @@ bool MarkerMode::handle_mouse(const Document& doc, const Camera& camera, glm::ve
     if (dragged_ < 0) {
         if (io.KeyAlt || !ImGui::IsMouseClicked(0)) return false;
         dragged_ = pick_marker(markers_, camera, mouse, width, height);
-        if (dragged_ < 0) return false;
+        if (dragged_ < 0) return true;  // a click beside the markers grabs no widget in this mode
         anchor_ = markers_[dragged_].position;
         grab_offset_ = anchor_ - drag_position(doc.scene().mesh, camera, anchor_, mouse, width, height, false);
         return true;

@@ -30,9 +30,10 @@ public:
     // under it (an undo): the markers were made for other widgets.
     void follow(const Document& doc);
 
-    // The viewport's mouse while the mode is on: a left press on a marker starts dragging it,
-    // the drag moves it (its mirror partner follows), the release ends it. True when the mouse
-    // was used (the caller then leaves it alone).
+    // The viewport's mouse while the mode is on: a left press on a marker starts dragging it
+    // (a press elsewhere does nothing: widgets are not edited in this mode), the drag moves it
+    // (its mirror partner follows), the release ends it. True when the mouse was used (the
+    // caller then leaves it alone); camera buttons and Alt are left to the caller.
     bool handle_mouse(const Document& doc, const Camera& camera, glm::vec2 mouse, int width, int height);
 
 private:
