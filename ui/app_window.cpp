@@ -12,8 +12,8 @@
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
-#include "ui/window_screenshot.h"
 #include "ui/viewport_input.h"
+#include "ui/window_screenshot.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>

@@ -201,7 +201,9 @@ TEST(GuiMarkers, DraggedWristMarkerCarriesTheHand) {
     EXPECT_EQ(*applied, "rigstudio: Markers applied: 42 widgets moved");  // both wrists and hands
     s.press("ctrl+s");
     s.press("Return");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved ").has_value());
+    const auto saved_line = s.app.seen_or_wait("rigstudio: Saved ");
+    ASSERT_TRUE(saved_line.has_value());
+    ASSERT_EQ(*saved_line, "rigstudio: Saved " + dir + "/human.rig.json");
     s.quit();
 
     const Project saved = load_project(dir + "/human.rig.json");
