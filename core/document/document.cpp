@@ -1,5 +1,6 @@
 #include "core/document/document.h"
 
+#include "core/document/ikfk_grab.h"
 #include "core/document/pose_commands.h"
 #include "core/pose/pose_file.h"
 #include "core/pose/pose_ops.h"
@@ -12,6 +13,7 @@
 #include "core/skin/rig_skinning.h"
 #include "core/skin/skinning.h"
 #include "core/widgets/add_part.h"
+#include "core/widgets/widget_groups.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -175,6 +177,24 @@ void Document::add_part(const std::string& part_template, const std::string& par
     } catch (const std::exception& e) {
         report(e.what(), true);
     }
+}
+
+void Document::move_widgets(const std::vector<int>& moving, const glm::vec3& delta) {
+    if (!edit_start_) return;
+    rs::move_widgets(scene_.project.widgets, *edit_start_, moving, delta);
+    widgets_edited();
+}
+
+void Document::remove_widgets(const std::vector<int>& selected) {
+    WidgetSet next = scene_.project.widgets;
+    const std::vector<std::string> removed = rs::remove_widgets(next, selected);
+    if (removed.empty()) return;
+    end_edit();
+    history_.push(scene_.project.widgets, next);
+    scene_.project.widgets = std::move(next);
+    widgets_edited();
+    report("Removed " + std::to_string(removed.size()) + " widget" + (removed.size() == 1 ? "" : "s") + " (" +
+           removed.front() + (removed.size() > 1 ? " and below" : "") + "); Add part brings a part back");
 }
 
 void Document::update_checks() {
@@ -350,6 +370,17 @@ void Document::select_control(int control, SelectMode mode) {
     const int active = active_control();
     if (active >= 0) status_ = "Selected " + rig_->controls[active].name;
     log(active >= 0 ? "selected " + rig_->controls[active].name : "selection cleared");
+}
+
+bool Document::grab_control(int control, SelectMode mode) {
+    select_control(control, mode);
+    if (!rig_ || control < 0 || !control_inactive(*rig_, pose_, control)) return false;
+    const RigModule* limb = limb_owning_control(*rig_, control);
+    bool to_fk = false;
+    const RigPose next = switched_ikfk(*rig_, pose_, *limb, &to_fk);
+    set_pose(next, limb->name + (to_fk ? " switched to FK (matched): " : " switched to IK (matched): ") +
+                       rig_->controls[control].name + " was inactive");
+    return true;
 }
 
 void Document::walk(WalkDirection direction) {

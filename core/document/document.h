@@ -63,6 +63,12 @@ public:
     void set_mirror(bool enabled);
     void set_centre_on_plane(bool keep);
     void add_part(const std::string& part_template, const std::string& parent, const std::string& tag);
+    // Group edits (core/widgets/widget_groups.h). move_widgets, between begin_edit and end_edit,
+    // sets each widget of `moving` to its position at begin_edit plus `delta` (one undo step per
+    // drag). remove_widgets deletes the selected widgets with everything below them (and the
+    // partners' with mirroring on) as one undo step; Add part brings a part back.
+    void move_widgets(const std::vector<int>& moving, const glm::vec3& delta);
+    void remove_widgets(const std::vector<int>& selected);
     void set_xray(bool xray);                // a project option
     void update_checks();                    // after widgets moved (cheap: the mesh context is kept)
     const std::vector<GuideIssue>& checks() const { return checks_; }
@@ -101,6 +107,10 @@ public:
     // ---- posing: the control selection, which pose edits act on ----
     void select_control(int control, SelectMode mode = SelectMode::Replace);  // -1 with Replace clears
     void walk(WalkDirection direction);  // pick-walk from the active control (arrow keys)
+    // A click that grabs a control: selects it, and when it is the inactive side of an IK/FK limb
+    // (core/document/ikfk_grab.h) switches that limb to its mode, matched, reported in the status
+    // bar. Returns true when it switched.
+    bool grab_control(int control, SelectMode mode = SelectMode::Replace);
     const std::vector<int>& control_selection() const { return control_selection_; }  // the active one last
     int active_control() const { return control_selection_.empty() ? -1 : control_selection_.back(); }
     const RigModule* active_limb() const;  // the limb module of the active control, if any
