@@ -98,11 +98,17 @@ void add_control_curve(LineBatch& lines, const RigControl& c, const glm::mat4& w
     for (size_t i = 0; i + 1 < segments.size(); i += 2) lines.add(segments[i], segments[i + 1], color);
 }
 
-void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, const std::vector<int>& selected) {
+glm::vec4 dimmed(const glm::vec4& color) { return glm::vec4(glm::mix(glm::vec3(color), glm::vec3(0.32f, 0.33f, 0.35f), 0.7f), color.a); }
+
+void add_controls(LineBatch& lines, const Rig& rig, const RigState& state, const std::vector<int>& selected,
+                  const std::vector<ControlLook>* looks) {
     for (size_t i = 0; i < rig.controls.size(); ++i) {
         const RigControl& c = rig.controls[i];
+        const ControlLook look = looks && i < looks->size() ? (*looks)[i] : ControlLook::Normal;
+        if (look == ControlLook::Hidden) continue;
         const bool is_selected = std::find(selected.begin(), selected.end(), int(i)) != selected.end();
-        add_control_curve(lines, c, state.world[c.node], control_color(c, is_selected));
+        const glm::vec4 color = control_color(c, is_selected);
+        add_control_curve(lines, c, state.world[c.node], look == ControlLook::Dimmed && !is_selected ? dimmed(color) : color);
     }
 }
 

@@ -78,10 +78,12 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     if (o.rig && o.rig_state) {
         glClear(GL_DEPTH_BUFFER_BIT);  // controls and bones always over the body, as in every DCC
         static const std::vector<int> none;
-        draw_rig(*o.rig, *o.rig_state, view_proj, o.selected_controls ? *o.selected_controls : none);
+        draw_rig(*o.rig, *o.rig_state, view_proj, o.selected_controls ? *o.selected_controls : none, o.control_looks);
     } else if (o.show_widgets) {
         if (o.xray) glClear(GL_DEPTH_BUFFER_BIT);  // widgets over the body, still sorted among themselves
-        draw_widgets(widgets, bounds, camera, view_proj, o.selected_widget);
+        std::vector<int> selected = o.selected_widgets ? *o.selected_widgets : std::vector<int>{};
+        if (o.selected_widget >= 0) selected.push_back(o.selected_widget);
+        draw_widgets(widgets, bounds, camera, view_proj, selected);
     }
     if (o.overlay && !o.overlay->empty()) draw_overlay(*o.overlay, view_proj);
 }
@@ -95,10 +97,11 @@ void SceneRenderer::draw_overlay(const std::vector<OverlayLine>& overlay, const 
     batch_.draw();
 }
 
-void SceneRenderer::draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected) {
+void SceneRenderer::draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
+                             const std::vector<ControlLook>* looks) {
     batch_.clear();
     add_bones(batch_, rig, state);
-    add_controls(batch_, rig, state, selected);
+    add_controls(batch_, rig, state, selected, looks);
     lines_.use();
     lines_.set(l_view_proj_, view_proj);
     glLineWidth(1.0f);
@@ -126,7 +129,7 @@ void SceneRenderer::draw_grid(const Bounds& bounds, const glm::mat4& view_proj) 
 }
 
 void SceneRenderer::draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
-                                 const glm::mat4& view_proj, int selected) {
+                                 const glm::mat4& view_proj, const std::vector<int>& selected) {
     batch_.clear();
     for (size_t i = 0; i < widgets.size(); ++i) {
         const Widget& w = widgets.widgets[i];
@@ -134,7 +137,7 @@ void SceneRenderer::draw_widgets(const WidgetSet& widgets, const Bounds& bounds,
         if (parent >= 0) batch_.add(w.position, widgets.widgets[parent].position, widget_colors::link);
         // The two rings: one horizontal, one facing front, slightly larger than the sphere.
         const float r = widget_radius(bounds, w.def) * 1.45f;
-        const glm::vec4 ring = widget_color(widgets, int(i), selected) * glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
+        const glm::vec4 ring = widget_color(widgets, int(i), std::find(selected.begin(), selected.end(), int(i)) != selected.end()) * glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
         batch_.add_circle(w.position, {1, 0, 0}, {0, 0, 1}, r, ring, 24);
         batch_.add_circle(w.position, {1, 0, 0}, {0, 1, 0}, r, ring, 24);
     }
@@ -149,7 +152,7 @@ void SceneRenderer::draw_widgets(const WidgetSet& widgets, const Bounds& bounds,
         const Widget& w = widgets.widgets[i];
         const float r = widget_radius(bounds, w.def);
         surface_.set(s_model_, glm::scale(glm::translate(glm::mat4(1.0f), w.position), glm::vec3(r)));
-        surface_.set(s_color_, widget_color(widgets, int(i), selected));
+        surface_.set(s_color_, widget_color(widgets, int(i), std::find(selected.begin(), selected.end(), int(i)) != selected.end()));
         sphere_.draw();
     }
 }

@@ -7,6 +7,7 @@
 #include "render/camera.h"
 #include "render/gpu_mesh.h"
 #include "render/line_batch.h"
+#include "render/rig_drawing.h"
 #include "render/shader.h"
 
 namespace rs {
@@ -27,6 +28,8 @@ struct DrawOptions {
     bool show_widgets = true;
     bool show_grid = true;
     int selected_widget = -1;
+    const std::vector<int>* selected_widgets = nullptr;  // a multiple selection, highlighted too
+    const std::vector<ControlLook>* control_looks = nullptr;  // per control: dimmed or hidden (IK/FK)
     glm::vec4 mesh_color{0.72f, 0.74f, 0.78f, 1.0f};
     glm::vec3 background{0.20f, 0.21f, 0.23f};
 };
@@ -50,11 +53,12 @@ public:
               const DrawOptions& options);
 
 private:
-    void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected);
+    void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
+                  const std::vector<ControlLook>* looks);
     void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);
     void draw_grid(const Bounds& bounds, const glm::mat4& view_proj);
     void draw_widgets(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera,
-                      const glm::mat4& view_proj, int selected);
+                      const glm::mat4& view_proj, const std::vector<int>& selected);
 
     ShaderProgram surface_, lines_;
     GLint s_view_proj_, s_model_, s_eye_, s_color_, s_skinned_, l_view_proj_;

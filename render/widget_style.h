@@ -20,5 +20,6 @@ float widget_radius(const Bounds& bounds, const WidgetDef& def);
 
 // The colour a widget is drawn with (selection wins, then side).
 glm::vec4 widget_color(const WidgetSet& set, int index, int selected);
+glm::vec4 widget_color(const WidgetSet& set, int index, bool selected);
 
 }  // namespace rs

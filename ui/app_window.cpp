@@ -5,6 +5,7 @@
 #include "render/document_buffers.h"
 #include "render/pose_thumbnail.h"
 #include "render/scene_renderer.h"
+#include "ui/control_looks.h"
 #include "ui/export_panel.h"
 #include "ui/panels.h"
 #include "ui/rig_panels.h"
@@ -12,6 +13,7 @@
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
 #include "ui/viewport_input.h"
+#include "ui/widget_selection.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -56,17 +58,15 @@ void update_title(GLFWwindow* window, const Document& doc, std::string& shown) {
     shown = title;
 }
 
-// The manipulator's handle tips on screen, for GUI tests: "MODE x0 y0 x1 y1 x2 y2".
+// The manipulator's handles on screen, for GUI tests: "MODE x0 y0 x1 y1 x2 y2 x3 y3", a point to
+// grab each by (70% along an arrow, a point on a ring; the last is the centre square or view ring).
 void hook_manipulator(const Document& doc, const Camera& camera, const Manipulator& m, int width, int height) {
     if (!test_hooks_enabled()) return;
     std::string value = "none";
-    const auto handles = m.handles(doc, camera, height);
-    if (!handles.empty()) {
+    if (m.shown_mode(doc) != ManipulatorMode::Select) {
         value = m.shown_mode(doc) == ManipulatorMode::Translate ? "translate" : "rotate";
-        for (int k = 0; k < 3; ++k) {  // translate: 70% along the shaft; rotate: a point on the ring
-            const auto& seg = handles[k].segments;
-            const glm::vec3 p = m.shown_mode(doc) == ManipulatorMode::Translate ? glm::mix(seg[0], seg[1], 0.7f) : seg[0];
-            const glm::vec3 s = camera.project(p, width, height);
+        for (int k = 0; k < 4; ++k) {
+            const glm::vec3 s = camera.project(m.grab_point(doc, camera, height, k), width, height);
             char xy[48];
             std::snprintf(xy, sizeof xy, " %.1f %.1f", s.x, s.y);
             value += xy;
@@ -135,6 +135,10 @@ void run_loop(GLFWwindow* window, Document& doc) {
         DrawOptions draw;
         draw.xray = doc.scene().project.options.xray;
         draw.selected_widget = view.selected_widget;
+        const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
+        draw.selected_widgets = &widget_selection;
+        const std::vector<ControlLook> looks = control_looks(doc, view);
+        draw.control_looks = &looks;
         if (doc.rig_mode()) {
             draw.rig = &*doc.rig();
             draw.rig_state = &doc.rig_state();

@@ -28,11 +28,12 @@ float screen_distance(const std::vector<glm::vec3>& segments, const Camera& came
 }
 
 int pick_control(const Rig& rig, const RigState& state, const Camera& camera, glm::vec2 pixel, int width, int height,
-                 float max_pixels) {
+                 float max_pixels, const std::vector<ControlLook>* looks) {
     int best = -1;
     float best_distance = max_pixels;
     std::vector<glm::vec3> segments;
     for (size_t c = 0; c < rig.controls.size(); ++c) {
+        if (looks && c < looks->size() && (*looks)[c] == ControlLook::Hidden) continue;
         segments.clear();
         control_curve_segments(rig.controls[c], state.world[rig.controls[c].node], segments);
         const float d = screen_distance(segments, camera, pixel, width, height);

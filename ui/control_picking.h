@@ -4,6 +4,7 @@
 #pragma once
 #include "core/rig/rig.h"
 #include "render/camera.h"
+#include "render/rig_drawing.h"
 
 #include <vector>
 
@@ -13,8 +14,9 @@ namespace rs {
 // behind the eye are ignored. Infinity when none is visible.
 float screen_distance(const std::vector<glm::vec3>& segments, const Camera& camera, glm::vec2 pixel, int width, int height);
 
-// The control whose curve passes nearest `pixel`, within `max_pixels`; -1 if none.
+// The control whose curve passes nearest `pixel`, within `max_pixels`; -1 if none. Controls
+// whose `looks` entry is Hidden are not drawn, so not picked either.
 int pick_control(const Rig& rig, const RigState& state, const Camera& camera, glm::vec2 pixel, int width, int height,
-                 float max_pixels = 8.0f);
+                 float max_pixels = 8.0f, const std::vector<ControlLook>* looks = nullptr);
 
 }  // namespace rs

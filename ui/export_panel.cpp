@@ -61,7 +61,7 @@ void draw_export_window(Document& doc, ExportWindow& w) {
         ImGui::End();
         return;
     }
-    ImGui::InputText("File", w.path, sizeof w.path);
+    ImGui::InputText("File", w.path, sizeof w.path, ImGuiInputTextFlags_AutoSelectAll);
     ImGui::TextDisabled(".glb (binary) or .gltf (one text file)");
     int pose = w.rest ? 1 : 0;
     ImGui::RadioButton("Current pose", &pose, 0);

@@ -7,6 +7,8 @@
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
+#include "ui/widget_edit_panel.h"
+#include "ui/widget_selection.h"
 
 #include <imgui.h>
 
@@ -51,6 +53,9 @@ void draw_main_menu(Document& doc, ViewState& view) {
     }
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Picker", nullptr, &view.show_picker);
+        ImGui::MenuItem("Controls", "H", &view.show_controls);
+        ImGui::MenuItem("Hide inactive IK/FK controls", nullptr, &view.hide_inactive);
+        ImGui::MenuItem("Grabbing an inactive control switches IK/FK", nullptr, &view.switch_on_grab);
         bool xray = doc.scene().project.options.xray;
         if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
@@ -86,7 +91,10 @@ void draw_widget_list(const Document& doc, ViewState& view) {
         for (int i : members) {
             const Widget& w = set.widgets[i];
             const std::string label = w.def.name + (w.def.pivot_only ? "  (pivot)" : "");
-            if (ImGui::Selectable(label.c_str(), view.selected_widget == i)) view.selected_widget = i;
+            if (ImGui::Selectable(label.c_str(), is_widget_selected(view, set, i))) {
+                const ImGuiIO& io = ImGui::GetIO();
+                select_widget(view, set, i, io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace);
+            }
         }
         ImGui::TreePop();
     }
@@ -121,7 +129,7 @@ void draw_add_part(Document& doc, const ViewState& view) {
         *out = (*static_cast<const std::vector<std::string>*>(data))[size_t(i)].c_str();
         return true;
     }, const_cast<std::vector<std::string>*>(&parts), int(parts.size()));
-    ImGui::InputText("name tag", tag, sizeof tag);
+    ImGui::InputText("name tag", tag, sizeof tag, ImGuiInputTextFlags_AutoSelectAll);
     const WidgetSet& set = doc.widgets();
     const bool has_parent = view.selected_widget >= 0 && view.selected_widget < int(set.size());
     if (!has_parent) ImGui::BeginDisabled();
@@ -202,6 +210,7 @@ void draw_widget_panel(Document& doc, ViewState& view) {
     draw_widget_list(doc, view);
     draw_checks(doc, view);
     draw_selected(doc, view);
+    draw_widget_group_tools(doc, view);
     ImGui::Separator();
     draw_add_part(doc, view);
     ImGui::End();
@@ -230,7 +239,7 @@ bool path_dialog(const char* title, bool& request, char* buffer, size_t size, co
     if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(520.0f);
-        if (ImGui::InputText("##path", buffer, size, ImGuiInputTextFlags_EnterReturnsTrue)) confirmed = true;
+        if (ImGui::InputText("##path", buffer, size, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) confirmed = true;
         if (ImGui::Button("OK")) confirmed = true;
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();

@@ -53,7 +53,8 @@ void draw_picker(Document& doc, ViewState& view) {
     if (ImGui::IsItemClicked(0)) {
         const ImGuiIO& io = ImGui::GetIO();
         const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
-        if (under >= 0 || mode == SelectMode::Replace) doc.select_control(under, mode);
+        if (under >= 0 && mode != SelectMode::Toggle && view.switch_on_grab) doc.grab_control(under, mode);
+        else if (under >= 0 || mode == SelectMode::Replace) doc.select_control(under, mode);
     }
 
     ImDrawList* dl = ImGui::GetWindowDrawList();

@@ -1,5 +1,6 @@
 #include "ui/rig_panels.h"
 
+#include "ui/channel_field.h"
 #include "ui/test_hooks.h"
 
 #include <imgui.h>
@@ -22,27 +23,34 @@ bool is_selected(const Document& doc, int control) {
 }
 
 
-// One channel-box number. The widget edits a copy, so the undo step begins before the value
-// changes; a drag or a typed value is one step. `apply` sets the value on every selected
-// control that has the channel, as Maya's channel box does.
-template <class Widget, class Apply>
-void pose_field(Document& doc, float value, Widget&& widget, Apply&& apply) {
+// One channel-box number (ui/channel_field.h). The widget edits a copy, so the undo step
+// begins before the value changes; a drag or a typed value is one step, and so is each wheel
+// notch. `apply` sets the value on every selected control that has the channel, as Maya's
+// channel box does.
+template <class Apply>
+void pose_field(Document& doc, const std::string& label, float value, float min, float max, float speed, float wheel_step,
+                const char* format, Apply&& apply) {
     float v = value;
-    const bool changed = widget(&v);
+    const FieldEdit edit = channel_field(label.c_str(), &v, min, max, speed, wheel_step, format);
+    if (edit.wheel) {
+        char text[64];
+        std::snprintf(text, sizeof text, format, v);
+        doc.set_pose(apply(v), label + " = " + text);
+        return;
+    }
     if (ImGui::IsItemActivated()) doc.begin_pose_edit();
-    if (changed) doc.edit_pose(apply(v));
+    if (edit.changed) doc.edit_pose(apply(v));
     if (ImGui::IsItemDeactivated()) doc.end_pose_edit();
 }
 
-void draw_vector(Document& doc, const char* name, bool translate, float speed, const char* format) {
+void draw_vector(Document& doc, const char* name, bool translate, float speed, float wheel_step, const char* format) {
     static const char* axes[] = {" X", " Y", " Z"};
     const Rig& rig = *doc.rig();
     const ControlChannels& active = doc.pose().channels[doc.active_control()];
     for (int k = 0; k < 3; ++k) {
         const std::string label = std::string(name) + axes[k];
         pose_field(
-            doc, translate ? active.translate[k] : active.rotate[k],
-            [&](float* x) { return ImGui::DragFloat(label.c_str(), x, speed, 0.0f, 0.0f, format); },
+            doc, label, translate ? active.translate[k] : active.rotate[k], 0.0f, 0.0f, speed, wheel_step, format,
             [&](float x) {
                 RigPose next = doc.pose();
                 for (int c : doc.control_selection()) {
@@ -81,9 +89,11 @@ void draw_attribute(Document& doc, int a) {
         if (ImGui::Checkbox(at.name.c_str(), &on)) doc.set_pose(with_attribute(doc, at.name, on ? 1.0f : 0.0f), at.name + (on ? " on" : " off"));
     } else {
         const char* format = at.unit == AttributeUnit::Percent ? "%.1f %%" : at.unit == AttributeUnit::Degrees ? "%.1f deg" : "%.3f";
-        pose_field(
-            doc, v, [&](float* x) { return ImGui::SliderFloat(at.name.c_str(), x, at.min, at.max, format); },
-            [&](float x) { return with_attribute(doc, at.name, x); });  // typed values stay within the range
+        // A drag over the field's width covers a quarter of the range; a wheel notch 1/72 of it
+        // (5 degrees of a -180..180 angle).
+        pose_field(doc, at.name, v, at.min, at.max, range_drag_speed(at.min, at.max, ImGui::CalcItemWidth()),
+                   (at.max - at.min) / 72.0f, format,
+                   [&](float x) { return with_attribute(doc, at.name, x); });  // typed values stay within the range
     }
     test_hook_item("field:" + at.name);
 }
@@ -110,8 +120,8 @@ void draw_channel_box(Document& doc) {
     ImGui::TextDisabled("%s, module %s%s", c.kind.c_str(), c.module.c_str(),
                         doc.control_selection().size() > 1 ? (" (+" + std::to_string(doc.control_selection().size() - 1) + " more)").c_str() : "");
     ImGui::PushItemWidth(150.0f);
-    if (c.translate) draw_vector(doc, "Translate", true, rig.height * 0.002f, "%.4f");
-    if (c.rotate) draw_vector(doc, "Rotate", false, 0.5f, "%.2f");
+    if (c.translate) draw_vector(doc, "Translate", true, rig.height * 0.002f, rig.height * 0.01f, "%.4f");
+    if (c.rotate) draw_vector(doc, "Rotate", false, 0.5f, 5.0f, "%.2f");
     for (int a : c.attributes) draw_attribute(doc, a);
     ImGui::PopItemWidth();
     draw_ikfk(doc);
@@ -147,7 +157,8 @@ void draw_library_entry(Document& doc, int i, float blend, bool selected_only, T
 void draw_pose_library(Document& doc, ViewState& view, ThumbnailTextures& thumbnails) {
     ImGui::TextDisabled("POSES");
     ImGui::SetNextItemWidth(150.0f);
-    ImGui::InputText("##posename", view.pose_name, sizeof view.pose_name);
+    ImGui::InputText("##posename", view.pose_name, sizeof view.pose_name, ImGuiInputTextFlags_AutoSelectAll);  // typing replaces
+    test_hook_item("field:PoseName");
     ImGui::SameLine();
     if (ImGui::Button("Save pose")) view.request_save_pose = view.pose_name;
     test_hook_item("button:SavePose");
@@ -157,7 +168,7 @@ void draw_pose_library(Document& doc, ViewState& view, ThumbnailTextures& thumbn
     ImGui::SameLine();
     if (ImGui::Button("Export...")) view.request_export_pose = true;
     ImGui::SetNextItemWidth(150.0f);
-    ImGui::SliderFloat("blend", &view.pose_blend, 0.0f, 100.0f, "%.0f %%");
+    channel_field("blend", &view.pose_blend, 0.0f, 100.0f, range_drag_speed(0.0f, 100.0f, 150.0f), 5.0f, "%.0f %%");
     ImGui::Checkbox("Selected controls only", &view.pose_selected_only);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Apply a pose to the selection only: a hand pose on one hand.");
     ImGui::BeginChild("library", ImVec2(0, 0), true);

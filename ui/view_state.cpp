@@ -8,6 +8,7 @@ void ViewState::follow(const Document& doc) {
     if (doc.revisions().mesh != framed_mesh) {
         framed_mesh = doc.revisions().mesh;
         selected_widget = -1;
+        selected_widgets.clear();
         set_view(View::Persp, doc);
     }
     if (selected_widget >= int(doc.widgets().size())) selected_widget = -1;

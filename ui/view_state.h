@@ -9,12 +9,15 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rs {
 
 struct ViewState {
     Camera camera;
     int selected_widget = -1;  // highlighted, moved by the position fields, parent of Add part
+    std::vector<int> selected_widgets;  // the whole selection, the active one last (ui/widget_selection.h)
+    bool children_follow = true;        // a dragged widget moves the widgets below it
 
     // Requests from the menus and keys, handled where they can be (dialogs, GL for thumbnails).
     bool request_save_as = false, request_open = false, request_quit = false;
@@ -22,6 +25,9 @@ struct ViewState {
     std::optional<std::string> request_save_pose;  // a name: the app renders the thumbnail and saves
 
     bool show_picker = true;
+    // IK/FK clarity: the inactive side of each limb is dimmed, or hidden; grabbing one of its
+    // controls switches the limb (matched). show_controls off shows the posed mesh alone.
+    bool hide_inactive = false, switch_on_grab = true, show_controls = true;
     char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
     char pose_name[64] = "pose";  // the pose library's fields
     float pose_blend = 50.0f;     // percent

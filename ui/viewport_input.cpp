@@ -1,10 +1,15 @@
 #include "ui/viewport_input.h"
 
+#include "ui/control_looks.h"
 #include "ui/control_picking.h"
 #include "ui/widget_picking.h"
+#include "ui/widget_selection.h"
+#include "core/widgets/widget_groups.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include <algorithm>
 
 namespace rs {
 
@@ -12,6 +17,7 @@ void ViewportInput::update(Document& doc, ViewState& view, int width, int height
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.WantCaptureMouse || drag_ != Drag::None) handle_mouse(doc, view, width, height);
     if (!io.WantTextInput) handle_keys(doc, view);
+    draw_box();
 }
 
 void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int height) {
@@ -19,7 +25,6 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
     const glm::vec2 delta = mouse - last_;
     last_ = mouse;
-    const WidgetSet& widgets = doc.widgets();
     const Scene& scene = doc.scene();
     Camera& camera = view.camera;
 
@@ -31,17 +36,11 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
             else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Zoom;
         } else if (doc.rig_mode()) {
             if (!manipulator.dragging()) manipulator.hot_axis = manipulator.hit(doc, camera, mouse, width, height);
-            if (ImGui::IsMouseClicked(0)) click_rig(doc, camera, mouse, width, height);
+            if (ImGui::IsMouseClicked(0)) click_rig(doc, view, camera, mouse, width, height);
             else if (ImGui::IsMouseClicked(1)) drag_ = Drag::Orbit;
             else if (ImGui::IsMouseClicked(2)) drag_ = Drag::Pan;
         } else if (ImGui::IsMouseClicked(0)) {
-            view.selected_widget = pick_widget(widgets, scene.bounds, camera, mouse, width, height);
-            if (view.selected_widget >= 0) {
-                drag_ = Drag::Widget;
-                anchor_ = widgets.widgets[view.selected_widget].position;
-                grab_offset_ = anchor_ - drag_position(scene.mesh, camera, anchor_, mouse, width, height, false);
-                doc.begin_edit();
-            }
+            click_widgets(doc, view, mouse, width, height);
         } else if (ImGui::IsMouseClicked(1)) {
             drag_ = Drag::Orbit;  // plain right button orbits, middle pans, wheel zooms
         } else if (ImGui::IsMouseClicked(2)) {
@@ -52,12 +51,15 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
 
     switch (drag_) {
         case Drag::Widget: {
-            const bool snap = io.KeyShift;  // Shift: into the middle of the limb under the cursor
+            // Shift pressed during the drag: into the middle of the limb under the cursor (a
+            // Shift held since the click added to the selection instead).
+            const bool snap = io.KeyShift && !shift_at_click_;
             glm::vec3 p = drag_position(scene.mesh, camera, anchor_, mouse, width, height, snap);
             if (!snap) p += grab_offset_;
-            if (delta != glm::vec2(0.0f) || snap) doc.move_widget(view.selected_widget, p);
+            if (delta != glm::vec2(0.0f) || snap) doc.move_widgets(moving_, p - anchor_);
             break;
         }
+        case Drag::Box: break;
         case Drag::Manipulator:
             if (delta != glm::vec2(0.0f)) manipulator.drag(doc, camera, mouse, width, height);
             break;
@@ -69,21 +71,64 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     if (!ImGui::IsMouseDown(0) && !ImGui::IsMouseDown(1) && !ImGui::IsMouseDown(2)) {
         if (drag_ == Drag::Widget) doc.end_edit();
         if (drag_ == Drag::Manipulator) manipulator.end_drag(doc);
+        if (drag_ == Drag::Box) finish_box(doc, view, mouse, width, height);
         drag_ = Drag::None;
     }
 }
 
+// Widget mode: a click on a widget selects it (Shift adds, Ctrl toggles) and, unless Ctrl
+// toggled it, starts dragging the selection, with the widgets below it while children follow
+// (a click on a selected widget keeps the group). A drag on empty space draws a selection box.
+void ViewportInput::click_widgets(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const WidgetSet& widgets = doc.widgets();
+    const int hit = pick_widget(widgets, doc.scene().bounds, view.camera, mouse, width, height);
+    const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
+    if (hit < 0) {
+        drag_ = Drag::Box;
+        box_start_ = mouse;
+        box_mode_ = mode;
+        return;
+    }
+    const bool keep_group = mode == SelectMode::Replace && is_widget_selected(view, widgets, hit);
+    select_widget(view, widgets, hit, keep_group ? SelectMode::Add : mode);
+    if (mode == SelectMode::Toggle) return;
+    drag_ = Drag::Widget;
+    shift_at_click_ = io.KeyShift;
+    moving_ = widgets_to_move(widgets, selected_widgets(view, widgets), view.children_follow);
+    anchor_ = widgets.widgets[hit].position;
+    grab_offset_ = anchor_ - drag_position(doc.scene().mesh, view.camera, anchor_, mouse, width, height, false);
+    doc.begin_edit();
+}
+
+// A box of a few pixels is a click on empty space: it clears the selection (unless Shift or Ctrl).
+void ViewportInput::finish_box(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height) {
+    const glm::vec2 size = glm::abs(mouse - box_start_);
+    if (std::max(size.x, size.y) > 3.0f) select_widgets_in_box(view, doc.widgets(), view.camera, box_start_, mouse, width, height, box_mode_);
+    else select_widget(view, doc.widgets(), -1, box_mode_);
+}
+
+void ViewportInput::draw_box() const {
+    if (drag_ != Drag::Box) return;
+    const ImVec2 a(box_start_.x, box_start_.y), b = ImGui::GetIO().MousePos;
+    ImGui::GetForegroundDrawList()->AddRectFilled(a, b, IM_COL32(255, 220, 40, 30));
+    ImGui::GetForegroundDrawList()->AddRect(a, b, IM_COL32(255, 220, 40, 200));
+}
+
 // A click on a handle starts a drag; on a control selects it (Shift adds, Ctrl toggles); on
 // empty space clears the selection (unless Shift or Ctrl is held).
-void ViewportInput::click_rig(Document& doc, const Camera& camera, glm::vec2 mouse, int width, int height) {
+void ViewportInput::click_rig(Document& doc, const ViewState& view, const Camera& camera, glm::vec2 mouse, int width, int height) {
     const ImGuiIO& io = ImGui::GetIO();
     if (!io.KeyShift && !io.KeyCtrl && manipulator.begin_drag(doc, camera, mouse, width, height)) {
         drag_ = Drag::Manipulator;
         return;
     }
-    const int c = pick_control(*doc.rig(), doc.rig_state(), camera, mouse, width, height);
+    const std::vector<ControlLook> looks = control_looks(doc, view);
+    const int c = pick_control(*doc.rig(), doc.rig_state(), camera, mouse, width, height, 8.0f, &looks);
     const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
-    if (c >= 0 || mode == SelectMode::Replace) doc.select_control(c, mode);
+    // Grabbing the inactive side of an IK/FK limb switches the limb to it, matched.
+    if (c >= 0 && mode != SelectMode::Toggle && view.switch_on_grab) doc.grab_control(c, mode);
+    else if (c >= 0 || mode == SelectMode::Replace) doc.select_control(c, mode);
 }
 
 void ViewportInput::set_mode(Document& doc, ManipulatorMode mode) {
@@ -138,9 +183,17 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
     if (pressed(GLFW_KEY_X)) doc.set_xray(!doc.scene().project.options.xray);
     if (doc.rig_mode()) {
         handle_rig_keys(doc);
+        if (pressed(GLFW_KEY_H)) {  // the posed mesh alone, and back
+            view.show_controls = !view.show_controls;
+            doc.show_status(view.show_controls ? "Controls shown" : "Controls hidden (H shows them)");
+        }
     } else {
         if (pressed(GLFW_KEY_M)) doc.mirror_now(Side::Left);
-        if (pressed(GLFW_KEY_ESCAPE)) view.selected_widget = -1;
+        if (pressed(GLFW_KEY_ESCAPE)) select_widget(view, doc.widgets(), -1, SelectMode::Replace);
+        if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) {
+            doc.remove_widgets(selected_widgets(view, doc.widgets()));
+            select_widget(view, doc.widgets(), -1, SelectMode::Replace);
+        }
     }
     if (pressed(GLFW_KEY_B)) doc.build_rig();
     if (pressed(GLFW_KEY_TAB)) {

@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rs {
 
@@ -23,11 +24,17 @@ private:
     void handle_mouse(Document& doc, ViewState& view, int width, int height);
     void handle_keys(Document& doc, ViewState& view);
     void handle_rig_keys(Document& doc);
-    void click_rig(Document& doc, const Camera& camera, glm::vec2 mouse, int width, int height);
+    void click_widgets(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height);
+    void finish_box(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height);
+    void draw_box() const;  // the selection box, over everything
+    void click_rig(Document& doc, const ViewState& view, const Camera& camera, glm::vec2 mouse, int width, int height);
     void set_mode(Document& doc, ManipulatorMode mode);
 
-    enum class Drag { None, Widget, Manipulator, Orbit, Pan, Zoom } drag_ = Drag::None;
-    glm::vec2 last_{0.0f};
+    enum class Drag { None, Widget, Box, Manipulator, Orbit, Pan, Zoom } drag_ = Drag::None;
+    glm::vec2 last_{0.0f}, box_start_{0.0f};
+    SelectMode box_mode_ = SelectMode::Replace;
+    bool shift_at_click_ = false;
+    std::vector<int> moving_;  // the widgets a widget drag moves
     glm::vec3 grab_offset_{0.0f}, anchor_{0.0f};
 };
 
