@@ -8,12 +8,14 @@
 #include "ui/control_looks.h"
 #include "ui/export_panel.h"
 #include "ui/panels.h"
+#include "ui/quit_prompt.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
 #include "ui/viewport_input.h"
 #include "ui/widget_selection.h"
+#include "ui/window_screenshot.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -106,7 +108,8 @@ void run_loop(GLFWwindow* window, Document& doc) {
     bool first_frame = true;
     long frame_count = 0;
 
-    while (!glfwWindowShouldClose(window) && !view.request_quit) {
+    bool quit = false;
+    while (!quit) {
         // Redraw on input and a few times a second, or at 60 Hz while a progress bar runs.
         glfwWaitEventsTimeout(doc.weights_job() ? 1.0 / 60.0 : 0.25);
         ImGui_ImplOpenGL3_NewFrame();
@@ -120,6 +123,11 @@ void run_loop(GLFWwindow* window, Document& doc) {
         }
         view.follow(doc);
         input.update(doc, view, width, height);
+        if (test_hooks) {  // the camera's turn in degrees, for the orbit-speed GUI test
+            char turn[64];
+            std::snprintf(turn, sizeof turn, "%.2f %.2f", glm::degrees(view.camera.yaw), glm::degrees(view.camera.pitch));
+            test_hook("camera", turn);
+        }
         doc.update_checks();
         doc.poll_weights();
         draw_main_menu(doc, view);
@@ -129,11 +137,13 @@ void run_loop(GLFWwindow* window, Document& doc) {
         draw_file_dialogs(doc, view);
         draw_export_window(doc, view.export_window);
         save_requested_pose(doc, view);
+        quit = quit_prompt(doc, view, glfwWindowShouldClose(window));
+        glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
 
         view.follow(doc);  // a file opened or an undo made this frame
         buffers.sync(doc, renderer);
         DrawOptions draw;
-        draw.xray = doc.scene().project.options.xray;
+        draw.xray = doc.rig_mode() ? view.xray_pose : doc.scene().project.options.xray;  // each mode its own
         draw.selected_widget = view.selected_widget;
         const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
         draw.selected_widgets = &widget_selection;
@@ -151,6 +161,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        save_screenshot_if_asked(doc, width, height);
         glfwSwapBuffers(window);
 
         for (const std::string& m : doc.take_messages()) std::printf("rigstudio: %s\n", m.c_str());  // saves, errors too

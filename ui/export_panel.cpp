@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace rs {
@@ -56,7 +57,12 @@ void draw_export_menu_items(const Document& doc, ExportWindow& w) {
 
 void draw_export_window(Document& doc, ExportWindow& w) {
     if (!w.open) return;
-    ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_FirstUseEver);
+    // Within the display at every window size; the plan scrolls in the middle so the Export
+    // button stays on screen however long it gets (clips listed, a small window).
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowSize(ImVec2(460, std::min(520.0f, display.y - 60.0f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(360.0f, display.x), std::min(240.0f, display.y)),
+                                        ImVec2(std::max(display.x, 1.0f), std::max(display.y - 20.0f, 1.0f)));
     if (!ImGui::Begin("Export glTF", &w.open)) {
         ImGui::End();
         return;
@@ -77,8 +83,11 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     ImGui::Separator();
 
     refresh_plan(doc, w);
+    const float footer = ImGui::GetFrameHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
+    ImGui::BeginChild("plan", ImVec2(0, -footer), false);
     if (w.report) draw_report(*w.report);
     else ImGui::TextWrapped("%s", w.why.c_str());
+    ImGui::EndChild();
     ImGui::Separator();
     const bool can = doc.rig().has_value() && is_export_path(w.path);
     if (!can) ImGui::BeginDisabled();

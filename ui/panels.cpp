@@ -11,6 +11,7 @@
 #include "ui/widget_selection.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cstring>
@@ -19,7 +20,21 @@
 
 namespace rs {
 
+namespace {
+// Esc closes an open menu: ImGui 1.86 does so only with keyboard navigation on. Modal dialogs
+// handle Esc themselves.
+void close_menus_on_escape() {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (g.OpenPopupStack.empty() || !ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) return;
+    const ImGuiWindow* top = g.OpenPopupStack[0].Window;
+    if (top && (top->Flags & ImGuiWindowFlags_Modal)) return;
+    ImGui::ClosePopupToLevel(0, true);
+}
+}  // namespace
+
 void draw_main_menu(Document& doc, ViewState& view) {
+    close_menus_on_escape();
+    test_hook("popups", std::to_string(ImGui::GetCurrentContext()->OpenPopupStack.Size));
     if (!ImGui::BeginMainMenuBar()) return;
     const bool file_open = ImGui::BeginMenu("File");
     test_hook_item("menu:File");
@@ -56,8 +71,12 @@ void draw_main_menu(Document& doc, ViewState& view) {
         ImGui::MenuItem("Controls", "H", &view.show_controls);
         ImGui::MenuItem("Hide inactive IK/FK controls", nullptr, &view.hide_inactive);
         ImGui::MenuItem("Grabbing an inactive control switches IK/FK", nullptr, &view.switch_on_grab);
-        bool xray = doc.scene().project.options.xray;
-        if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
+        if (doc.rig_mode()) {  // each mode keeps its own x-ray
+            ImGui::MenuItem("X-ray", "X", &view.xray_pose);
+        } else {
+            bool xray = doc.scene().project.options.xray;
+            if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
+        }
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
         if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
         if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);
@@ -154,10 +173,10 @@ void draw_checks(const Document& doc, ViewState& view) {
         const GuideIssue& g = doc.checks()[i];
         const ImVec4 color = g.severity == GuideSeverity::Error ? ImVec4(1, 0.4f, 0.35f, 1) : ImVec4(1, 0.8f, 0.3f, 1);
         ImGui::PushStyleColor(ImGuiCol_Text, color);
-        ImGui::PushID(int(i));
-        if (ImGui::Selectable(g.message.c_str())) view.selected_widget = doc.widgets().find(g.widget);
-        ImGui::PopID();
+        // Wrapped to the panel: a long message is read whole, not cut off; a click selects.
+        ImGui::TextWrapped("%s", g.message.c_str());
         ImGui::PopStyleColor();
+        if (ImGui::IsItemClicked()) view.selected_widget = doc.widgets().find(g.widget);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.fix.c_str());
     }
     ImGui::EndChild();

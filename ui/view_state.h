@@ -21,6 +21,8 @@ struct ViewState {
 
     // Requests from the menus and keys, handled where they can be (dialogs, GL for thumbnails).
     bool request_save_as = false, request_open = false, request_quit = false;
+    bool quit_prompt_open = false;  // "Unsaved changes" is showing (ui/quit_prompt.h)
+    bool xray_pose = true;          // x-ray while posing; widget mode keeps the project's own
     bool request_import_pose = false, request_export_pose = false;
     std::optional<std::string> request_save_pose;  // a name: the app renders the thumbnail and saves
 

@@ -29,6 +29,7 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     Camera& camera = view.camera;
 
     if (drag_ == Drag::None) {
+        show_hover_name(doc, view, mouse, width, height);
         if (io.MouseWheel != 0.0f) camera.zoom(std::pow(0.88f, io.MouseWheel));
         if (io.KeyAlt) {  // Maya: Alt + left orbits, middle pans, right zooms
             if (ImGui::IsMouseClicked(0)) drag_ = Drag::Orbit;
@@ -63,7 +64,7 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
         case Drag::Manipulator:
             if (delta != glm::vec2(0.0f)) manipulator.drag(doc, camera, mouse, width, height);
             break;
-        case Drag::Orbit: camera.orbit(-delta.x * 0.008f, delta.y * 0.008f); break;
+        case Drag::Orbit: camera.orbit(-delta.x * kOrbitRadiansPerPixel, delta.y * kOrbitRadiansPerPixel); break;
         case Drag::Pan: camera.pan(delta.x, delta.y, height); break;
         case Drag::Zoom: camera.zoom(std::exp(-(delta.x + delta.y) * 0.005f)); break;
         case Drag::None: break;
@@ -82,7 +83,11 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
 void ViewportInput::click_widgets(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height) {
     const ImGuiIO& io = ImGui::GetIO();
     const WidgetSet& widgets = doc.widgets();
-    const int hit = pick_widget(widgets, doc.scene().bounds, view.camera, mouse, width, height);
+    const std::vector<int> under = widgets_under(widgets, doc.scene().bounds, view.camera, mouse, width, height);
+    // A click again on the same spot takes the next widget there (a pivot under a joint).
+    const bool again = glm::length(mouse - last_click_) <= 3.0f && under.size() > 1;
+    const int hit = under.empty() ? -1 : again ? next_under(under, view.selected_widget) : under.front();
+    last_click_ = mouse;
     const SelectMode mode = io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace;
     if (hit < 0) {
         drag_ = Drag::Box;
@@ -99,6 +104,22 @@ void ViewportInput::click_widgets(Document& doc, ViewState& view, glm::vec2 mous
     anchor_ = widgets.widgets[hit].position;
     grab_offset_ = anchor_ - drag_position(doc.scene().mesh, view.camera, anchor_, mouse, width, height, false);
     doc.begin_edit();
+}
+
+// The name of the widget or control under the cursor, as a tooltip.
+void ViewportInput::show_hover_name(const Document& doc, const ViewState& view, glm::vec2 mouse, int width, int height) const {
+    if (doc.rig_mode()) {
+        if (manipulator.hot_axis >= 0) return;
+        const std::vector<ControlLook> looks = control_looks(doc, view);
+        const int c = pick_control(*doc.rig(), doc.rig_state(), view.camera, mouse, width, height, 8.0f, &looks);
+        if (c >= 0) ImGui::SetTooltip("%s", doc.rig()->controls[c].name.c_str());
+        return;
+    }
+    const std::vector<int> under = widgets_under(doc.widgets(), doc.scene().bounds, view.camera, mouse, width, height);
+    if (under.empty()) return;
+    const WidgetDef& d = doc.widgets().widgets[under.front()].def;
+    if (under.size() == 1) ImGui::SetTooltip("%s%s", d.name.c_str(), d.pivot_only ? " (pivot)" : "");
+    else ImGui::SetTooltip("%s%s\n%zu here: click again for the next", d.name.c_str(), d.pivot_only ? " (pivot)" : "", under.size());
 }
 
 // A box of a few pixels is a click on empty space: it clears the selection (unless Shift or Ctrl).
@@ -180,7 +201,10 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
     if (pressed(GLFW_KEY_3) || pressed(GLFW_KEY_KP_3)) view.set_view(View::Side, doc);
     if (pressed(GLFW_KEY_7) || pressed(GLFW_KEY_KP_7)) view.set_view(View::Top, doc);
     if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_KP_5)) view.set_view(View::Persp, doc);
-    if (pressed(GLFW_KEY_X)) doc.set_xray(!doc.scene().project.options.xray);
+    if (pressed(GLFW_KEY_X)) {  // posing and fitting each keep their own x-ray
+        if (doc.rig_mode()) view.xray_pose = !view.xray_pose;
+        else doc.set_xray(!doc.scene().project.options.xray);
+    }
     if (doc.rig_mode()) {
         handle_rig_keys(doc);
         if (pressed(GLFW_KEY_H)) {  // the posed mesh alone, and back

@@ -13,6 +13,9 @@
 
 namespace rs {
 
+// Orbiting: a third of a degree per pixel, 30 degrees for a 100 px drag (it was 46).
+inline constexpr float kOrbitRadiansPerPixel = 0.3f * 3.14159265f / 180.0f;
+
 class ViewportInput {
 public:
     Manipulator manipulator;  // in rig mode, on the active control
@@ -26,12 +29,13 @@ private:
     void handle_rig_keys(Document& doc);
     void click_widgets(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height);
     void finish_box(Document& doc, ViewState& view, glm::vec2 mouse, int width, int height);
-    void draw_box() const;  // the selection box, over everything
+    void draw_box() const;
+    void show_hover_name(const Document& doc, const ViewState& view, glm::vec2 mouse, int width, int height) const;  // the selection box, over everything
     void click_rig(Document& doc, const ViewState& view, const Camera& camera, glm::vec2 mouse, int width, int height);
     void set_mode(Document& doc, ManipulatorMode mode);
 
     enum class Drag { None, Widget, Box, Manipulator, Orbit, Pan, Zoom } drag_ = Drag::None;
-    glm::vec2 last_{0.0f}, box_start_{0.0f};
+    glm::vec2 last_{0.0f}, box_start_{0.0f}, last_click_{-100.0f};
     SelectMode box_mode_ = SelectMode::Replace;
     bool shift_at_click_ = false;
     std::vector<int> moving_;  // the widgets a widget drag moves

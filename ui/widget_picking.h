@@ -5,13 +5,23 @@
 #include "render/camera.h"
 
 #include <optional>
+#include <vector>
 
 namespace rs {
 
-// The widget under a window pixel: the nearest to the eye among those whose projected sphere
-// (at least `min_pixels` in radius, so small ones stay clickable) contains the pixel. -1 if none.
+// Every widget whose projected sphere (at least `min_pixels` in radius, so small ones stay
+// clickable) contains a window pixel, in the order clicks offer them: joints before pivots (a
+// foot's heel and bank pivots sit on the paw's joint in a side view), then nearest the eye.
+std::vector<int> widgets_under(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, glm::vec2 pixel,
+                               int width, int height, float min_pixels = 7.0f);
+
+// The first of widgets_under, or -1 if none.
 int pick_widget(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, glm::vec2 pixel, int width,
                 int height, float min_pixels = 7.0f);
+
+// Repeated clicks on one spot go through what is under it: the widget after `current` in
+// `under` (wrapping), or the first when `current` is not there.
+int next_under(const std::vector<int>& under, int current);
 
 // Where a widget dragged to `pixel` goes: on the plane through `anchor` facing the camera
 // (the widget keeps its depth), or with `snap_to_mesh`, halfway between the front and back

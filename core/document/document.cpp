@@ -2,6 +2,7 @@
 
 #include "core/document/ikfk_grab.h"
 #include "core/document/pose_commands.h"
+#include "core/document/start_folder.h"
 #include "core/pose/pose_file.h"
 #include "core/pose/pose_ops.h"
 #include "core/pose/pose_transfer.h"
@@ -68,9 +69,9 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
 }
 
 std::string Document::suggested_save_path() const {
-    if (!scene_.project_path.empty()) return scene_.project_path;
-    const fs::path mesh(scene_.project.mesh_path);
-    return (mesh.parent_path() / (mesh.stem().string() + ".rig.json")).string();
+    const fs::path folder(start_folder(scene_));  // the project's folder, or home when not writable
+    if (!scene_.project_path.empty()) return (folder / fs::path(scene_.project_path).filename()).string();
+    return (folder / (fs::path(scene_.project.mesh_path).stem().string() + ".rig.json")).string();
 }
 
 bool Document::save() {

@@ -46,7 +46,7 @@ public:
     bool open(const std::string& path, const OpenOptions& options = {});
     bool save();                              // to the project path; false if it has none
     bool save_as(const std::string& path);    // ".rig.json" is added when missing
-    std::string suggested_save_path() const;  // next to the mesh, MESH_STEM.rig.json
+    std::string suggested_save_path() const;  // the project, or MESH_STEM.rig.json, in start_folder()
     void autosave();                          // to autosave_path() when there are unsaved edits
     static std::string autosave_path();       // $XDG_STATE_HOME/rigstudio/autosave.rig.json
 

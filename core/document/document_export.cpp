@@ -1,4 +1,5 @@
 #include "core/document/document_export.h"
+#include "core/document/start_folder.h"
 
 #include "core/project/scene_rig.h"
 #include "core/skin/rig_binding.h"
@@ -49,7 +50,7 @@ std::string default_export_path(const Document& doc) {
     std::string stem = p.stem().string();
     if (stem.size() > 4 && stem.ends_with(".rig")) stem.resize(stem.size() - 4);  // NAME.rig.json
     if (!stem.ends_with("_rigged")) stem += "_rigged";                             // not over the mesh itself
-    return (p.parent_path() / (stem + ".glb")).string();
+    return (fs::path(start_folder(scene)) / (stem + ".glb")).string();  // home when that folder is not writable
 }
 
 std::optional<ExportReport> plan_document_export(const Document& doc, const ExportChoices& choices, std::string* why) {

@@ -49,7 +49,7 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     s.move({kW / 2.0f, 60.0f});
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
-    ASSERT_EQ(handles.size(), 6u) << "no translate manipulator";
+    ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
     const glm::vec2 grab(handles[2], handles[3]);
     s.move(grab);
     test::xdotool("mousedown 1");

@@ -64,9 +64,17 @@ bool GuiSession::click_hook(const std::string& key, const std::string& modifier)
 }
 
 void GuiSession::quit() {
-    xdotool("keydown ctrl+q");  // the app quits while the keys are down
-    EXPECT_EQ(app.wait_exit(), 0);
+    // With unsaved changes the app asks first; Ctrl+Q again quits without saving.
+    xdotool("keydown ctrl+q");
+    app.wait_frames(2, 3.0);  // none when it quit at once
     xdotool("keyup ctrl+q");
+    if (app.seen_or_wait("rigstudio: Unsaved changes", 1.0)) {
+        xdotool("keydown ctrl+q");  // the app quits while the keys are down
+        EXPECT_EQ(app.wait_exit(), 0);
+        xdotool("keyup ctrl+q");
+        return;
+    }
+    EXPECT_EQ(app.wait_exit(), 0);
 }
 
 }  // namespace rs::test

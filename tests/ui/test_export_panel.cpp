@@ -69,3 +69,42 @@ TEST(ExportPanel, TheMenuItemOpensTheWindowAndItDrawsHeadless) {
     EXPECT_FALSE(export_window.written.has_value());  // nothing is written before Export
     ImGui::DestroyContext();
 }
+
+// Item 6 of issue #17: with "Saved poses as animations" ticked and a long library, in a small
+// window, the Export button stays inside the window and the window inside the display.
+TEST(ExportPanel, TheExportButtonStaysVisibleInASmallWindow) {
+    Document d;
+    ASSERT_TRUE(d.open(bundled_sample("biped"))) << d.status();
+    ASSERT_TRUE(d.build_rig());
+    for (int i = 0; i < 6000 && !d.weights(); ++i) {  // the plan (with its clips) needs the weights
+        d.poll_weights();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(d.weights().has_value());
+    for (int i = 0; i < 12; ++i) d.add_library_pose("pose" + std::to_string(i), "");
+    ExportWindow export_window;
+    export_window.open = true;
+    export_window.clips = true;
+    std::snprintf(export_window.path, sizeof export_window.path, "%s", default_export_path(d).c_str());
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(640, 300);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    for (int frame = 0; frame < 4; ++frame) {
+        ImGui::NewFrame();
+        draw_export_window(d, export_window);
+        ImGui::Render();
+    }
+    ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
+    const ImGuiWindow* window = ImGui::FindWindowByName("Export glTF");
+    ASSERT_NE(window, nullptr);
+    EXPECT_LE(window->Pos.y + window->Size.y, io.DisplaySize.y);
+    // Everything drawn (the last row: the Export button) ends inside the window.
+    EXPECT_LE(window->DC.CursorMaxPos.y, window->Pos.y + window->Size.y);
+    EXPECT_GT(window->DC.CursorMaxPos.y, window->Pos.y + 0.5f * window->Size.y);  // and it was drawn
+    ImGui::DestroyContext();
+}

@@ -3,6 +3,7 @@
 // a guide check) becomes the whole selection.
 #include "core/document/document.h"
 #include "support/test_support.h"
+#include "ui/widget_picking.h"
 #include "ui/widget_selection.h"
 
 #include <algorithm>
@@ -75,4 +76,51 @@ TEST(WidgetSelection, ABoxSelectsWhatItEncloses) {
     EXPECT_EQ(o.selection().size(), 22u);
     select_widgets_in_box(o.view, set, o.view.camera, lo - 2.0f, hi + 2.0f, kW, kH, SelectMode::Toggle);
     EXPECT_EQ(o.selection(), (std::vector<int>{o.find("C_head_wdg")}));
+}
+
+// Picking (item 5): where a foot's pivots overlap its paw in the side view, a click takes the
+// joint even when a pivot is nearer the eye, and clicks again on the spot go through them all.
+TEST(WidgetSelection, JointsBeforePivotsAndRepeatedClicksCycle) {
+    Document doc;
+    ASSERT_TRUE(doc.open(bundled_sample("quadruped"))) << doc.status();
+    Camera camera;
+    camera.set_view(View::Side);
+    camera.frame(doc.scene().bounds);
+    const WidgetSet& set = doc.widgets();
+    // As on the horse: the banks on the paw's spot in the side view, the outer one nearer
+    // the eye (the sample's sit 15 px below it).
+    for (const char* leg : {"hind", "front"}) {
+        const glm::vec3 paw = set.widgets[set.find(std::string("L_") + leg + "Paw_wdg")].position;
+        doc.set_widget_position(set.find(std::string("L_") + leg + "BankOut_wdg"), paw + glm::vec3(0.03f, 0.0f, 0.0f));
+        doc.set_widget_position(set.find(std::string("L_") + leg + "BankIn_wdg"), paw - glm::vec3(0.03f, 0.0f, 0.0f));
+    }
+    int overlaps = 0, pivot_nearer = 0;
+    auto contains = [](const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+    for (size_t i = 0; i < set.size(); ++i) {
+        if (set.widgets[i].def.pivot_only) continue;
+        for (size_t k = 0; k < set.size(); ++k) {
+            if (!set.widgets[k].def.pivot_only) continue;
+            // A pixel on the way from the joint to the pivot that both spheres cover, if any.
+            const glm::vec2 a(camera.project(set.widgets[i].position, kW, kH)), b(camera.project(set.widgets[k].position, kW, kH));
+            std::vector<int> under;
+            for (float t = 0.0f; t <= 1.0f && !(contains(under, int(i)) && contains(under, int(k))); t += 0.05f)
+                under = widgets_under(set, doc.scene().bounds, camera, glm::mix(a, b, t), kW, kH);
+            if (!(contains(under, int(i)) && contains(under, int(k)))) continue;
+            ++overlaps;
+            EXPECT_FALSE(set.widgets[under.front()].def.pivot_only) << set.widgets[i].def.name << " / " << set.widgets[k].def.name;
+            for (size_t n = 1; n < under.size(); ++n)  // joints, then pivots
+                EXPECT_LE(set.widgets[under[n - 1]].def.pivot_only, set.widgets[under[n]].def.pivot_only);
+            pivot_nearer += camera.project(set.widgets[k].position, kW, kH).z < camera.project(set.widgets[under.front()].position, kW, kH).z;
+            // Clicking again and again visits every one once, then wraps.
+            std::vector<int> seen{under.front()};
+            for (size_t n = 1; n < under.size(); ++n) seen.push_back(next_under(under, seen.back()));
+            std::vector<int> sorted = seen, expected = under;
+            std::sort(sorted.begin(), sorted.end());
+            std::sort(expected.begin(), expected.end());
+            EXPECT_EQ(sorted, expected);
+            EXPECT_EQ(next_under(under, seen.back()), under.front());
+        }
+    }
+    EXPECT_GE(overlaps, 4);      // both banks of both left paws (and their right partners)
+    EXPECT_GE(pivot_nearer, 1);  // a pivot in front of its joint: depth alone would take the pivot
 }
