@@ -1,5 +1,6 @@
 #include "ui/picker_panel.h"
 
+#include "core/document/ikfk_grab.h"
 #include "render/rig_drawing.h"
 #include "ui/picker_layout.h"
 #include "ui/test_hooks.h"
@@ -62,10 +63,12 @@ void draw_picker(Document& doc, ViewState& view) {
         dl->AddRect(to_screen({r.x, r.y}), to_screen({r.x + r.z, r.y + r.w}), IM_COL32(90, 90, 100, 255), 4.0f);
     const Rig& rig = *doc.rig();
     const std::vector<int>& sel = doc.control_selection();
+    const std::vector<bool> inactive = inactive_controls(rig, doc.pose());  // dimmed here as in the viewport
     for (const PickerButton& b : layout.buttons) {
         const RigControl& c = rig.controls[b.control];
         const bool selected = std::find(sel.begin(), sel.end(), b.control) != sel.end();
-        const ImU32 fill = to_u32(selected ? control_colors::selected : control_color(c, false));
+        const glm::vec4 color = control_color(c, false);
+        const ImU32 fill = to_u32(selected ? control_colors::selected : inactive[b.control] ? dimmed(color) : color);
         const ImU32 outline = b.control == under || b.control == doc.active_control() ? IM_COL32(255, 255, 255, 255) : IM_COL32(20, 20, 20, 255);
         const ImVec2 p = to_screen(b.center);
         draw_button(dl, p, b.radius * scale, c.shape, fill, outline);
@@ -75,7 +78,9 @@ void draw_picker(Document& doc, ViewState& view) {
             test_hook("picker:" + c.name, at);
         }
     }
-    if (under >= 0) ImGui::SetTooltip("%s", rig.controls[under].name.c_str());
+    if (under >= 0)
+        ImGui::SetTooltip("%s%s", rig.controls[under].name.c_str(),
+                          inactive[under] && view.switch_on_grab ? "\n(inactive: a click switches its limb, matched)" : "");
 }
 
 }  // namespace rs
