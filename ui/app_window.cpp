@@ -123,10 +123,13 @@ void run_loop(GLFWwindow* window, Document& doc) {
         }
         view.follow(doc);
         input.update(doc, view, width, height);
-        if (test_hooks) {  // the camera's turn in degrees, for the orbit-speed GUI test
+        if (test_hooks) {  // the camera's turn in degrees (orbit speed), the widget selection's indices
             char turn[64];
             std::snprintf(turn, sizeof turn, "%.2f %.2f", glm::degrees(view.camera.yaw), glm::degrees(view.camera.pitch));
             test_hook("camera", turn);
+            std::string selection = "none";
+            for (int i : selected_widgets(view, doc.widgets())) selection += " " + std::to_string(i);
+            test_hook("widgets-selected", selection);
         }
         doc.update_checks();
         doc.poll_weights();

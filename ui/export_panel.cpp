@@ -75,6 +75,7 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     ImGui::RadioButton("Rest pose", &pose, 1);
     w.rest = pose == 1;
     ImGui::Checkbox("Saved poses as animations", &w.clips);
+    test_hook_item("check:PosesAsAnimations");
     ImGui::TextUnformatted("Influences per vertex:");
     ImGui::SameLine();
     ImGui::RadioButton("4", &w.influences, 4);

@@ -18,6 +18,7 @@
 #include "support/test_support.h"
 #include "ui/panels.h"
 
+#include <algorithm>
 #include <filesystem>
 
 using namespace rs;
@@ -238,4 +239,77 @@ TEST(GuiEditing, EscapeClosesMenusOrbitIsSaneAndQuitAsks) {
     s.app.wait_frames(1, 3.0);
     test::xdotool("mouseup 1");
     EXPECT_EQ(s.app.wait_exit(), 0);
+}
+
+// Item 5: in the side view, where a hind paw's bank pivots sit on its spot (as on the issue's
+// horse), a click selects the paw, and clicks again on the spot go through the pivots and back.
+TEST(GuiEditing, JointsBeforePivotsAndClicksCycle) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/dog.glb";
+    fs::copy_file(bundled_sample("quadruped"), mesh);
+    Scene scene = open_scene(mesh);
+    WidgetSet& set = scene.project.widgets;
+    const int paw = set.find("L_hindPaw_wdg"), in = set.find("L_hindBankIn_wdg"), out = set.find("L_hindBankOut_wdg");
+    set.move(out, set.widgets[paw].position + glm::vec3(0.03f, 0.0f, 0.0f));  // nearer the side camera
+    set.move(in, set.widgets[paw].position - glm::vec3(0.03f, 0.0f, 0.0f));
+    const std::string project = dir + "/dog.rig.json";
+    save_project(scene.project, project);
+
+    test::GuiSession s(project, dir);
+    ASSERT_TRUE(s.start());
+    s.move({kW / 2.0f, 40.0f});
+    s.press("3");  // the side view
+    Camera camera;
+    camera.set_view(View::Side);
+    camera.frame(scene.bounds);
+    const glm::vec2 at = glm::round(glm::vec2(camera.project(set.widgets[paw].position, kW, kH)));
+    std::vector<float> picked;
+    for (int click = 0; click < 10; ++click) {
+        s.click(at);
+        const std::vector<float> sel = s.hook("widgets-selected");
+        ASSERT_EQ(sel.size(), 1u) << "click " << click;
+        picked.push_back(sel[0]);
+    }
+    EXPECT_EQ(picked[0], float(paw));  // the joint first, though the outer bank is nearer the eye
+    // Then every widget on the spot once (the pivots, the right paw behind), back to the paw.
+    const auto again = std::find(picked.begin() + 1, picked.end(), float(paw));
+    ASSERT_NE(again, picked.end()) << "the clicks never came back to the paw";
+    std::vector<float> cycle(picked.begin(), again);
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), float(out)), cycle.end());
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), float(in)), cycle.end());
+    std::sort(cycle.begin(), cycle.end());
+    EXPECT_EQ(std::adjacent_find(cycle.begin(), cycle.end()), cycle.end()) << "a widget came twice in one cycle";
+    s.quit();
+}
+
+// Item 6: the pose-name field selects its text on a click, so typing replaces "pose"; with
+// "Saved poses as animations" ticked the export window's Export button stays on screen.
+TEST(GuiEditing, PoseNameSelectsAllAndExportStaysOnScreen) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/hero.glb";
+    fs::copy_file(bundled_sample("biped"), mesh);
+    test::GuiSession s(mesh, dir);
+    ASSERT_TRUE(s.start());
+    s.press("b");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
+    for (const char* name : {"walk", "run"}) {
+        ASSERT_TRUE(s.click_hook("field:PoseName"));
+        test::xdotool(std::string("type --delay 60 ") + name);
+        s.app.wait_frames();
+        ASSERT_TRUE(s.click_hook("button:SavePose"));
+        ASSERT_TRUE(s.app.seen_or_wait(std::string("rigstudio: Saved pose '") + name + "' to the library").has_value()) << name;
+    }
+    ASSERT_TRUE(s.click_hook("menu:File"));
+    ASSERT_TRUE(s.click_hook("menu:ExportglTF"));
+    ASSERT_TRUE(s.click_hook("check:PosesAsAnimations"));
+    const std::vector<float> button = s.hook("button:Export");
+    ASSERT_EQ(button.size(), 2u);
+    EXPECT_LT(button[1], kH - 26.0f);  // above the status bar, inside the window
+    EXPECT_GT(button[1], 0.0f);
+    ASSERT_TRUE(s.click_hook("button:Export"));
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: exported " + dir + "/hero_rigged.glb").has_value());
+    s.quit();
+    EXPECT_TRUE(fs::exists(dir + "/hero_rigged.glb"));
 }

@@ -25,6 +25,7 @@ public:
     // every input sent before the call has then been handled.
     bool wait_frames(int frames = 2, double timeout_s = 30.0);
     int wait_exit(double timeout_s = 30.0);  // exit status, -1 on timeout
+    bool running() const { return pid_ > 0; }  // not yet reaped by wait_exit
     const std::vector<std::string>& lines() const { return lines_; }
 
 private:

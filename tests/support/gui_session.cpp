@@ -64,17 +64,25 @@ bool GuiSession::click_hook(const std::string& key, const std::string& modifier)
 }
 
 void GuiSession::quit() {
-    // With unsaved changes the app asks first; Ctrl+Q again quits without saving.
+    // With unsaved changes the app asks first (it may take a while to answer after a long
+    // command); Ctrl+Q again quits without saving.
     xdotool("keydown ctrl+q");
-    app.wait_frames(2, 3.0);  // none when it quit at once
+    app.wait_frames(1, 3.0);  // none when it quit at once
     xdotool("keyup ctrl+q");
-    if (app.seen_or_wait("rigstudio: Unsaved changes", 1.0)) {
-        xdotool("keydown ctrl+q");  // the app quits while the keys are down
-        EXPECT_EQ(app.wait_exit(), 0);
-        xdotool("keyup ctrl+q");
-        return;
+    for (int i = 0; i < 150 && app.running(); ++i) {
+        if (app.seen_or_wait("rigstudio: Unsaved changes", 0.1)) {
+            xdotool("keydown ctrl+q");  // the app quits while the keys are down
+            EXPECT_EQ(app.wait_exit(), 0);
+            xdotool("keyup ctrl+q");
+            return;
+        }
+        const int status = app.wait_exit(0.1);
+        if (!app.running()) {
+            EXPECT_EQ(status, 0);
+            return;
+        }
     }
-    EXPECT_EQ(app.wait_exit(), 0);
+    ADD_FAILURE() << "the app neither quit nor asked about unsaved changes";
 }
 
 }  // namespace rs::test
