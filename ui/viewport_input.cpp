@@ -15,6 +15,9 @@ namespace rs {
 
 void ViewportInput::update(Document& doc, ViewState& view, int width, int height) {
     const ImGuiIO& io = ImGui::GetIO();
+    width_ = width;
+    height_ = height;
+    if (doc.rig_mode()) transform_.finish(doc, true);
     if (!io.WantCaptureMouse || drag_ != Drag::None) handle_mouse(doc, view, width, height);
     if (!io.WantTextInput) handle_keys(doc, view);
     draw_box();
@@ -28,6 +31,12 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     const Scene& scene = doc.scene();
     Camera& camera = view.camera;
 
+    if (drag_ == Drag::None && transform_.active()) {  // R / S: the cursor turns or scales, a click ends
+        if (delta != glm::vec2(0.0f)) transform_.update(doc, mouse);
+        if (ImGui::IsMouseClicked(0)) transform_.finish(doc, true);
+        else if (ImGui::IsMouseClicked(1)) transform_.finish(doc, false);
+        return;
+    }
     if (drag_ == Drag::None) {
         show_hover_name(doc, view, mouse, width, height);
         if (io.MouseWheel != 0.0f) camera.zoom(std::pow(0.88f, io.MouseWheel));
@@ -212,6 +221,13 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
             doc.show_status(view.show_controls ? "Controls shown" : "Controls hidden (H shows them)");
         }
     } else {
+        if (transform_.active()) {
+            if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) transform_.finish(doc, true);
+            if (pressed(GLFW_KEY_ESCAPE)) transform_.finish(doc, false);
+            return;
+        }
+        if (pressed(GLFW_KEY_R)) transform_.begin(WidgetTransform::Mode::Rotate, doc, view, last_, width_, height_);
+        if (pressed(GLFW_KEY_S)) transform_.begin(WidgetTransform::Mode::Scale, doc, view, last_, width_, height_);
         if (pressed(GLFW_KEY_M)) doc.mirror_now(Side::Left);
         if (pressed(GLFW_KEY_ESCAPE)) select_widget(view, doc.widgets(), -1, SelectMode::Replace);
         if (pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) {

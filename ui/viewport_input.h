@@ -5,6 +5,7 @@
 #include "core/document/document.h"
 #include "ui/manipulator.h"
 #include "ui/view_state.h"
+#include "ui/widget_transform.h"
 
 #include <glm/glm.hpp>
 #include <optional>
@@ -39,6 +40,8 @@ private:
     SelectMode box_mode_ = SelectMode::Replace;
     bool shift_at_click_ = false;
     std::vector<int> moving_;  // the widgets a widget drag moves
+    WidgetTransform transform_;  // R / S on the widget selection
+    int width_ = 1, height_ = 1;
     glm::vec3 grab_offset_{0.0f}, anchor_{0.0f};
 };
 

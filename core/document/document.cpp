@@ -186,6 +186,19 @@ void Document::move_widgets(const std::vector<int>& moving, const glm::vec3& del
     widgets_edited();
 }
 
+void Document::transform_widgets(const std::vector<int>& moving, const glm::mat4& transform) {
+    if (!edit_start_) return;
+    rs::transform_widgets(scene_.project.widgets, *edit_start_, moving, transform);
+    widgets_edited();
+}
+
+void Document::cancel_edit() {
+    if (!edit_start_) return;
+    scene_.project.widgets = std::move(*edit_start_);
+    edit_start_.reset();
+    checks_dirty_ = true;
+}
+
 void Document::remove_widgets(const std::vector<int>& selected) {
     WidgetSet next = scene_.project.widgets;
     const std::vector<std::string> removed = rs::remove_widgets(next, selected);

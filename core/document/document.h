@@ -68,6 +68,8 @@ public:
     // drag). remove_widgets deletes the selected widgets with everything below them (and the
     // partners' with mirroring on) as one undo step; Add part brings a part back.
     void move_widgets(const std::vector<int>& moving, const glm::vec3& delta);
+    void transform_widgets(const std::vector<int>& moving, const glm::mat4& transform);  // likewise, from begin_edit
+    void cancel_edit();  // back to the widgets at begin_edit, no undo step
     void remove_widgets(const std::vector<int>& selected);
     void set_xray(bool xray);                // a project option
     void update_checks();                    // after widgets moved (cheap: the mesh context is kept)

@@ -54,6 +54,12 @@ void move_widgets(WidgetSet& set, const WidgetSet& start, const std::vector<int>
         if (in_range(set, i)) set.move(i, start.widgets[i].position + delta);
 }
 
+void transform_widgets(WidgetSet& set, const WidgetSet& start, const std::vector<int>& moving, const glm::mat4& transform) {
+    if (start.size() != set.size()) return;
+    for (int i : moving)
+        if (in_range(set, i)) set.move(i, glm::vec3(transform * glm::vec4(start.widgets[i].position, 1.0f)));
+}
+
 std::vector<std::string> remove_widgets(WidgetSet& set, const std::vector<int>& selected) {
     std::vector<int> roots = selected;
     if (set.mirror.enabled)

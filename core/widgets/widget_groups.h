@@ -4,6 +4,8 @@
 #pragma once
 #include "core/widgets/widget_set.h"
 
+#include <glm/glm.hpp>
+
 #include <vector>
 
 namespace rs {
@@ -21,6 +23,11 @@ std::vector<int> widgets_to_move(const WidgetSet& set, const std::vector<int>& s
 // so partners follow and centre widgets stay on the plane). `start` is the set before the drag,
 // with the same widgets as `set`.
 void move_widgets(WidgetSet& set, const WidgetSet& start, const std::vector<int>& moving, const glm::vec3& delta);
+
+// Sets every widget of `moving` to `transform` applied to its position in `start`: a turn about
+// a parent widget (T(p) R T(-p)) or a chain scaled from it (T(p) S T(-p)). Partners follow and
+// centre widgets stay on the plane, as in move_widgets.
+void transform_widgets(WidgetSet& set, const WidgetSet& start, const std::vector<int>& moving, const glm::mat4& transform);
 
 // Removes each selected widget with everything below it and, with mirroring on, its partner's
 // subtree. Returns the removed widgets' names. Leaves the set's index rebuilt.

@@ -7,6 +7,8 @@
 #include "core/widgets/widget_groups.h"
 #include "support/test_support.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 using namespace rs;
 
 namespace {
@@ -57,8 +59,11 @@ TEST(WidgetGroups, TheWristCarriesItsFingersAndTheRightHandFollowsMirrored) {
         moved[partner] = true;
         EXPECT_EQ(set.widgets[partner].position, mirror_point(set.widgets[i].position)) << set.widgets[partner].def.name;
     }
-    for (size_t i = 0; i < set.size(); ++i)
-        if (!moved[i]) EXPECT_EQ(set.widgets[i].position, before[i]) << set.widgets[i].def.name << " moved";
+    for (size_t i = 0; i < set.size(); ++i) {
+        if (!moved[i]) {
+            EXPECT_EQ(set.widgets[i].position, before[i]) << set.widgets[i].def.name << " moved";
+        }
+    }
 
     w.doc.undo();  // the whole drag is one step
     EXPECT_EQ(w.positions(), before);
@@ -160,4 +165,46 @@ TEST(WidgetGroups, WithMirroringOffOnlyTheSelectedSideGoes) {
     w.doc.remove_widgets({w.find("L_ear1_wdg")});
     EXPECT_EQ(w.doc.widgets().size(), all - 3);
     EXPECT_GE(w.find("R_ear1_wdg"), 0);
+}
+
+// Rotating a group about its parent and scaling a chain (R and S in the view): the elbow's
+// subtree turned a quarter about the shoulder keeps every distance to it, the right arm turns
+// mirrored; scaled by 1.5 every offset from the shoulder grows by 1.5; a cancelled edit leaves
+// the exact positions and no undo step.
+TEST(WidgetGroups, TurnAboutTheParentAndScaleAChain) {
+    Widgets w("biped");
+    const WidgetSet& set = w.doc.widgets();
+    const int shoulder = w.find("L_shoulder_wdg");
+    const glm::vec3 pivot = set.widgets[shoulder].position;
+    const std::vector<int> arm = widgets_to_move(set, {w.find("L_elbow_wdg")}, true);
+    ASSERT_EQ(arm.size(), 22u);
+    const std::vector<glm::vec3> before = w.positions();
+    const glm::mat4 turn = glm::translate(glm::mat4(1.0f), pivot) * glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 0, 1)) *
+                           glm::translate(glm::mat4(1.0f), -pivot);
+    w.doc.begin_edit();
+    w.doc.transform_widgets(arm, turn);
+    w.doc.end_edit();
+    for (int i : arm) {
+        const glm::vec3 was = before[i] - pivot, now = set.widgets[i].position - pivot;
+        EXPECT_LT(glm::length(now - glm::vec3(-was.y, was.x, was.z)), 1e-5f) << set.widgets[i].def.name;
+        EXPECT_EQ(set.widgets[set.mirror_of(i)].position, mirror_point(set.widgets[i].position));
+    }
+    EXPECT_EQ(set.widgets[shoulder].position, pivot);
+    w.doc.undo();
+    EXPECT_EQ(w.positions(), before);
+
+    const glm::mat4 longer = glm::translate(glm::mat4(1.0f), pivot) * glm::scale(glm::mat4(1.0f), glm::vec3(1.5f)) *
+                             glm::translate(glm::mat4(1.0f), -pivot);
+    w.doc.begin_edit();
+    w.doc.transform_widgets(arm, longer);
+    w.doc.end_edit();
+    for (int i : arm) EXPECT_LT(glm::length((set.widgets[i].position - pivot) - 1.5f * (before[i] - pivot)), 1e-5f);
+    w.doc.undo();
+
+    w.doc.begin_edit();  // cancelled: back exactly, and nothing to undo
+    w.doc.transform_widgets(arm, turn);
+    w.doc.cancel_edit();
+    EXPECT_EQ(w.positions(), before);
+    w.doc.undo();  // undoes nothing further (the history's two steps were undone above)
+    EXPECT_EQ(w.positions(), before);
 }

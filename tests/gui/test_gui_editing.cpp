@@ -313,3 +313,59 @@ TEST(GuiEditing, PoseNameSelectsAllAndExportStaysOnScreen) {
     s.quit();
     EXPECT_TRUE(fs::exists(dir + "/hero_rigged.glb"));
 }
+
+// R turns the selection about its parent: in the front view the elbow (with its wrist and
+// fingers) turned a quarter turn counter-clockwise about the shoulder by the cursor; S then
+// scales the chain from the shoulder by the cursor's distance; Esc puts a third edit back.
+TEST(GuiEditing, RotateAboutTheParentAndScaleAChain) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/hero.glb";
+    fs::copy_file(bundled_sample("biped"), mesh);
+    const Scene original = open_scene(mesh);
+    const WidgetSet& set0 = original.project.widgets;
+    const Camera camera = front_camera(original);
+    const int elbow = set0.find("L_elbow_wdg"), shoulder = set0.find("L_shoulder_wdg");
+    const glm::vec2 e0 = glm::round(glm::vec2(camera.project(set0.widgets[elbow].position, kW, kH)));
+    const glm::vec2 c = glm::vec2(camera.project(set0.widgets[shoulder].position, kW, kH));
+
+    test::GuiSession s(mesh, dir);
+    ASSERT_TRUE(s.start());
+    s.move({kW / 2.0f, 40.0f});
+    s.press("1");
+    s.click(e0);
+    // The cursor 120 px from the shoulder, at the elbow's angle; R; then a quarter turn round.
+    const glm::vec2 dir0 = glm::normalize(e0 - c);
+    const float a0 = std::atan2(-dir0.y, dir0.x);
+    auto on_circle = [&](float a, float r) { return glm::round(c + r * glm::vec2(std::cos(a), -std::sin(a))); };
+    s.move(on_circle(a0, 120.0f));
+    s.press("r");
+    for (int i = 1; i <= 9; ++i) s.move(on_circle(a0 + glm::radians(10.0f * i), 120.0f));
+    s.click(on_circle(a0 + glm::radians(90.0f), 120.0f));
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Turned 22 widgets by ").has_value());
+    // S from 120 px to 180 px away: 1.5 times as long.
+    s.press("s");
+    for (int i = 1; i <= 6; ++i) s.move(on_circle(a0 + glm::radians(90.0f), 120.0f + 10.0f * i));
+    s.press("Return");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Scaled 22 widgets by ").has_value());
+    // A third, put back with Esc.
+    s.press("r");
+    s.move(on_circle(a0 + glm::radians(150.0f), 180.0f));
+    s.press("Escape");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Put back").has_value());
+    save_new_project(s, dir + "/hero.rig.json");
+    s.quit();
+
+    const WidgetSet set = load_project(dir + "/hero.rig.json").widgets;
+    const glm::vec3 pivot = set0.widgets[shoulder].position;
+    EXPECT_EQ(set.widgets[set.find("L_shoulder_wdg")].position, pivot);
+    const float scale = 180.0f / 120.0f;
+    for (int i : widget_subtree(set0, elbow)) {
+        const glm::vec3 was = set0.widgets[i].position - pivot;
+        const glm::vec3 expected = pivot + scale * glm::vec3(-was.y, was.x, was.z);  // +90 about +Z, then x1.5
+        const int j = set.find(set0.widgets[i].def.name);
+        // Pixel-rounded cursor positions: about 0.5 degree and 1% at most.
+        EXPECT_LT(glm::length(set.widgets[j].position - expected), 0.015f * scale * glm::length(was) + 1e-4f) << set0.widgets[i].def.name;
+        EXPECT_EQ(set.widgets[set.find(set0.widgets[i].def.mirror)].position, mirror_point(set.widgets[j].position));
+    }
+}

@@ -1,8 +1,10 @@
 // A user fitting widgets: start the app under Xvfb, drag a left widget with the mouse (real
 // X events from xdotool), save with Ctrl+S, and check the saved project: the widget moved
-// where the cursor went and its right partner is its exact mirror image.
+// where the cursor went, the widgets below it with it, and its right partner is its exact
+// mirror image.
 #include "core/project/project.h"
 #include "core/project/scene.h"
+#include "core/widgets/widget_groups.h"
 #include "render/camera.h"
 #include "support/app_process.h"
 #include "support/test_support.h"
@@ -115,11 +117,24 @@ TEST(GuiFitWidgets, DragLeftWidgetSaveAndMirror) {
     EXPECT_GT(glm::length(p - before), 0.01f * original.bounds.size().y);
     // The partner is the exact mirror image.
     EXPECT_EQ(q, glm::vec3(-p.x, p.y, p.z));
-    // Nothing else moved.
-    for (size_t k = 0; k < saved_project.widgets.size(); ++k)
-        if (int(k) != i && int(k) != partner) {
-            EXPECT_EQ(saved_project.widgets.widgets[k].position, original.project.widgets.widgets[k].position)
-                << saved_project.widgets.widgets[k].def.name;
+    // The widgets below it came along by the same motion (Children follow, issue #17), their
+    // partners mirrored; nothing else moved.
+    const WidgetSet& after = saved_project.widgets;
+    std::vector<bool> moved(after.size(), false);
+    for (int k : widget_subtree(original.project.widgets, i)) {
+        moved[k] = true;
+        const int kp = after.mirror_of(k);
+        if (kp >= 0) moved[kp] = true;
+        if (k == i) continue;
+        EXPECT_LT(glm::length(after.widgets[k].position - (original.project.widgets.widgets[k].position + (p - before))), 1e-5f)
+            << after.widgets[k].def.name;
+        if (kp >= 0) {
+            EXPECT_EQ(after.widgets[kp].position, mirror_point(after.widgets[k].position));
+        }
+    }
+    for (size_t k = 0; k < after.size(); ++k)
+        if (!moved[k] && int(k) != partner) {
+            EXPECT_EQ(after.widgets[k].position, original.project.widgets.widgets[k].position) << after.widgets[k].def.name;
         }
 }
 
