@@ -146,7 +146,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         view.follow(doc);  // a file opened or an undo made this frame
         buffers.sync(doc, renderer);
         DrawOptions draw;
-        draw.xray = doc.rig_mode() ? view.xray_pose : doc.scene().project.options.xray;  // each mode its own
+        draw.xray = view.xray(doc);  // each mode its own
         draw.selected_widget = view.selected_widget;
         const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
         draw.selected_widgets = &widget_selection;

@@ -71,12 +71,7 @@ void draw_main_menu(Document& doc, ViewState& view) {
         ImGui::MenuItem("Controls", "H", &view.show_controls);
         ImGui::MenuItem("Hide inactive IK/FK controls", nullptr, &view.hide_inactive);
         ImGui::MenuItem("Grabbing an inactive control switches IK/FK", nullptr, &view.switch_on_grab);
-        if (doc.rig_mode()) {  // each mode keeps its own x-ray
-            ImGui::MenuItem("X-ray", "X", &view.xray_pose);
-        } else {
-            bool xray = doc.scene().project.options.xray;
-            if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
-        }
+        if (ImGui::MenuItem("X-ray", "X", view.xray(doc))) view.toggle_xray(doc);  // each mode its own
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
         if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
         if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);

@@ -30,4 +30,11 @@ void ViewState::set_view(View view, const Document& doc) {
     frame_all(doc);
 }
 
+bool ViewState::xray(const Document& doc) const { return doc.rig_mode() ? xray_pose : doc.scene().project.options.xray; }
+
+void ViewState::toggle_xray(Document& doc) {
+    if (doc.rig_mode()) xray_pose = !xray_pose;
+    else doc.set_xray(!doc.scene().project.options.xray);
+}
+
 }  // namespace rs

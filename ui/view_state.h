@@ -46,6 +46,10 @@ struct ViewState {
     void frame_all(const Document& doc);
     void frame_selected(const Document& doc);  // the active control in rig mode, else the widget
     void set_view(View view, const Document& doc);
+    // X-ray per mode: posing keeps its own (view state), fitting the project's option, so turning
+    // it off to look at the posed body leaves the widgets visible inside it.
+    bool xray(const Document& doc) const;
+    void toggle_xray(Document& doc);
 };
 
 }  // namespace rs

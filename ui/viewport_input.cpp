@@ -210,10 +210,7 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
     if (pressed(GLFW_KEY_3) || pressed(GLFW_KEY_KP_3)) view.set_view(View::Side, doc);
     if (pressed(GLFW_KEY_7) || pressed(GLFW_KEY_KP_7)) view.set_view(View::Top, doc);
     if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_KP_5)) view.set_view(View::Persp, doc);
-    if (pressed(GLFW_KEY_X)) {  // posing and fitting each keep their own x-ray
-        if (doc.rig_mode()) view.xray_pose = !view.xray_pose;
-        else doc.set_xray(!doc.scene().project.options.xray);
-    }
+    if (pressed(GLFW_KEY_X)) view.toggle_xray(doc);  // posing and fitting each keep their own
     if (doc.rig_mode()) {
         handle_rig_keys(doc);
         if (pressed(GLFW_KEY_H)) {  // the posed mesh alone, and back

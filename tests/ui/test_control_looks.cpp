@@ -59,3 +59,25 @@ TEST(ControlLooks, InactiveDimmedOrHiddenAndHiddenIsNotPicked) {
     looks = control_looks(doc, view);
     for (ControlLook l : looks) EXPECT_EQ(l, ControlLook::Hidden);
 }
+
+// X-ray per mode (item 7): turned off while posing, it is still on back in the widgets, where
+// it hides nothing; the widgets' own setting is the project's and comes back when posing again.
+TEST(ControlLooks, XrayIsKeptPerMode) {
+    Document doc;
+    ASSERT_TRUE(doc.open(bundled_sample("biped"))) << doc.status();
+    ViewState view;
+    const bool widgets_xray = view.xray(doc);
+    EXPECT_EQ(widgets_xray, doc.scene().project.options.xray);
+    ASSERT_TRUE(doc.build_rig()) << doc.status();
+    doc.stop_weights();
+    const bool pose_xray = view.xray(doc);
+    view.toggle_xray(doc);  // X while posing
+    EXPECT_EQ(view.xray(doc), !pose_xray);
+    EXPECT_EQ(doc.scene().project.options.xray, widgets_xray);
+    doc.edit_widgets();  // Tab: the widgets' x-ray as it was
+    EXPECT_EQ(view.xray(doc), widgets_xray);
+    view.toggle_xray(doc);
+    EXPECT_EQ(doc.scene().project.options.xray, !widgets_xray);
+    doc.show_rig();
+    EXPECT_EQ(view.xray(doc), !pose_xray);  // posing kept its own
+}
