@@ -5,14 +5,17 @@
 #include "render/document_buffers.h"
 #include "render/pose_thumbnail.h"
 #include "render/scene_renderer.h"
+#include "ui/control_looks.h"
 #include "ui/export_panel.h"
 #include "ui/fit_panel.h"
 #include "ui/panels.h"
+#include "ui/quit_prompt.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
 #include "ui/viewport_input.h"
+#include "ui/widget_selection.h"
 #include "ui/window_screenshot.h"
 
 #include <GLFW/glfw3.h>
@@ -58,17 +61,15 @@ void update_title(GLFWwindow* window, const Document& doc, std::string& shown) {
     shown = title;
 }
 
-// The manipulator's handle tips on screen, for GUI tests: "MODE x0 y0 x1 y1 x2 y2".
+// The manipulator's handles on screen, for GUI tests: "MODE x0 y0 x1 y1 x2 y2 x3 y3", a point to
+// grab each by (70% along an arrow, a point on a ring; the last is the centre square or view ring).
 void hook_manipulator(const Document& doc, const Camera& camera, const Manipulator& m, int width, int height) {
     if (!test_hooks_enabled()) return;
     std::string value = "none";
-    const auto handles = m.handles(doc, camera, height);
-    if (!handles.empty()) {
+    if (m.shown_mode(doc) != ManipulatorMode::Select) {
         value = m.shown_mode(doc) == ManipulatorMode::Translate ? "translate" : "rotate";
-        for (int k = 0; k < 3; ++k) {  // translate: 70% along the shaft; rotate: a point on the ring
-            const auto& seg = handles[k].segments;
-            const glm::vec3 p = m.shown_mode(doc) == ManipulatorMode::Translate ? glm::mix(seg[0], seg[1], 0.7f) : seg[0];
-            const glm::vec3 s = camera.project(p, width, height);
+        for (int k = 0; k < 4; ++k) {
+            const glm::vec3 s = camera.project(m.grab_point(doc, camera, height, k), width, height);
             char xy[48];
             std::snprintf(xy, sizeof xy, " %.1f %.1f", s.x, s.y);
             value += xy;
@@ -108,7 +109,8 @@ void run_loop(GLFWwindow* window, Document& doc) {
     bool first_frame = true;
     long frame_count = 0;
 
-    while (!glfwWindowShouldClose(window) && !view.request_quit) {
+    bool quit = false;
+    while (!quit) {
         // Redraw on input and a few times a second, or at 60 Hz while a progress bar runs.
         glfwWaitEventsTimeout(doc.weights_job() ? 1.0 / 60.0 : 0.25);
         ImGui_ImplOpenGL3_NewFrame();
@@ -122,6 +124,14 @@ void run_loop(GLFWwindow* window, Document& doc) {
         }
         view.follow(doc);
         input.update(doc, view, width, height);
+        if (test_hooks) {  // the camera's turn in degrees (orbit speed), the widget selection's indices
+            char turn[64];
+            std::snprintf(turn, sizeof turn, "%.2f %.2f", glm::degrees(view.camera.yaw), glm::degrees(view.camera.pitch));
+            test_hook("camera", turn);
+            std::string selection = "none";
+            for (int i : selected_widgets(view, doc.widgets())) selection += " " + std::to_string(i);
+            test_hook("widgets-selected", selection);
+        }
         doc.update_checks();
         doc.poll_weights();
         draw_main_menu(doc, view);
@@ -131,6 +141,8 @@ void run_loop(GLFWwindow* window, Document& doc) {
         draw_file_dialogs(doc, view);
         draw_export_window(doc, view.export_window);
         save_requested_pose(doc, view);
+        quit = quit_prompt(doc, view, glfwWindowShouldClose(window));
+        glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
 
         view.follow(doc);  // a file opened or an undo made this frame
         view.markers.follow(doc);
@@ -138,8 +150,12 @@ void run_loop(GLFWwindow* window, Document& doc) {
         const WidgetMarks marks = fit_marks(doc, view);
         DrawOptions draw;
         draw.marks = &marks;
-        draw.xray = doc.scene().project.options.xray;
+        draw.xray = view.xray(doc);  // each mode its own
         draw.selected_widget = view.selected_widget;
+        const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
+        draw.selected_widgets = &widget_selection;
+        const std::vector<ControlLook> looks = control_looks(doc, view);
+        draw.control_looks = &looks;
         if (doc.rig_mode()) {
             draw.rig = &*doc.rig();
             draw.rig_state = &doc.rig_state();
@@ -152,7 +168,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        if (test_hooks) save_screenshot_on_key(doc, width, height);
+        save_screenshot_if_asked(doc, width, height);
         glfwSwapBuffers(window);
 
         for (const std::string& m : doc.take_messages()) std::printf("rigstudio: %s\n", m.c_str());  // saves, errors too

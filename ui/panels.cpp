@@ -8,8 +8,11 @@
 #include "ui/picker_panel.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
+#include "ui/widget_edit_panel.h"
+#include "ui/widget_selection.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cstring>
@@ -18,7 +21,21 @@
 
 namespace rs {
 
+namespace {
+// Esc closes an open menu: ImGui 1.86 does so only with keyboard navigation on. Modal dialogs
+// handle Esc themselves.
+void close_menus_on_escape() {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (g.OpenPopupStack.empty() || !ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) return;
+    const ImGuiWindow* top = g.OpenPopupStack[0].Window;
+    if (top && (top->Flags & ImGuiWindowFlags_Modal)) return;
+    ImGui::ClosePopupToLevel(0, true);
+}
+}  // namespace
+
 void draw_main_menu(Document& doc, ViewState& view) {
+    close_menus_on_escape();
+    test_hook("popups", std::to_string(ImGui::GetCurrentContext()->OpenPopupStack.Size));
     if (!ImGui::BeginMainMenuBar()) return;
     const bool file_open = ImGui::BeginMenu("File");
     test_hook_item("menu:File");
@@ -53,8 +70,10 @@ void draw_main_menu(Document& doc, ViewState& view) {
     }
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Picker", nullptr, &view.show_picker);
-        bool xray = doc.scene().project.options.xray;
-        if (ImGui::MenuItem("X-ray", "X", &xray)) doc.set_xray(xray);
+        ImGui::MenuItem("Controls", "H", &view.show_controls);
+        ImGui::MenuItem("Hide inactive IK/FK controls", nullptr, &view.hide_inactive);
+        ImGui::MenuItem("Grabbing an inactive control switches IK/FK", nullptr, &view.switch_on_grab);
+        if (ImGui::MenuItem("X-ray", "X", view.xray(doc))) view.toggle_xray(doc);  // each mode its own
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
         if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
         if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);
@@ -88,7 +107,10 @@ void draw_widget_list(const Document& doc, ViewState& view) {
         for (int i : members) {
             const Widget& w = set.widgets[i];
             const std::string label = w.def.name + (w.def.pivot_only ? "  (pivot)" : "") + (w.locked ? "  [locked]" : "");
-            if (ImGui::Selectable(label.c_str(), view.selected_widget == i)) view.selected_widget = i;
+            if (ImGui::Selectable(label.c_str(), is_widget_selected(view, set, i))) {
+                const ImGuiIO& io = ImGui::GetIO();
+                select_widget(view, set, i, io.KeyCtrl ? SelectMode::Toggle : io.KeyShift ? SelectMode::Add : SelectMode::Replace);
+            }
         }
         ImGui::TreePop();
     }
@@ -123,7 +145,7 @@ void draw_add_part(Document& doc, const ViewState& view) {
         *out = (*static_cast<const std::vector<std::string>*>(data))[size_t(i)].c_str();
         return true;
     }, const_cast<std::vector<std::string>*>(&parts), int(parts.size()));
-    ImGui::InputText("name tag", tag, sizeof tag);
+    ImGui::InputText("name tag", tag, sizeof tag, ImGuiInputTextFlags_AutoSelectAll);
     const WidgetSet& set = doc.widgets();
     const bool has_parent = view.selected_widget >= 0 && view.selected_widget < int(set.size());
     if (!has_parent) ImGui::BeginDisabled();
@@ -148,10 +170,10 @@ void draw_checks(const Document& doc, ViewState& view) {
         const GuideIssue& g = doc.checks()[i];
         const ImVec4 color = g.severity == GuideSeverity::Error ? ImVec4(1, 0.4f, 0.35f, 1) : ImVec4(1, 0.8f, 0.3f, 1);
         ImGui::PushStyleColor(ImGuiCol_Text, color);
-        ImGui::PushID(int(i));
-        if (ImGui::Selectable(g.message.c_str())) view.selected_widget = doc.widgets().find(g.widget);
-        ImGui::PopID();
+        // Wrapped to the panel: a long message is read whole, not cut off; a click selects.
+        ImGui::TextWrapped("%s", g.message.c_str());
         ImGui::PopStyleColor();
+        if (ImGui::IsItemClicked()) view.selected_widget = doc.widgets().find(g.widget);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", g.fix.c_str());
     }
     ImGui::EndChild();
@@ -205,6 +227,7 @@ void draw_widget_panel(Document& doc, ViewState& view) {
     draw_widget_list(doc, view);
     draw_checks(doc, view);
     draw_selected(doc, view);
+    draw_widget_group_tools(doc, view);
     ImGui::Separator();
     draw_add_part(doc, view);
     ImGui::End();
@@ -233,7 +256,7 @@ bool path_dialog(const char* title, bool& request, char* buffer, size_t size, co
     if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         ImGui::SetNextItemWidth(520.0f);
-        if (ImGui::InputText("##path", buffer, size, ImGuiInputTextFlags_EnterReturnsTrue)) confirmed = true;
+        if (ImGui::InputText("##path", buffer, size, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) confirmed = true;
         if (ImGui::Button("OK")) confirmed = true;
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();

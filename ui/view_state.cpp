@@ -8,6 +8,7 @@ void ViewState::follow(const Document& doc) {
     if (doc.revisions().mesh != framed_mesh) {
         framed_mesh = doc.revisions().mesh;
         selected_widget = -1;
+        selected_widgets.clear();
         set_view(View::Persp, doc);
     }
     if (selected_widget >= int(doc.widgets().size())) selected_widget = -1;
@@ -27,6 +28,13 @@ void ViewState::frame_selected(const Document& doc) {
 void ViewState::set_view(View view, const Document& doc) {
     camera.set_view(view);
     frame_all(doc);
+}
+
+bool ViewState::xray(const Document& doc) const { return doc.rig_mode() ? xray_pose : doc.scene().project.options.xray; }
+
+void ViewState::toggle_xray(Document& doc) {
+    if (doc.rig_mode()) xray_pose = !xray_pose;
+    else doc.set_xray(!doc.scene().project.options.xray);
 }
 
 }  // namespace rs

@@ -10,21 +10,29 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rs {
 
 struct ViewState {
     Camera camera;
     int selected_widget = -1;  // highlighted, moved by the position fields, parent of Add part
+    std::vector<int> selected_widgets;  // the whole selection, the active one last (ui/widget_selection.h)
+    bool children_follow = true;        // a dragged widget moves the widgets below it
 
     // Requests from the menus and keys, handled where they can be (dialogs, GL for thumbnails).
     bool request_save_as = false, request_open = false, request_quit = false;
+    bool quit_prompt_open = false;  // "Unsaved changes" is showing (ui/quit_prompt.h)
+    bool xray_pose = true;          // x-ray while posing; widget mode keeps the project's own
     bool request_import_pose = false, request_export_pose = false;
     std::optional<std::string> request_save_pose;  // a name: the app renders the thumbnail and saves
 
     bool show_picker = true;
     bool show_confidence = true;  // amber rings on the widgets the fit is least sure of
     MarkerMode markers;           // the Markers mode (ui/fit_panel.h)
+    // IK/FK clarity: the inactive side of each limb is dimmed, or hidden; grabbing one of its
+    // controls switches the limb (matched). show_controls off shows the posed mesh alone.
+    bool hide_inactive = false, switch_on_grab = true, show_controls = true;
     char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
     char pose_name[64] = "pose";  // the pose library's fields
     float pose_blend = 50.0f;     // percent
@@ -41,6 +49,10 @@ struct ViewState {
     void frame_all(const Document& doc);
     void frame_selected(const Document& doc);  // the active control in rig mode, else the widget
     void set_view(View view, const Document& doc);
+    // X-ray per mode: posing keeps its own (view state), fitting the project's option, so turning
+    // it off to look at the posed body leaves the widgets visible inside it.
+    bool xray(const Document& doc) const;
+    void toggle_xray(Document& doc);
 };
 
 }  // namespace rs

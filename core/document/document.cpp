@@ -1,6 +1,8 @@
 #include "core/document/document.h"
 
+#include "core/document/ikfk_grab.h"
 #include "core/document/pose_commands.h"
+#include "core/document/start_folder.h"
 #include "core/fit/auto_fit.h"
 #include "core/pose/pose_file.h"
 #include "core/pose/pose_ops.h"
@@ -13,6 +15,7 @@
 #include "core/skin/rig_skinning.h"
 #include "core/skin/skinning.h"
 #include "core/widgets/add_part.h"
+#include "core/widgets/widget_groups.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -70,9 +73,9 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
 }
 
 std::string Document::suggested_save_path() const {
-    if (!scene_.project_path.empty()) return scene_.project_path;
-    const fs::path mesh(scene_.project.mesh_path);
-    return (mesh.parent_path() / (mesh.stem().string() + ".rig.json")).string();
+    const fs::path folder(start_folder(scene_));  // the project's folder, or home when not writable
+    if (!scene_.project_path.empty()) return (folder / fs::path(scene_.project_path).filename()).string();
+    return (folder / (fs::path(scene_.project.mesh_path).stem().string() + ".rig.json")).string();
 }
 
 bool Document::save() {
@@ -188,6 +191,39 @@ void Document::replace_widgets(WidgetSet next, const std::string& message) {
     scene_.project.widgets = std::move(next);
     widgets_edited();
     report(message);
+}
+
+void Document::move_widgets(const std::vector<int>& moving, const glm::vec3& delta) {
+    if (!edit_start_) return;
+    rs::move_widgets(scene_.project.widgets, *edit_start_, moving, delta);
+    for (int i : moving) set_locked(scene_.project.widgets, i, true);  // placed by the user: Auto-fit keeps them
+    widgets_edited();
+}
+
+void Document::transform_widgets(const std::vector<int>& moving, const glm::mat4& transform) {
+    if (!edit_start_) return;
+    rs::transform_widgets(scene_.project.widgets, *edit_start_, moving, transform);
+    for (int i : moving) set_locked(scene_.project.widgets, i, true);
+    widgets_edited();
+}
+
+void Document::cancel_edit() {
+    if (!edit_start_) return;
+    scene_.project.widgets = std::move(*edit_start_);
+    edit_start_.reset();
+    checks_dirty_ = true;
+}
+
+void Document::remove_widgets(const std::vector<int>& selected) {
+    WidgetSet next = scene_.project.widgets;
+    const std::vector<std::string> removed = rs::remove_widgets(next, selected);
+    if (removed.empty()) return;
+    end_edit();
+    history_.push(scene_.project.widgets, next);
+    scene_.project.widgets = std::move(next);
+    widgets_edited();
+    report("Removed " + std::to_string(removed.size()) + " widget" + (removed.size() == 1 ? "" : "s") + " (" +
+           removed.front() + (removed.size() > 1 ? " and below" : "") + "); Add part brings a part back");
 }
 
 void Document::update_checks() {
@@ -363,6 +399,17 @@ void Document::select_control(int control, SelectMode mode) {
     const int active = active_control();
     if (active >= 0) status_ = "Selected " + rig_->controls[active].name;
     log(active >= 0 ? "selected " + rig_->controls[active].name : "selection cleared");
+}
+
+bool Document::grab_control(int control, SelectMode mode) {
+    select_control(control, mode);
+    if (!rig_ || control < 0 || !control_inactive(*rig_, pose_, control)) return false;
+    const RigModule* limb = limb_owning_control(*rig_, control);
+    bool to_fk = false;
+    const RigPose next = switched_ikfk(*rig_, pose_, *limb, &to_fk);
+    set_pose(next, limb->name + (to_fk ? " switched to FK (matched): " : " switched to IK (matched): ") +
+                       rig_->controls[control].name + " was inactive");
+    return true;
 }
 
 void Document::walk(WalkDirection direction) {
