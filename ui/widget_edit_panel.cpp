@@ -9,6 +9,7 @@ namespace rs {
 
 void draw_widget_group_tools(Document& doc, ViewState& view) {
     ImGui::Checkbox("Children follow", &view.children_follow);
+    test_hook_item("checkbox:ChildrenFollow");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("On: dragging a widget moves the widgets below it (a wrist carries its fingers).\n"
                           "Off: the dragged widget moves alone.");

@@ -7,6 +7,7 @@
 #include "core/document/document_fit.h"
 #include "core/document/undo_stack.h"
 #include "core/project/project.h"
+#include "core/widgets/widget_groups.h"
 #include "support/test_support.h"
 
 #include <memory>
@@ -42,6 +43,22 @@ TEST(DocumentFit, DraggedWidgetIsLockedWithItsPartnerAndUndoUnlocks) {
     d->set_widget_position(index(*d, "C_chest_wdg"), pos(*d, "C_chest_wdg") + glm::vec3(0, 0.01f, 0));  // typed
     EXPECT_TRUE(locked(*d, "C_chest_wdg"));
     d->undo();
+    d->undo();
+    EXPECT_EQ(locked_count(d->widgets()), 0);
+}
+
+TEST(DocumentFit, GroupMovesLockEveryMovedWidget) {
+    // A wrist dragged with its fingers (Children follow): the user placed all of them, so
+    // Auto-fit keeps all of them (and their mirror partners), and nothing else.
+    auto d = open_sample("biped");
+    const std::vector<int> moving = widgets_to_move(d->widgets(), {index(*d, "L_wrist_wdg")}, true);
+    ASSERT_EQ(moving.size(), 21u);  // the wrist and its 20 finger widgets
+    d->begin_edit();
+    d->move_widgets(moving, {0.0f, 0.03f, 0.0f});
+    d->end_edit();
+    EXPECT_EQ(locked_count(d->widgets()), 42);
+    EXPECT_TRUE(locked(*d, "R_indexTip_wdg"));
+    EXPECT_FALSE(locked(*d, "L_elbow_wdg"));
     d->undo();
     EXPECT_EQ(locked_count(d->widgets()), 0);
 }

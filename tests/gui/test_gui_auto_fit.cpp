@@ -115,6 +115,9 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
         test::xdotool("mouseup 1");
         s.app.wait_frames();
     };
+    // Each widget moves alone (Children follow unticked): a group drag would lock the widgets
+    // below it as well (DocumentFit.GroupMovesLockEveryMovedWidget).
+    ASSERT_TRUE(s.click_hook("checkbox:ChildrenFollow"));
     drag(kept, {40.0f, -30.0f});
     drag(freed, {-30.0f, 25.0f});  // selected by the drag: the panel unlocks it
     ASSERT_TRUE(s.click_hook("button:LockSelected"));
