@@ -4,6 +4,7 @@
 // asymmetric mesh still gets one symmetric rig.
 #include "core/fit/fit_biped.h"
 
+#include "core/fit/fit_hand.h"
 #include "core/fit/hanging_arm.h"
 #include "core/fit/horizontal_torso.h"
 
@@ -163,6 +164,8 @@ std::optional<glm::vec3> fit_arms_to_mesh(FitTarget& t, const MeshSlicer& s, con
     t.put("L_elbow_wdg", elbow, kConfidenceMeasured);
     t.put("L_wrist_wdg", wrist, kConfidenceMeasured);
     carry_subtree(t, "L_wrist_wdg", "L_wrist_wdg", "L_middleTip_wdg", wrist, tip, kConfidenceDerived);
+    const HandFit hand = fit_hand(t, s, parts.link);
+    if (hand.found && hand.mitten) t.report.notes.push_back("no separate fingers: the finger chains are spread inside the hand");
     return shoulder;
 }
 

@@ -7,10 +7,11 @@ namespace rs {
 
 // Legs along their column centres, the pelvis above the crotch, the spine through the torso's
 // middle, the arms along their sections from the hand tip to the armpit (or, for arms that
-// hang, from the hand's end up to the torso; the hand carried onto the arm), the neck at the
-// narrowest section above the shoulders, the head above it and the ear chains (if the set has
-// them) along the appendages rising from the skull. A torso carried horizontally (a T-rex)
-// takes its spine, neck and head from horizontal_torso.h instead. Parts not found keep the
+// hang, from the hand's end up to the torso; the hand carried onto the arm, then its fingers
+// fitted by fit_hand.h), the neck at the narrowest section above the shoulders, the head
+// above it and the ear chains (if the set has them) along the appendages rising from the skull.
+// A torso carried horizontally (a T-rex) takes its spine, neck and head from horizontal_torso.h
+// instead. Parts not found keep the
 // template placement, with a note. `parts.kind` must be "biped".
 void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 

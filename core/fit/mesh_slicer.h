@@ -35,6 +35,7 @@ public:
     float diagonal() const { return glm::length(bounds_.size()); }
     size_t triangle_count() const { return tris_.size(); }
     const std::vector<glm::vec3>& positions() const { return positions_; }  // may include unused ones
+    const std::vector<std::array<uint32_t, 3>>& triangles() const { return tris_; }  // the kept ones
 
 private:
     static constexpr int kBins = 128;
