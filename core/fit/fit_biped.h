@@ -11,8 +11,7 @@ namespace rs {
 // fitted by fit_hand.h), the neck at the narrowest section above the shoulders, the head
 // above it and the ear chains (if the set has them) along the appendages rising from the skull.
 // A torso carried horizontally (a T-rex) takes its spine, neck and head from horizontal_torso.h
-// instead. Parts not found keep the
-// template placement, with a note. `parts.kind` must be "biped".
+// instead. Parts not found keep the template placement, with a note. `parts.kind` must be "biped".
 void fit_biped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts);
 
 // Constants (the tuned ones are in FitParams, fit_params.h).
