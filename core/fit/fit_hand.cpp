@@ -212,13 +212,18 @@ const SliceCluster& section_at(const HandSections& h, float fraction) {
 }
 
 // The four finger chains spread across the hand's width (the frame's y, towards the index), at
-// fractions 1/8, 3/8, 5/8, 7/8 of it, each widget in the section at its template distance.
+// fractions 1/8, 3/8, 5/8, 7/8 of it, each widget in the section at its template distance;
+// out of the palm (z) each keeps its carried offset within kSpreadInset of the section's
+// thickness, so that the chains keep the template's curl (a straight finger leaves the build
+// guessing its bend).
 void spread_fingers(FitTarget& t, const HandSections& h, const std::vector<std::vector<std::string>>& chains) {
     for (size_t k = 1; k < chains.size(); ++k)
         for (const std::string& name : chains[k]) {
             const SliceCluster& c = section_at(h, hand_fraction(t, name));
             glm::vec3 p = c.centre;
             p.y = 0.5f * (c.lo.y + c.hi.y) + (0.5f - (static_cast<float>(k) - 0.5f) / 4.0f) * c.size().y;
+            const float half = kSpreadInset * c.size().z;
+            p.z = std::clamp(h.frame.local(t.at(name)).z, c.centre.z - half, c.centre.z + half);
             t.put(name, h.frame.world(p), kConfidenceTemplate);
         }
 }

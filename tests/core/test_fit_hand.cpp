@@ -10,6 +10,7 @@
 #include "core/widgets/widget_template.h"
 #include "support/test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -145,11 +146,18 @@ TEST(FitHand, ChainsSpreadInsideAMitten) {
             if (k > 0) {
                 EXPECT_LT(p.z, at(f.set, widget("L_", kFingers[k], j)).z) << kFingers[k + 1] << j;
             }
-            EXPECT_NEAR(p.y, 0.0f, 0.01f);
+            EXPECT_LE(std::abs(p.y), kSpreadInset * 0.16f + 0.01f);  // the template's curl, within the thickness
             EXPECT_GT(p.x, 1.0f);
             EXPECT_LT(p.x, 2.5f);
             EXPECT_TRUE(inside.inside(p)) << kFingers[k + 1] << j;
         }
+    // Each chain keeps a curl (first to last bone) above the guide checks' 3 degrees of "straight".
+    for (int k = 1; k < 5; ++k) {
+        const glm::vec3 a = at(f.set, widget("L_", kFingers[k], "1")), b = at(f.set, widget("L_", kFingers[k], "2"));
+        const glm::vec3 c = at(f.set, widget("L_", kFingers[k], "3")), d = at(f.set, widget("L_", kFingers[k], "Tip"));
+        const float curl = std::acos(std::clamp(glm::dot(glm::normalize(b - a), glm::normalize(d - c)), -1.0f, 1.0f));
+        EXPECT_GT(curl, glm::radians(3.0f)) << kFingers[k];
+    }
     expect_mirrored(f.set);
 }
 
