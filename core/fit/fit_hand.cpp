@@ -228,21 +228,6 @@ void spread_fingers(FitTarget& t, const HandSections& h, const std::vector<std::
         }
 }
 
-// A thumb the mesh does not separate: each widget kept where the template carried it, brought
-// into the hand's section at its distance from the wrist.
-void thumb_inside(FitTarget& t, const HandSections& h, const std::vector<std::string>& chain) {
-    for (const std::string& name : chain) {
-        const SliceCluster& c = section_at(h, hand_fraction(t, name));
-        glm::vec3 p = h.frame.local(t.at(name));
-        p.x = c.centre.x;
-        for (int j = 1; j < 3; ++j) {
-            const float half = kSpreadInset * c.size()[j];
-            p[j] = std::clamp(p[j], c.centre[j] - half, c.centre[j] + half);
-        }
-        t.put(name, h.frame.world(p), kConfidenceTemplate);
-    }
-}
-
 }  // namespace
 
 HandFit fit_hand(FitTarget& t, const MeshSlicer& s, float link) {
@@ -275,9 +260,7 @@ HandFit fit_hand(FitTarget& t, const MeshSlicer& s, float link) {
         line.insert(line.begin(), glm::mix(wrist, line.front(), kThumbRootFraction));
         put_chain(t, chains[0], line, kConfidenceMeasured);
         fit.thumb = true;
-    } else {
-        thumb_inside(t, h, chains[0]);
-    }
+    }  // else the thumb stays as carried onto the arm (pull_inside brings it in if need be)
     if (!separate) {
         fit.mitten = true;
         spread_fingers(t, h, chains);

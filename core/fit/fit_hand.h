@@ -27,8 +27,8 @@ struct HandFit {
 // thumb, its first joint kThumbRootFraction of the way from the wrist to its base; with fewer
 // than four, such a piece in the hand's first half is a mitten's thumb. Otherwise (a mitten)
 // each finger chain's widgets are put in the hand's section at their template distance from
-// the wrist, the four chains evenly across its width, kConfidenceTemplate; a thumb not found is
-// brought inside the section. `link` as MeshSlicer::slice.
+// the wrist, the four chains evenly across its width, kConfidenceTemplate; a thumb not found
+// keeps the template's place, carried onto the arm (pull_inside brings it in if need be). `link` as MeshSlicer::slice.
 HandFit fit_hand(FitTarget& t, const MeshSlicer& s, float link);
 
 // Constants, chosen a priori (only the makehuman body and two characters have finger joints).
@@ -38,6 +38,6 @@ constexpr float kHandRadius = 0.6f;          // of the template hand length: fur
 constexpr float kWristMargin = 0.25f;        // of the template hand length: the hand's mesh starts this far behind the wrist
 constexpr float kFingerMinFraction = 0.12f;  // of the hand's length: shorter pieces are bumps, not fingers
 constexpr float kThumbRootFraction = 0.5f;   // the thumb's first joint, from the wrist to the thumb's base
-constexpr float kSpreadInset = 0.3f;         // a mitten's thumb stays within this fraction of its section's size from the centre
+constexpr float kSpreadInset = 0.3f;         // a mitten chain keeps its carried offset out of the palm within this fraction of the thickness
 
 }  // namespace rs

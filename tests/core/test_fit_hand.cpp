@@ -73,8 +73,9 @@ Fitted fit_box_hand(const Mesh& m) {
     out.hand = fit_hand(t, s, 0.004f * s.diagonal());
     for (const char* f : kFingers)
         for (const char* j : kJoints) {
-            const bool measured = f == kFingers[0] ? out.hand.thumb : !out.hand.mitten;
-            EXPECT_EQ(report.confidence.at(widget("L_", f, j)), measured ? 0.9f : 0.3f) << f << j;
+            const bool thumb = f == kFingers[0];
+            const float want = thumb ? (out.hand.thumb ? 0.9f : 0.6f) : (out.hand.mitten ? 0.3f : 0.9f);  // 0.6: carried
+            EXPECT_EQ(report.confidence.at(widget("L_", f, j)), want) << f << j;
         }
     return out;
 }
@@ -161,7 +162,7 @@ TEST(FitHand, ChainsSpreadInsideAMitten) {
     expect_mirrored(f.set);
 }
 
-TEST(FitHand, AThumbTheMeshDoesNotSeparateIsBroughtInside) {
+TEST(FitHand, AThumbTheMeshDoesNotSeparateKeepsItsCarriedPlace) {
     Mesh m;
     add_box(m, {0.0f, -0.1f, -0.1f}, {1.0f, 0.1f, 0.1f});
     add_box(m, {1.0f, -0.08f, -0.4f}, {2.5f, 0.08f, 0.4f});
@@ -169,12 +170,9 @@ TEST(FitHand, AThumbTheMeshDoesNotSeparateIsBroughtInside) {
     ASSERT_TRUE(f.hand.found);
     EXPECT_TRUE(f.hand.mitten);
     EXPECT_FALSE(f.hand.thumb);
-    const InsideMesh inside(m);
-    for (const char* j : kJoints) {
-        const glm::vec3 p = at(f.set, widget("L_", "thumb", j));
-        EXPECT_TRUE(inside.inside(p)) << j;
-        EXPECT_LE(std::abs(p.z), kSpreadInset * 0.8f + 0.01f) << j;
-    }
+    // On the index's side of the mitten's middle, as the template has it (confidence checked
+    // in fit_box_hand: not measured).
+    for (const char* j : kJoints) EXPECT_GT(at(f.set, widget("L_", "thumb", j)).z, 0.1f) << j;
 }
 
 // RigStudio's finger widgets and the makehuman reference bones they stand for: NAME1..3 at
