@@ -208,20 +208,22 @@ float hand_fraction(const FitTarget& t, const std::string& name) {
 // The hand's main piece (the largest) in the section at `fraction` of the hand's length.
 const SliceCluster& section_at(const HandSections& h, float fraction) {
     const size_t n = h.pieces.size();
-    return h.pieces[std::min(n - 1, static_cast<size_t>(fraction * static_cast<float>(n)))].front();
+    return h.pieces[std::min(n - 1, static_cast<size_t>(std::clamp(fraction, 0.0f, 1.0f) * static_cast<float>(n)))].front();
 }
 
-// The four finger chains spread across the hand's width (the frame's y, towards the index), at
-// fractions 1/8, 3/8, 5/8, 7/8 of it, each widget in the section at its template distance;
-// out of the palm (z) each keeps its carried offset within kSpreadInset of the section's
-// thickness, so that the chains keep the template's curl (a straight finger leaves the build
-// guessing its bend).
-void spread_fingers(FitTarget& t, const HandSections& h, const std::vector<std::vector<std::string>>& chains) {
+// The four finger chains spread evenly across the hand (the frame's y, towards the index), at
+// fractions 1/8, 3/8, 5/8, 7/8 of its width, or of the template's knuckle spacing (its
+// index-to-pinky span, `span`, as 3/4 of it) where the hand is wider, about the section's
+// middle, each widget in the section at its template distance; out of the palm (z) each keeps
+// its carried offset within kSpreadInset of the section's thickness, so that the chains keep
+// the template's curl (a straight finger leaves the build guessing its bend).
+void spread_fingers(FitTarget& t, const HandSections& h, const std::vector<std::vector<std::string>>& chains, float span) {
     for (size_t k = 1; k < chains.size(); ++k)
         for (const std::string& name : chains[k]) {
             const SliceCluster& c = section_at(h, hand_fraction(t, name));
+            const float width = span > 0.0f ? std::min(c.size().y, span / 0.75f) : c.size().y;
             glm::vec3 p = c.centre;
-            p.y = 0.5f * (c.lo.y + c.hi.y) + (0.5f - (static_cast<float>(k) - 0.5f) / 4.0f) * c.size().y;
+            p.y = 0.5f * (c.lo.y + c.hi.y) + (0.5f - (static_cast<float>(k) - 0.5f) / 4.0f) * width;
             const float half = kSpreadInset * c.size().z;
             p.z = std::clamp(h.frame.local(t.at(name)).z, c.centre.z - half, c.centre.z + half);
             t.put(name, h.frame.world(p), kConfidenceTemplate);
@@ -263,7 +265,7 @@ HandFit fit_hand(FitTarget& t, const MeshSlicer& s, float link) {
     }  // else the thumb stays as carried onto the arm (pull_inside brings it in if need be)
     if (!separate) {
         fit.mitten = true;
-        spread_fingers(t, h, chains);
+        spread_fingers(t, h, chains, h.frame.local(t.at("L_index1_wdg")).y - h.frame.local(t.at("L_pinky1_wdg")).y);
         return fit;
     }
     // The four longest of the others, in order across the hand.

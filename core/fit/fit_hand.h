@@ -27,8 +27,9 @@ struct HandFit {
 // thumb, its first joint kThumbRootFraction of the way from the wrist to its base; with fewer
 // than four, such a piece in the hand's first half is a mitten's thumb. Otherwise (a mitten)
 // each finger chain's widgets are put in the hand's section at their template distance from
-// the wrist, the four chains evenly across its width, kConfidenceTemplate; a thumb not found
-// keeps the template's place, carried onto the arm (pull_inside brings it in if need be). `link` as MeshSlicer::slice.
+// the wrist, the four chains evenly across its width (at most the template's knuckle spacing),
+// kConfidenceTemplate; a thumb not found keeps the template's place, carried onto the arm
+// (pull_inside brings it in if need be). `link` as MeshSlicer::slice.
 HandFit fit_hand(FitTarget& t, const MeshSlicer& s, float link);
 
 // Constants, chosen a priori (only the makehuman body and two characters have finger joints).
