@@ -213,21 +213,31 @@ const SliceCluster& section_at(const HandSections& h, float fraction) {
 
 // The four finger chains spread evenly across the hand (the frame's y, towards the index), at
 // fractions 1/8, 3/8, 5/8, 7/8 of its width, or of the template's knuckle spacing (its
-// index-to-pinky span, `span`, as 3/4 of it) where the hand is wider, about the section's
-// middle, each widget in the section at its template distance; out of the palm (z) each keeps
-// its carried offset within kSpreadInset of the section's thickness, so that the chains keep
-// the template's curl (a straight finger leaves the build guessing its bend).
+// index-to-pinky span, `span`, as 3/4 of it) where the hand is wider; the spread is centred on
+// the carried chains' middle, moved only as far as needed to lie within the section (a fused
+// thumb widens a mitten's section to one side). Each widget is in the section at its template
+// distance; out of the palm (z) it keeps its carried offset within kSpreadInset of the
+// section's thickness, so that the chains keep the template's curl (a straight finger leaves
+// the build guessing its bend).
 void spread_fingers(FitTarget& t, const HandSections& h, const std::vector<std::vector<std::string>>& chains, float span) {
+    std::vector<std::vector<glm::vec3>> carried(chains.size());
     for (size_t k = 1; k < chains.size(); ++k)
-        for (const std::string& name : chains[k]) {
+        for (const std::string& name : chains[k]) carried[k].push_back(h.frame.local(t.at(name)));
+    for (size_t j = 0; j < chains[1].size(); ++j) {
+        float middle = 0.0f;
+        for (size_t k = 1; k < chains.size(); ++k) middle += carried[k][j].y / static_cast<float>(chains.size() - 1);
+        for (size_t k = 1; k < chains.size(); ++k) {
+            const std::string& name = chains[k][j];
             const SliceCluster& c = section_at(h, hand_fraction(t, name));
             const float width = span > 0.0f ? std::min(c.size().y, span / 0.75f) : c.size().y;
+            const float centre = std::clamp(middle, c.lo.y + 0.5f * width, c.hi.y - 0.5f * width);
             glm::vec3 p = c.centre;
-            p.y = 0.5f * (c.lo.y + c.hi.y) + (0.5f - (static_cast<float>(k) - 0.5f) / 4.0f) * width;
+            p.y = centre + (0.5f - (static_cast<float>(k) - 0.5f) / 4.0f) * width;
             const float half = kSpreadInset * c.size().z;
-            p.z = std::clamp(h.frame.local(t.at(name)).z, c.centre.z - half, c.centre.z + half);
+            p.z = std::clamp(carried[k][j].z, c.centre.z - half, c.centre.z + half);
             t.put(name, h.frame.world(p), kConfidenceTemplate);
         }
+    }
 }
 
 }  // namespace
