@@ -66,8 +66,9 @@ TEST(PickWalk, DownFollowsTheChains) {
     EXPECT_EQ(walk(biped, b, "L_clavicle_ctrl", kDown, 2), (Names{"L_shoulderFk_ctrl", "L_elbowFk_ctrl"}));
     EXPECT_EQ(walk(biped, b, "L_armIk_ctrl", kUp, 2), (Names{"L_clavicle_ctrl", "C_chest_ctrl"}));
     EXPECT_EQ(walk(biped, b, "R_legIk_ctrl", kUp, 3), (Names{"R_hipFk_ctrl", "C_hips_ctrl", "C_body_ctrl"}));
+    // From the hand, the nearest finger root: the thumb's, now that the fit measures the hand.
     EXPECT_EQ(walk(biped, b, "L_shoulderFk_ctrl", kDown, 6),
-              (Names{"L_elbowFk_ctrl", "L_wristFk_ctrl", "L_hand_ctrl", "L_ring1_ctrl", "L_ring2_ctrl", "L_ring3_ctrl"}));
+              (Names{"L_elbowFk_ctrl", "L_wristFk_ctrl", "L_hand_ctrl", "L_thumb1_ctrl", "L_thumb2_ctrl", "L_thumb3_ctrl"}));
     EXPECT_EQ(walk(biped, b, "R_hipFk_ctrl", kDown, 4), (Names{"R_kneeFk_ctrl", "R_ankleFk_ctrl", "R_ballFk_ctrl", "R_ballFk_ctrl"}));
     EXPECT_EQ(walk(biped, b, "L_legIk_ctrl", kDown, 1), (Names{"L_legIk_ctrl"}));  // a leaf stays
 
