@@ -160,7 +160,7 @@ std::vector<std::string> refit_chain(WidgetSet& set, const WidgetSet& placed, co
     const std::string& root = set.widgets[chain.front()].def.name;
     if (chain.size() < 3 || placed.find(root) < 0 || placed.find(end) < 0) return {};
     FitReport report;
-    FitTarget t{set, placed, nullptr, report};
+    FitTarget t{set, placed, nullptr, report, FitParams{}};
     const glm::vec3 p0 = t.template_at(root), p1 = t.template_at(end), a = t.at(root), b = t.at(end);
     std::vector<std::string> moved;
     for (size_t i = 1; i + 1 < chain.size(); ++i) {

@@ -120,7 +120,7 @@ bool keep_bend(FitTarget& t, const std::string& root, const std::string& mid, co
     const glm::vec3 want = offset_from_line(t.template_at(mid), t.template_at(root), t.template_at(end));
     const glm::vec3 have = offset_from_line(b, a, c);
     const float want_len = glm::length(want);
-    if (!(want_len > 0.0f) || glm::dot(have, want) > 0.0f && glm::length(have) >= min_fraction * glm::length(c - a)) return false;
+    if (!(want_len > 0.0f) || (glm::dot(have, want) > 0.0f && glm::length(have) >= min_fraction * glm::length(c - a))) return false;
     const float len = std::max(glm::length(have), min_fraction * glm::length(c - a));
     const auto conf = t.report.confidence.find(mid);
     t.put(mid, b - have + want * (len / want_len), conf != t.report.confidence.end() ? conf->second * kConfidenceOutside : kConfidenceDerived);
