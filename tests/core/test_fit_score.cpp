@@ -34,14 +34,14 @@ const Character kCharacters[] = {
     {"Quaternius_ShibaInu", "quadruped", 0.0236f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
-    {"Quaternius_ModularMen_Casual", "biped", 0.0118f},
+    {"Quaternius_ModularMen_Casual", "biped", 0.0106f},
     {"Quaternius_Bull", "quadruped", 0.0306f},
     {"Quaternius_Husky", "quadruped", 0.0230f},
     {"Quaternius_Donkey", "quadruped", 0.0232f},
     {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
     {"Quaternius_Rat", "quadruped", 0.0290f},
     {"Quaternius_Trex", "biped", 0.0270f},
-    {"Quaternius_George", "biped", 0.0227f},
+    {"Quaternius_George", "biped", 0.0213f},
     {"Quaternius_platformer_game_Character", "biped", 0.0241f},
 };
 constexpr float kMargin = 0.001f;
@@ -115,7 +115,7 @@ TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     float worst = 1.0f;
     const double average = score_table({}, true, &worst);
-    EXPECT_LE(average, 0.0223 + 0.001);
+    EXPECT_LE(average, 0.0221 + 0.001);
     EXPECT_LE(average, kTargetAverage);
     EXPECT_LE(worst, kTargetWorst);
 }
