@@ -122,7 +122,7 @@ glm::vec3 stopped_at_heads(const Bone& b, const std::vector<Bone>& bones, float 
     for (const Bone& o : bones) {
         const glm::vec3 e = o.head - b.head;
         const float along = glm::dot(d, e);
-        if (!o.deform || &o == &b || glm::length(e) <= tol || along <= 0.0f) continue;
+        if (!o.deform || glm::length(e) <= tol || along <= 0.0f) continue;  // itself and bones at its head
         t = std::min(t, glm::dot(e, e) / (2.0f * along));
     }
     return b.head + t * d;
@@ -185,8 +185,9 @@ std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh
         if (glm::length(b.tail - b.head) <= tol || !ends.leaf || !head_inside || inside_fraction(b, inside) >= 0.5f) continue;
         out[i].tail = reaimed_tail(b, ends.parent, surface, std::abs(b.head.x) <= tol && std::abs(b.tail.x) <= tol);
         note(i, "leaf mostly outside the mesh: re-aimed through it");
+        if (!params.leaf_stops_at_heads) continue;
         const glm::vec3 stopped = stopped_at_heads(out[i], bones, tol);
-        if (params.leaf_stops_at_heads && glm::length(stopped - out[i].tail) > tol) {
+        if (glm::length(stopped - out[i].tail) > tol) {
             out[i].tail = stopped;
             note(i, "re-aimed leaf stopped where another bone's head is nearer than its own");
         }

@@ -3,11 +3,13 @@
 // switching, the pose library, and a project that reopens posed.
 #include "core/document/document.h"
 #include "core/project/project.h"
+#include "support/pose_compare.h"
 #include "support/test_support.h"
 
 #include <filesystem>
 
 using namespace rs;
+using rs::test::same_channels;
 
 namespace {
 
@@ -21,12 +23,6 @@ struct Posing {
     int control(const char* name) const { return e.rig()->find_control(name); }
     glm::vec3 joint(const char* name) const { return glm::vec3(joint_world(*e.rig(), e.rig_state(), e.rig()->skeleton.find(name))[3]); }
 };
-
-bool same_channels(const RigPose& a, const RigPose& b) {
-    for (size_t c = 0; c < a.channels.size(); ++c)
-        if (a.channels[c].translate != b.channels[c].translate || a.channels[c].rotate != b.channels[c].rotate) return false;
-    return a.attributes == b.attributes;
-}
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include "core/document/document.h"
 #include "render/camera.h"
 #include "render/rig_drawing.h"
+#include "support/pose_compare.h"
 #include "support/test_support.h"
 #include "ui/control_picking.h"
 #include "ui/manipulator.h"
@@ -10,6 +11,7 @@
 
 
 using namespace rs;
+using rs::test::same_channels;
 
 namespace {
 
@@ -28,12 +30,6 @@ struct Posing {
     glm::vec3 control_position(int c) const { return glm::vec3(e.rig_state().world[e.rig()->controls[c].node][3]); }
     glm::vec2 screen(const glm::vec3& p) const { return glm::vec2(camera.project(p, kW, kH)); }
 };
-
-bool same_channels(const RigPose& a, const RigPose& b) {
-    for (size_t c = 0; c < a.channels.size(); ++c)
-        if (a.channels[c].translate != b.channels[c].translate || a.channels[c].rotate != b.channels[c].rotate) return false;
-    return a.attributes == b.attributes;
-}
 
 }  // namespace
 
