@@ -33,6 +33,9 @@ find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# CHOLMOD (SuiteSparse) factors the skin weights' heat system; Debian ships no CMake config.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 # Where the app finds its templates and bundled samples when run from the build tree.
 set(RIGSTUDIO_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
@@ -65,12 +68,13 @@ endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/module_list.inc CONTENT "${MODULE_LIST}")
 add_library(rs_core STATIC ${CORE_SOURCES})
 target_include_directories(rs_core PUBLIC ${CMAKE_SOURCE_DIR} /usr/include/stb)
+target_include_directories(rs_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_include_directories(rs_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(rs_core PUBLIC
   RIGSTUDIO_VERSION="${PROJECT_VERSION}"
   RIGSTUDIO_ASSET_DIR="${RIGSTUDIO_ASSET_DIR}")
 target_link_libraries(rs_core PUBLIC glm::glm OpenMeshCore OpenMeshTools Eigen3::Eigen
-  tinygltf nlohmann_json::nlohmann_json Threads::Threads stb)
+  tinygltf nlohmann_json::nlohmann_json Threads::Threads stb ${CHOLMOD_LIBRARY})
 
 # ---- shaders are compiled into the binary so it runs from anywhere ----------------------
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS shaders/*.glsl)

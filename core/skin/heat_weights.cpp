@@ -25,16 +25,11 @@
 // leaves whose guessed tail points out of the body, and roots standing outside it, are
 // treated first; the report lists each treated bone.
 //
-// Solving. The matrix is the same for every bone, so it is factored once (sparse LDL^T with
-// an approximate-minimum-degree ordering, over every heated piece at once: pieces are
-// independent blocks) and each bone costs two triangular solves, run on options.threads
-// threads. The solves exploit that a bone's heat is local: its right-hand side is nonzero
-// only where the bone is the source, so the forward solve visits only the elimination-tree
-// ancestors of those vertices (Gilbert and Peierls), and the backward solve, which walks the
-// elimination tree from its roots down, skips any subtree that holds no source and whose
-// boundary values (the column of L above it) are all below kSkip: by the maximum principle of
-// the M-matrix the whole subtree is below kSkip too. On a body of 163 bones most bones are a
-// finger or a face bone, and their solves touch a small part of the factor.
+// Solving. The matrix is the same for every bone, so it is factored once (over every heated
+// piece at once: pieces are independent blocks) and each bone costs two triangular solves,
+// run on options.threads threads, that visit only the part of the factor the bone's heat
+// reaches (core/skin/local_solver.h). On a body of 163 bones most bones are a finger or a
+// face bone, and their solves touch a small part of the factor.
 //
 // The hard cases, one by one:
 //  * Seams (glTF and OBJ split vertices at UV and normal seams) and duplicated, unwelded
@@ -71,13 +66,13 @@
 // order of floating-point sums and ties, this makes the result symmetric by construction.
 // Every vertex then keeps its options.max_influences largest weights, pruned of tiny ones and
 // renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
+#include "core/geom/point_grid.h"
 #include "core/skin/bone_distance.h"
 #include "core/skin/cotan_laplacian.h"
+#include "core/skin/local_solver.h"
 #include "core/skin/mirror_weights.h"
 #include "core/skin/prune_weights.h"
 #include "core/skin/skin_weights.h"
-
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <chrono>
@@ -88,7 +83,6 @@
 #include <numeric>
 #include <stdexcept>
 #include <thread>
-#include <unordered_map>
 
 namespace rs {
 
@@ -121,37 +115,25 @@ struct Welded {
     float diagonal = 0.0f;             // of the bounding box
 };
 
-// Welds positions closer than kWeldTolerance of the bounding box diagonal (on a grid of
-// cells that size, a vertex joins the first earlier vertex within the tolerance in its own or
-// a neighbouring cell), so exact duplicates (seams) and near-duplicates become one vertex.
-// Triangles whose corners weld together are dropped.
+// Welds positions closer than kWeldTolerance of the bounding box diagonal, so exact duplicates
+// (seams) and near-duplicates become one vertex: each vertex joins the earliest earlier vertex
+// within the tolerance that was not itself joined to another. Triangles whose corners weld
+// together are dropped.
 Welded weld(const Mesh& mesh) {
     Welded w;
     const Bounds b = compute_bounds(mesh);
     w.diagonal = glm::length(b.size());
-    const float tol = std::max(kWeldTolerance * w.diagonal, 1e-30f);
-    auto cell_of = [&](const glm::vec3& p) { return glm::ivec3(glm::floor((p - b.min) / tol)); };
-    auto key = [](glm::ivec3 c) { return (uint64_t(uint32_t(c.x)) * 73856093u) ^ (uint64_t(uint32_t(c.y)) * 19349663u) ^ (uint64_t(uint32_t(c.z)) * 83492791u); };
-    std::unordered_multimap<uint64_t, uint32_t> grid;
-    grid.reserve(mesh.positions.size());
+    const PointGrid grid(mesh.positions, kWeldTolerance * w.diagonal);
+    constexpr uint32_t kNone = 0xffffffffu;
+    std::vector<uint32_t> kept(mesh.positions.size(), kNone);  // per kept vertex: its welded index
     w.of.resize(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::vec3 p = mesh.positions[i];
-        const glm::ivec3 c = cell_of(p);
-        int found = -1;
-        for (int dz = -1; dz <= 1 && found < 0; ++dz)
-            for (int dy = -1; dy <= 1 && found < 0; ++dy)
-                for (int dx = -1; dx <= 1 && found < 0; ++dx) {
-                    auto range = grid.equal_range(key(c + glm::ivec3(dx, dy, dz)));
-                    for (auto it = range.first; it != range.second && found < 0; ++it)
-                        if (glm::length(w.positions[it->second] - p) <= tol) found = int(it->second);
-                }
-        if (found < 0) {
-            found = int(w.positions.size());
-            w.positions.push_back(p);
-            grid.emplace(key(c), uint32_t(found));
-        }
-        w.of[i] = uint32_t(found);
+        uint32_t first = uint32_t(i);
+        grid.near(mesh.positions[i], [&](uint32_t j) {
+            if (j < first && kept[j] != kNone) first = j;
+        });
+        if (first == i) kept[i] = uint32_t(w.positions.size()), w.positions.push_back(mesh.positions[i]);
+        w.of[i] = kept[first];
     }
     for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3) {
         const uint32_t a = w.of[mesh.indices[f]], b2 = w.of[mesh.indices[f + 1]], c = w.of[mesh.indices[f + 2]];
@@ -282,159 +264,79 @@ std::vector<VertexSources> heat_sources(const Welded& w, const std::vector<glm::
     return out;
 }
 
-// ---- the factor and its local solves ---------------------------------------------------------
-
-// A x = b with A = P^T L D L^T P factored once; solves for right-hand sides that are nonzero
-// on few rows, visiting only what they reach (see the top of this file).
-class LocalSolver {
-public:
-    struct Workspace {
-        std::vector<double> y, x;
-        std::vector<char> reached;
-        std::vector<int> reach, visited, stack;
-    };
-
-    // False when the factorisation fails or is not positive definite.
-    bool factor(const SpMat& A);
-    Workspace workspace() const;
-
-    // Solves with b[support[i]] = values[i] (system indices), appending (row, x_row) for
-    // every x_row > kKeep to `out`.
-    void solve(std::span<const int> support, std::span<const double> values, Workspace& ws,
-               std::vector<std::pair<int, float>>& out) const;
-
-private:
-    Eigen::SimplicialLDLT<SpMat> ldlt_;
-    const int *Lp_ = nullptr, *Li_ = nullptr;
-    const double* Lx_ = nullptr;
-    Eigen::VectorXd D_;
-    std::vector<int> perm_, iperm_, parent_, child_start_, children_;
-    int n_ = 0;
-};
-
-bool LocalSolver::factor(const SpMat& A) {
-    n_ = int(A.rows());
-    ldlt_.compute(A);
-    if (ldlt_.info() != Eigen::Success) return false;
-    D_ = ldlt_.vectorD();
-    for (int i = 0; i < n_; ++i)
-        if (!(D_[i] > 0.0) || !std::isfinite(D_[i])) return false;
-    const SpMat& L = ldlt_.matrixL().nestedExpression();
-    Lp_ = L.outerIndexPtr(), Li_ = L.innerIndexPtr(), Lx_ = L.valuePtr();
-    for (int p = 0; p < Lp_[n_]; ++p)
-        if (!std::isfinite(Lx_[p])) return false;
-    perm_.resize(size_t(n_)), iperm_.resize(size_t(n_));
-    for (int i = 0; i < n_; ++i) perm_[size_t(i)] = ldlt_.permutationP().indices()[i], iperm_[size_t(perm_[size_t(i)])] = i;
-    // Elimination tree: a column's parent is its first off-diagonal row (rows are sorted);
-    // children in CSR form; roots have parent -1 (n_ is used as the virtual root).
-    parent_.assign(size_t(n_), -1);
-    child_start_.assign(size_t(n_) + 2, 0);
-    for (int j = 0; j < n_; ++j) {
-        if (Lp_[j + 1] > Lp_[j]) parent_[size_t(j)] = Li_[Lp_[j]];
-        ++child_start_[size_t(parent_[size_t(j)] < 0 ? n_ : parent_[size_t(j)]) + 1];
-    }
-    std::partial_sum(child_start_.begin(), child_start_.end(), child_start_.begin());
-    children_.resize(size_t(n_));
-    std::vector<int> fill(child_start_.begin(), child_start_.end() - 1);
-    for (int j = 0; j < n_; ++j) children_[size_t(fill[size_t(parent_[size_t(j)] < 0 ? n_ : parent_[size_t(j)])]++)] = j;
-    return true;
-}
-
-LocalSolver::Workspace LocalSolver::workspace() const {
-    Workspace ws;
-    ws.y.assign(size_t(n_), 0.0), ws.x.assign(size_t(n_), 0.0), ws.reached.assign(size_t(n_), 0);
-    return ws;
-}
-
-void LocalSolver::solve(std::span<const int> support, std::span<const double> values, Workspace& ws,
-                        std::vector<std::pair<int, float>>& out) const {
-    // Forward: L y = P b over the ancestors of the support, in increasing order.
-    ws.reach.clear();
-    for (size_t i = 0; i < support.size(); ++i) {
-        int k = perm_[size_t(support[i])];
-        ws.y[size_t(k)] += values[i];
-        for (; k >= 0 && !ws.reached[size_t(k)]; k = parent_[size_t(k)]) ws.reached[size_t(k)] = 1, ws.reach.push_back(k);
-    }
-    std::sort(ws.reach.begin(), ws.reach.end());
-    for (int k : ws.reach) {
-        const double yk = ws.y[size_t(k)];
-        if (yk != 0.0)
-            for (int p = Lp_[k]; p < Lp_[k + 1]; ++p) ws.y[size_t(Li_[p])] -= Lx_[p] * yk;
-    }
-    for (int k : ws.reach) ws.y[size_t(k)] /= D_[k];
-    // Backward: L^T x = y, top-down over the elimination tree from the roots the forward
-    // solve reached; a subtree outside the reach whose boundary values are all < kSkip is
-    // skipped (left 0).
-    ws.visited.clear(), ws.stack.clear();
-    for (int k : ws.reach)
-        if (parent_[size_t(k)] < 0) ws.stack.push_back(k);
-    while (!ws.stack.empty()) {
-        const int k = ws.stack.back();
-        ws.stack.pop_back();
-        double sum = 0.0, boundary = 0.0;
-        for (int p = Lp_[k]; p < Lp_[k + 1]; ++p) {
-            const double xr = ws.x[size_t(Li_[p])];
-            sum += Lx_[p] * xr;
-            boundary = std::max(boundary, std::abs(xr));
-        }
-        if (!ws.reached[size_t(k)] && boundary < kSkip) continue;
-        ws.x[size_t(k)] = ws.y[size_t(k)] - sum;
-        ws.visited.push_back(k);
-        for (int c = child_start_[size_t(k)]; c < child_start_[size_t(k) + 1]; ++c) ws.stack.push_back(children_[size_t(c)]);
-    }
-    for (int k : ws.visited) {
-        if (ws.x[size_t(k)] > kKeep) out.emplace_back(iperm_[size_t(k)], float(ws.x[size_t(k)]));
-        ws.x[size_t(k)] = 0.0;
-    }
-    for (int k : ws.reach) ws.y[size_t(k)] = 0.0, ws.reached[size_t(k)] = 0;
-}
-
 // ---- the heat system -------------------------------------------------------------------------
 
-// One factored block of the system: a set of welded vertices (pieces) and its solver.
+// One block of the system: a set of welded vertices (whole pieces), the lower triangle of
+// -L + M H over them (system-indexed) and its solver.
 struct HeatSystem {
     std::vector<uint32_t> vertices;  // system row -> welded vertex
+    SpMat lower;                     // -L on and below the diagonal, until factor_system adds M H
+    std::vector<int> diagonal;       // per row: where its diagonal is in lower's values
     LocalSolver solver;
 };
 
-// -L + M H over the given welded vertices (whole pieces), system-indexed.
-SpMat heat_matrix(const CotanLaplacian& lap, const std::vector<double>& h, const std::vector<uint32_t>& vertices,
-                  std::vector<int>& row_of) {
-    for (size_t r = 0; r < vertices.size(); ++r) row_of[vertices[r]] = int(r);
-    std::vector<Eigen::Triplet<double>> t;
-    for (size_t r = 0; r < vertices.size(); ++r) {
-        const int v = int(vertices[r]);
-        for (SpMat::InnerIterator it(lap.L, v); it; ++it) t.emplace_back(row_of[size_t(it.row())], int(r), -it.value());
-        t.emplace_back(int(r), int(r), lap.mass[v] * h[size_t(v)]);
+// The lower triangle of -L over `vertices` (whole pieces), built column by column, and its
+// ordering (which needs no values, so it runs before the heat is known); nullptr when the
+// analysis fails.
+std::unique_ptr<HeatSystem> prepare_system(const CotanLaplacian& lap, std::vector<uint32_t> vertices, std::vector<int>& row_of) {
+    auto s = std::make_unique<HeatSystem>();
+    s->vertices = std::move(vertices);
+    const size_t n = s->vertices.size();
+    for (size_t r = 0; r < n; ++r) row_of[s->vertices[r]] = int(r);
+    std::vector<int> outer(n + 1, 0), inner;
+    std::vector<double> values;
+    std::vector<std::pair<int, double>> column;
+    s->diagonal.resize(n);
+    for (size_t r = 0; r < n; ++r) {
+        column.clear();
+        for (SpMat::InnerIterator it(lap.L, int(s->vertices[r])); it; ++it)
+            if (row_of[size_t(it.row())] >= int(r)) column.emplace_back(row_of[size_t(it.row())], -it.value());
+        std::sort(column.begin(), column.end());
+        s->diagonal[r] = int(inner.size());  // the smallest row of the column is its diagonal
+        for (auto [row, value] : column) inner.push_back(row), values.push_back(value);
+        outer[r + 1] = int(inner.size());
     }
-    SpMat A(Eigen::Index(vertices.size()), Eigen::Index(vertices.size()));
-    A.setFromTriplets(t.begin(), t.end());
-    return A;
+    s->lower = Eigen::Map<const SpMat>(Eigen::Index(n), Eigen::Index(n), Eigen::Index(inner.size()), outer.data(), inner.data(), values.data());
+    for (uint32_t v : s->vertices) row_of[v] = -1;
+    if (!s->solver.analyze(s->lower)) return nullptr;
+    return s;
 }
 
-// Factors all heated pieces together; if that fails, each piece alone, and pieces that still
-// fail are marked for proximity.
-using Systems = std::vector<std::unique_ptr<HeatSystem>>;
+// Adds M H to the diagonal and factors.
+bool factor_system(HeatSystem& s, const CotanLaplacian& lap, const std::vector<double>& h) {
+    for (size_t r = 0; r < s.vertices.size(); ++r) s.lower.valuePtr()[s.diagonal[r]] += lap.mass[s.vertices[r]] * h[s.vertices[r]];
+    return s.solver.factor(s.lower);
+}
 
-Systems factor_systems(const CotanLaplacian& lap, const std::vector<double>& h, Pieces& p, std::vector<char>& proximity_piece) {
-    Systems systems;
-    std::vector<int> row_of(size_t(lap.L.rows()), -1);
-    auto try_factor = [&](std::vector<uint32_t> vertices) {
-        auto s = std::make_unique<HeatSystem>();
-        s->vertices = std::move(vertices);
-        if (!s->solver.factor(heat_matrix(lap, h, s->vertices, row_of))) return false;
-        systems.push_back(std::move(s));
-        return true;
-    };
+std::vector<uint32_t> all_piece_vertices(const Pieces& p) {
     std::vector<uint32_t> all;
     for (const auto& v : p.vertices) all.insert(all.end(), v.begin(), v.end());
-    if (all.empty() || try_factor(all)) return systems;
-    for (int piece = 0; piece < p.count; ++piece)
-        if (!try_factor(p.vertices[size_t(piece)])) {
-            proximity_piece[size_t(piece)] = 1;
-            p.report[size_t(piece)].method = "proximity";
-            p.report[size_t(piece)].reason = "factorisation failed";
+    return all;
+}
+
+// Factors all heated pieces together (`all`, prepared beside the visibility); if that fails,
+// each piece alone, and pieces that still fail are marked for proximity.
+using Systems = std::vector<std::unique_ptr<HeatSystem>>;
+
+Systems factor_systems(const CotanLaplacian& lap, const std::vector<double>& h, Pieces& p, std::unique_ptr<HeatSystem> all,
+                       std::vector<char>& proximity_piece) {
+    Systems systems;
+    if (p.count == 0) return systems;
+    if (all && factor_system(*all, lap, h)) {
+        systems.push_back(std::move(all));
+        return systems;
+    }
+    std::vector<int> row_of(size_t(lap.L.rows()), -1);
+    for (int piece = 0; piece < p.count; ++piece) {
+        std::unique_ptr<HeatSystem> s = prepare_system(lap, p.vertices[size_t(piece)], row_of);
+        if (s && factor_system(*s, lap, h)) {
+            systems.push_back(std::move(s));
+            continue;
         }
+        proximity_piece[size_t(piece)] = 1;
+        p.report[size_t(piece)].method = "proximity";
+        p.report[size_t(piece)].reason = "factorisation failed";
+    }
     return systems;
 }
 
@@ -488,7 +390,7 @@ std::vector<std::vector<std::pair<int, float>>> solve_bones(const Systems& syste
             auto& w = ws[job.system];
             if (w.y.empty()) w = system.solver.workspace();
             x.clear();
-            system.solver.solve(job.rhs->rows, job.rhs->values, w, x);
+            system.solver.solve(job.rhs->rows, job.rhs->values, w, x, kSkip, kKeep);
             std::lock_guard<std::mutex> lock(merge);  // also keeps progress calls one at a time
             for (auto [row, value] : x) dense[system.vertices[size_t(row)]].emplace_back(job.bone, value);
             report_progress(o, progress_from + (1.0f - progress_from) * float(++done) / float(jobs.size()));
@@ -578,14 +480,23 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     const std::vector<glm::vec3> normals = welded_normals(w);
     stage("weld");
 
-    // The Laplacian depends on the surface only: with two threads or more it is built beside
-    // the bones' visibility (the future waits for it, also when an exception leaves early).
-    double lap_ms = 0.0;
-    std::future<CotanLaplacian> lap_future = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
-        const auto t0 = Clock::now();
-        CotanLaplacian l = cotan_laplacian(w.positions, w.triangles);
-        lap_ms = ms_since(t0);
-        return l;
+    // The Laplacian and the system's ordering depend on the surface only: with two threads or
+    // more they are computed beside the bones' visibility (the future waits for them, also when
+    // an exception leaves early).
+    struct Surface {
+        CotanLaplacian lap;
+        std::unique_ptr<HeatSystem> all;
+        double lap_ms = 0.0, order_ms = 0.0;
+    };
+    std::future<Surface> surface_future = std::async(options.threads > 1 ? std::launch::async : std::launch::deferred, [&] {
+        Surface out;
+        auto t0 = Clock::now();
+        out.lap = cotan_laplacian(w.positions, w.triangles);
+        out.lap_ms = ms_since(t0), t0 = Clock::now();
+        std::vector<int> row_of(w.positions.size(), -1);
+        if (pieces.count > 0) out.all = prepare_system(out.lap, all_piece_vertices(pieces), row_of);
+        out.order_ms = ms_since(t0);
+        return out;
     });
     const TriangleBvh bvh(w.positions, w.triangles);
     const std::vector<Bone> sources = source_bones(bones, bvh, InsideMesh(mesh), options.params, &r.bones);
@@ -598,15 +509,17 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     stage("visibility");
     report_progress(options, 0.15f);
 
-    const CotanLaplacian lap = lap_future.get();
-    r.timings_ms["laplacian (beside bones and visibility)"] = lap_ms;
+    Surface surface = surface_future.get();
+    const CotanLaplacian& lap = surface.lap;
+    r.timings_ms["laplacian (beside bones and visibility)"] = surface.lap_ms;
+    r.timings_ms["ordering (beside bones and visibility)"] = surface.order_ms;
     t = Clock::now();
     std::vector<double> h(w.positions.size(), 0.0);
     for (size_t v = 0; v < h.size(); ++v)
         if (src[v].count > 0) h[v] = options.params.heat / (double(src[v].distance) * double(src[v].distance));
     check_cancel(options);
     std::vector<char> proximity_piece(size_t(pieces.count), 0);
-    const Systems systems = factor_systems(lap, h, pieces, proximity_piece);
+    const Systems systems = factor_systems(lap, h, pieces, std::move(surface.all), proximity_piece);
     stage("factor");
     report_progress(options, 0.3f);
     check_cancel(options);

@@ -1,33 +1,22 @@
 #include "core/skin/mirror_weights.h"
 
+#include "core/geom/point_grid.h"
+
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace rs {
 
 std::vector<int> mirror_points(std::span<const glm::vec3> points, float tolerance) {
-    // Hash grid of cell `tolerance`: the image of p is searched in the 27 cells around -p.
-    const float cell = std::max(tolerance, 1e-30f);
-    auto cell_of = [&](const glm::vec3& p) { return glm::ivec3(glm::floor(p / cell)); };
-    auto key = [](glm::ivec3 c) { return (uint64_t(uint32_t(c.x)) * 73856093u) ^ (uint64_t(uint32_t(c.y)) * 19349663u) ^ (uint64_t(uint32_t(c.z)) * 83492791u); };
-    std::unordered_multimap<uint64_t, int> grid;
-    grid.reserve(points.size());
-    for (size_t i = 0; i < points.size(); ++i) grid.emplace(key(cell_of(points[i])), int(i));
+    const PointGrid grid(points, tolerance);
     std::vector<int> out(points.size(), -1);
     for (size_t i = 0; i < points.size(); ++i) {
         const glm::vec3 image(-points[i].x, points[i].y, points[i].z);
-        const glm::ivec3 c = cell_of(image);
         float best = tolerance;
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    auto range = grid.equal_range(key(c + glm::ivec3(dx, dy, dz)));
-                    for (auto it = range.first; it != range.second; ++it) {
-                        const float d = glm::length(points[size_t(it->second)] - image);
-                        if (d <= best) best = d, out[i] = it->second;
-                    }
-                }
+        grid.near(image, [&](uint32_t j) {  // the nearest, the lowest index among equals
+            const float d = glm::length(points[j] - image);
+            if (d < best || (d == best && (out[i] < 0 || int(j) < out[i]))) best = d, out[i] = int(j);
+        });
     }
     return out;
 }

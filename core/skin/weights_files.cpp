@@ -4,6 +4,7 @@
 #include "core/base/input_error.h"
 #include "core/base/json_util.h"
 
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -31,18 +32,51 @@ std::vector<Bone> load_skeleton_bones(const std::string& path) {
     return bones;
 }
 
+namespace {
+
+// A float in its shortest round-trip form, as float_json writes it (with ".0" on whole numbers).
+void append_float(std::string& out, float value) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, value);
+    out.append(buf, res.ptr);
+    if (std::string_view(buf, size_t(res.ptr - buf)).find_first_of(".e") == std::string_view::npos) out += ".0";
+}
+
+}  // namespace
+
+// Written directly rather than through a json tree: a 321,000-vertex mesh has over a million
+// numbers, which as json values cost more than the weights themselves.
 std::string weights_json(const std::vector<Bone>& bones, const SkinWeights& w, const std::vector<glm::vec3>& positions) {
     json names = json::array();
     for (const Bone& b : bones) names.push_back(b.name);
-    json weights = json::array(), pos = json::array();
-    for (size_t v = 0; v < w.vertex_count(); ++v) {
-        json list = json::array();
-        for (int i = 0; i < w.slots; ++i)
-            if (w.weights[v * w.slots + i] > 0.0f) list.push_back({w.bones[v * w.slots + i], float_json(w.weights[v * w.slots + i])});
-        weights.push_back(list);
-        if (v < positions.size()) pos.push_back(vec3_json(positions[v]));
+    std::string out = "{\"bones\":" + names.dump() + ",\"positions\":[";
+    out.reserve(w.vertex_count() * (w.slots * 20 + 40));
+    for (size_t v = 0; v < positions.size() && v < w.vertex_count(); ++v) {
+        out += v ? ",[" : "[";
+        for (int k = 0; k < 3; ++k) {
+            if (k) out += ',';
+            append_float(out, positions[v][k]);
+        }
+        out += ']';
     }
-    return json({{"bones", names}, {"vertex_order", "original"}, {"weights", weights}, {"positions", pos}}).dump() + "\n";
+    out += "],\"vertex_order\":\"original\",\"weights\":[";
+    for (size_t v = 0; v < w.vertex_count(); ++v) {
+        out += v ? ",[" : "[";
+        bool first = true;
+        for (int i = 0; i < w.slots; ++i) {
+            const float weight = w.weights[v * w.slots + i];
+            if (!(weight > 0.0f)) continue;
+            out += first ? "[" : ",[";
+            out += std::to_string(w.bones[v * w.slots + i]);
+            out += ',';
+            append_float(out, weight);
+            out += ']';
+            first = false;
+        }
+        out += ']';
+    }
+    out += "]}\n";
+    return out;
 }
 
 void save_weights_file(const std::string& path, const std::vector<Bone>& bones, const SkinWeights& w,

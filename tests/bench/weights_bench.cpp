@@ -14,6 +14,7 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 
 using namespace rs;
@@ -22,26 +23,29 @@ namespace {
 
 const std::string kShared = RIGSTUDIO_SHARED_ASSETS;
 
-// The quad mesh subdivided once, then fanned into triangles, as one rs::Mesh.
-Mesh subdivided_makehuman() {
+// The makehuman body subdivided with OpenMesh's Catmull-Clark: once (53,514 vertices), or
+// twice with the quads split into triangles between the two (321,074 vertices), as OpenMesh
+// writes it; returned as an OBJ file's path (written once, in the temp folder).
+std::string subdivided_makehuman(int times) {
+    const std::string path = (std::filesystem::temp_directory_path() / ("rigstudio_makehuman_sub" + std::to_string(times) + ".obj")).string();
+    if (std::filesystem::exists(path)) return path;
     using Poly = OpenMesh::PolyMesh_ArrayKernelT<>;
     Poly poly;
     OpenMesh::IO::read_mesh(poly, kShared + "/makehuman_body.obj");
-    OpenMesh::Subdivider::Uniform::CatmullClarkT<Poly> subdivide;
-    subdivide.attach(poly);
-    subdivide(1);
-    subdivide.detach();
-    Mesh mesh;
-    for (auto v : poly.vertices()) {
-        const auto p = poly.point(v);
-        mesh.positions.emplace_back(p[0], p[1], p[2]);
+    for (int k = 0; k < times; ++k) {
+        if (k > 0) poly.triangulate();
+        OpenMesh::Subdivider::Uniform::CatmullClarkT<Poly> subdivide;
+        subdivide.attach(poly);
+        subdivide(1);
+        subdivide.detach();
     }
-    for (auto f : poly.faces()) {
-        std::vector<uint32_t> ring;
-        for (auto v : poly.fv_range(f)) ring.push_back(uint32_t(v.idx()));
-        for (size_t i = 1; i + 1 < ring.size(); ++i) mesh.indices.insert(mesh.indices.end(), {ring[0], ring[i], ring[i + 1]});
-    }
-    compute_normals(mesh);
+    OpenMesh::IO::write_mesh(poly, path + ".part.obj");
+    std::filesystem::rename(path + ".part.obj", path);
+    return path;
+}
+
+const Mesh& subdivided_mesh() {
+    static const Mesh mesh = load_mesh(subdivided_makehuman(1));
     return mesh;
 }
 
@@ -58,14 +62,14 @@ void run(benchmark::State& state, const Mesh& mesh, const std::vector<Bone>& bon
 
 void BM_WeightsMakehumanSubdivided163Bones(benchmark::State& state) {
     if (!std::filesystem::exists(kShared + "/makehuman_body.obj")) return state.SkipWithError("../shared/assets is absent");
-    static const Mesh mesh = subdivided_makehuman();
+    const Mesh& mesh = subdivided_mesh();
     static const std::vector<Bone> bones = load_skeleton_bones(kShared + "/makehuman_body.skel.json");
     run(state, mesh, bones, int(state.range(0)));
 }
 
 void BM_WeightsMakehumanSubdividedBipedRig(benchmark::State& state) {
     if (!std::filesystem::exists(kShared + "/makehuman_body.obj")) return state.SkipWithError("../shared/assets is absent");
-    static const Mesh mesh = subdivided_makehuman();
+    const Mesh& mesh = subdivided_mesh();
     // The biped template placed on the (decimetre) body, and the rig's deform joints.
     static const std::vector<Bone> bones = [] {
         Scene scene = open_scene(kShared + "/makehuman_body.obj", OpenOptions{std::string("biped"), std::nullopt, ""});
@@ -84,8 +88,37 @@ void BM_WeightsBundledSample(benchmark::State& state, const char* sample) {
     run(state, entry.first, entry.second, 2);
 }
 
+// The whole `rigstudio weights` command's work on the subdivided body and its 163 bones: load
+// the OBJ and the skeleton, compute, write the weights file. The stages are counters (ms).
+void BM_WeightsCommand(benchmark::State& state) {
+    if (!std::filesystem::exists(kShared + "/makehuman_body.obj")) return state.SkipWithError("../shared/assets is absent");
+    const std::string obj = subdivided_makehuman(int(state.range(0)));
+    const std::string out = (std::filesystem::temp_directory_path() / "rigstudio_bench_weights.json").string();
+    WeightReport report;
+    size_t vertices = 0;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Mesh mesh = load_mesh(obj);
+        const std::vector<Bone> bones = load_skeleton_bones(kShared + "/makehuman_body.skel.json");
+        const auto t1 = std::chrono::steady_clock::now();
+        WeightOptions options;
+        options.threads = 2;
+        report = WeightReport();
+        const SkinWeights w = compute_skin_weights(mesh, bones, options, &report);
+        const auto t2 = std::chrono::steady_clock::now();
+        save_weights_file(out, bones, w, mesh.positions);
+        report.timings_ms["load"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        report.timings_ms["write"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
+        vertices = mesh.vertex_count();
+    }
+    for (const auto& [stage, ms] : report.timings_ms) state.counters[stage.substr(0, stage.find(' ')) + "_ms"] = ms;
+    state.counters["vertices"] = double(vertices);
+    std::filesystem::remove(out);
+}
+
 }  // namespace
 
+BENCHMARK(BM_WeightsCommand)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_WeightsMakehumanSubdivided163Bones)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_WeightsMakehumanSubdividedBipedRig)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_WeightsBundledSample, biped, "biped")->Unit(benchmark::kMillisecond)->Iterations(5);

@@ -1,0 +1,52 @@
+// Points within a distance of a query, for welding (positions closer than a tolerance are one
+// vertex) and for mirror images (the point at (-x, y, z)), on meshes of a few hundred thousand
+// vertices.
+//
+// The points are bucketed in a uniform grid whose cell is at least twice the tolerance, so the
+// ball of radius `tolerance` about any query overlaps at most the 2 x 2 x 2 cells nearest to it
+// (per axis: the query's cell and the neighbour on the side of the cell the query is in). The
+// cells are the runs of the points sorted by cell key, found through an open-addressing hash
+// table: eight probes per query, in flat arrays.
+#pragma once
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace rs {
+
+class PointGrid {
+public:
+    PointGrid(std::span<const glm::vec3> points, float tolerance);
+
+    // Calls f(index) for every point within `tolerance` of q (distance <= tolerance), in no
+    // particular order.
+    template <class F>
+    void near(const glm::vec3& q, F&& f) const {
+        uint64_t keys[8];
+        const int count = cells_around(q, keys);
+        for (int k = 0; k < count; ++k) {
+            const uint32_t slot = find(keys[k]);
+            if (slot == kEmpty) continue;
+            for (uint32_t i = start_[slot]; i < start_[slot + 1]; ++i)
+                if (glm::length(points_[order_[i]] - q) <= tolerance_) f(order_[i]);
+        }
+    }
+
+private:
+    static constexpr uint32_t kEmpty = 0xffffffffu;
+    int cells_around(const glm::vec3& q, uint64_t* keys) const;
+    uint32_t find(uint64_t key) const;  // the run of the cell, or kEmpty
+
+    std::span<const glm::vec3> points_;
+    float tolerance_ = 0.0f, cell_ = 1.0f;
+    glm::vec3 origin_{0.0f};
+    std::vector<uint32_t> order_;   // point indices sorted by cell key
+    std::vector<uint32_t> start_;   // per run r: its first position in order_ (start_[r + 1]: its end)
+    std::vector<uint64_t> table_keys_;  // open addressing: cell key + 1 (0: empty)
+    std::vector<uint32_t> table_runs_;  // the run of that key
+    uint64_t mask_ = 0;
+};
+
+}  // namespace rs
