@@ -25,9 +25,10 @@ PointGrid::PointGrid(std::span<const glm::vec3> points, float tolerance) : point
     if (!points.empty()) lo = hi = points[0];
     for (const glm::vec3& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
     origin_ = lo;
-    // A cell of at least 2 tolerance, and large enough for 2^21 cells to span the points.
+    // A cell of 8 tolerances (at least 2 keep the ball within 2 cells per axis), and large
+    // enough for 2^21 cells to span the points.
     const float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    cell_ = std::max({2.0f * tolerance_, extent / float(kCells / 2), 1e-30f});
+    cell_ = std::max({8.0f * tolerance_, extent / float(kCells / 2), 1e-30f});
     std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
         const glm::vec3 u = glm::floor((points[i] - origin_) / cell_);
@@ -56,22 +57,18 @@ PointGrid::PointGrid(std::span<const glm::vec3> points, float tolerance) : point
 }
 
 int PointGrid::cells_around(const glm::vec3& q, uint64_t* keys) const {
-    const glm::vec3 u = (q - origin_) / cell_;
-    int64_t c[3][2];
+    // Per axis the cells that [q - tolerance, q + tolerance] overlaps: one or two.
+    int64_t first[3], last[3];
     for (int a = 0; a < 3; ++a) {
-        if (!std::isfinite(u[a])) return 0;
-        const float f = std::floor(u[a]);
-        c[a][0] = int64_t(f);
-        c[a][1] = u[a] - f < 0.5f ? c[a][0] - 1 : c[a][0] + 1;
+        const float lo = (q[a] - tolerance_ - origin_[a]) / cell_, hi = (q[a] + tolerance_ - origin_[a]) / cell_;
+        if (!(lo < float(kCells)) || !(hi >= 0.0f)) return 0;  // also NaN
+        first[a] = std::max<int64_t>(0, int64_t(std::floor(lo)));
+        last[a] = std::min<int64_t>(kCells - 1, std::min(first[a] + 1, int64_t(std::floor(hi))));
     }
     int count = 0;
-    for (int z = 0; z < 2; ++z)
-        for (int y = 0; y < 2; ++y)
-            for (int x = 0; x < 2; ++x) {
-                const int64_t cx = c[0][x], cy = c[1][y], cz = c[2][z];
-                if (cx < 0 || cy < 0 || cz < 0 || cx >= kCells || cy >= kCells || cz >= kCells) continue;
-                keys[count++] = pack(cx, cy, cz);
-            }
+    for (int64_t z = first[2]; z <= last[2]; ++z)
+        for (int64_t y = first[1]; y <= last[1]; ++y)
+            for (int64_t x = first[0]; x <= last[0]; ++x) keys[count++] = pack(x, y, z);
     return count;
 }
 

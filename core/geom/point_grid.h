@@ -2,11 +2,11 @@
 // vertex) and for mirror images (the point at (-x, y, z)), on meshes of a few hundred thousand
 // vertices.
 //
-// The points are bucketed in a uniform grid whose cell is at least twice the tolerance, so the
-// ball of radius `tolerance` about any query overlaps at most the 2 x 2 x 2 cells nearest to it
-// (per axis: the query's cell and the neighbour on the side of the cell the query is in). The
-// cells are the runs of the points sorted by cell key, found through an open-addressing hash
-// table: eight probes per query, in flat arrays.
+// The points are bucketed in a uniform grid whose cell is eight times the tolerance, so the
+// ball of radius `tolerance` about a query reaches into a neighbouring cell along an axis only
+// when the query lies in the outer eighth of its cell on that side: about two cells per query
+// on average, never more than eight. The cells are the runs of the points sorted by cell key,
+// found through an open-addressing hash table, in flat arrays.
 #pragma once
 #include <glm/glm.hpp>
 

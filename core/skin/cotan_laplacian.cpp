@@ -17,6 +17,7 @@ struct Cover {
     std::vector<uint32_t> edge;       // per halfedge: its edge
     std::vector<uint32_t> edge_half;  // per edge: one of its two halfedges
     std::vector<double> length;       // per edge
+    std::vector<double> cot;          // per halfedge: cot of the angle opposite it in its side
 };
 
 uint32_t next(uint32_t h) { return h % 3 == 2 ? h - 2 : h + 1; }
@@ -28,11 +29,13 @@ double triangle_area(double a, double b, double c) {
     return s > 0.0 ? 0.25 * std::sqrt(s) : 0.0;
 }
 
-// cot of the angle opposite halfedge h in its side: (b^2 + c^2 - a^2) / (4 area).
-double cot_opposite(const Cover& c, uint32_t h) {
-    const double a = c.length[c.edge[h]], b = c.length[c.edge[next(h)]], d = c.length[c.edge[prev(h)]];
-    const double area = std::max(triangle_area(a, b, d), 1e-30 * (a * a + b * b + d * d));
-    return (b * b + d * d - a * a) / (4.0 * area);
+// The cot of the angle opposite each halfedge of side s (halfedges s, s + 1, s + 2), kept in
+// c.cot: (b^2 + c^2 - a^2) / (4 area) for the halfedge of length a, one area for the side.
+void update_cotangents(Cover& c, uint32_t s) {
+    const double l[3] = {c.length[c.edge[s]], c.length[c.edge[s + 1]], c.length[c.edge[s + 2]]};
+    const double squares = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
+    const double area4 = 4.0 * std::max(triangle_area(l[0], l[1], l[2]), 1e-30 * squares);
+    for (int k = 0; k < 3; ++k) c.cot[s + k] = (squares - 2.0 * l[k] * l[k]) / area4;
 }
 
 // Sharp and Crane's mollification: the shift delta >= 0 that gives every triangle a margin
@@ -96,13 +99,20 @@ Cover tufted_cover(std::span<const glm::vec3> p, std::span<const uint32_t> tris,
         for (int k = 0; k < 3; ++k) c.tail[3 * f + k] = front[k], c.tail[3 * (F + f) + k] = back[k];
     }
     auto head = [&](uint32_t h) { return c.tail[next(h)]; };
-    // Group the front halfedges by undirected edge.
+    // Group the front halfedges by undirected edge: sorted by (lower vertex, higher vertex,
+    // halfedge), bucketed by the lower vertex (a counting sort), then sorted within buckets.
+    std::vector<uint32_t> bucket(p.size() + 1, 0);
+    for (uint32_t h = 0; h < 3 * F; ++h) ++bucket[std::min(c.tail[h], head(h)) + 1];
+    std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
     std::vector<std::pair<uint64_t, uint32_t>> keyed(3 * F);
-    for (uint32_t h = 0; h < 3 * F; ++h) {
-        const uint64_t lo = std::min(c.tail[h], head(h)), hi = std::max(c.tail[h], head(h));
-        keyed[h] = {(lo << 32) | hi, h};
+    {
+        std::vector<uint32_t> fill(bucket.begin(), bucket.end() - 1);
+        for (uint32_t h = 0; h < 3 * F; ++h) {
+            const uint64_t lo = std::min(c.tail[h], head(h)), hi = std::max(c.tail[h], head(h));
+            keyed[fill[lo]++] = {(lo << 32) | hi, h};
+        }
     }
-    std::sort(keyed.begin(), keyed.end());
+    for (size_t v = 0; v + 1 < bucket.size(); ++v) std::sort(keyed.begin() + bucket[v], keyed.begin() + bucket[v + 1]);
     std::vector<double> front_len(3 * F);
     for (uint32_t h = 0; h < 3 * F; ++h) front_len[h] = glm::length(glm::dvec3(p[c.tail[h]]) - glm::dvec3(p[head(h)]));
     out.mollify_delta = mollify_delta(front_len);
@@ -170,12 +180,13 @@ bool flip(Cover& c, uint32_t e) {
         c.twin[n] = tw, c.twin[tw] = n;
         c.edge_half[edges[m]] = n;
     }
+    update_cotangents(c, s0), update_cotangents(c, s1);
     return true;
 }
 
 bool is_delaunay(const Cover& c, uint32_t e) {
     const uint32_t h = c.edge_half[e];
-    return cot_opposite(c, h) + cot_opposite(c, c.twin[h]) >= -1e-10;
+    return c.cot[h] + c.cot[c.twin[h]] >= -1e-10;
 }
 
 // Flips non-Delaunay edges until none is left (a stack of suspect edges, re-checked after
@@ -207,6 +218,8 @@ CotanLaplacian cotan_laplacian(std::span<const glm::vec3> positions, std::span<c
     CotanLaplacian out;
     const size_t n = positions.size();
     Cover c = tufted_cover(positions, triangles, out);
+    c.cot.resize(c.tail.size());
+    for (uint32_t side = 0; side < c.tail.size(); side += 3) update_cotangents(c, side);
     out.flips = flip_to_delaunay(c);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(3 * c.length.size() + n);
@@ -216,7 +229,7 @@ CotanLaplacian cotan_laplacian(std::span<const glm::vec3> positions, std::span<c
         const uint32_t i = c.tail[h], j = c.tail[c.twin[h]];
         // (cot alpha + cot beta) / 2 on the cover, halved for the double covering; an edge
         // left non-Delaunay (it could not be flipped) is clamped so the M-matrix holds.
-        const double w = std::max(0.0, 0.25 * (cot_opposite(c, h) + cot_opposite(c, c.twin[h])));
+        const double w = std::max(0.0, 0.25 * (c.cot[h] + c.cot[c.twin[h]]));
         if (i == j || w == 0.0) continue;
         entries.emplace_back(i, j, w), entries.emplace_back(j, i, w);
         diagonal[i] -= w, diagonal[j] -= w;

@@ -66,6 +66,7 @@
 // order of floating-point sums and ties, this makes the result symmetric by construction.
 // Every vertex then keeps its options.max_influences largest weights, pruned of tiny ones and
 // renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
+#include "core/base/parallel_for.h"
 #include "core/geom/point_grid.h"
 #include "core/skin/bone_distance.h"
 #include "core/skin/cotan_laplacian.h"
@@ -436,14 +437,17 @@ void validate(const Mesh& mesh, const std::vector<Bone>& bones) {
 // no triangle, in a piece whose factorisation failed) are weighted by proximity first.
 SkinWeights final_weights(const Mesh& mesh, const Welded& w, const Pieces& pieces, const std::vector<char>& proximity_piece,
                           std::vector<std::vector<std::pair<int, float>>>& dense, const std::vector<Bone>& sources,
-                          float min_distance, int slots, float prune) {
+                          float min_distance, int slots, float prune, int threads) {
     std::vector<uint16_t> wb(w.positions.size() * size_t(slots));
     std::vector<float> ww(w.positions.size() * size_t(slots));
-    for (size_t v = 0; v < w.positions.size(); ++v) {
-        const int piece = pieces.label[v];
-        if (piece < 0 || proximity_piece[size_t(piece)] || dense[v].empty()) dense[v] = proximity_weights(w.positions[v], sources, min_distance);
-        prune_and_normalize(dense[v], slots, &wb[v * size_t(slots)], &ww[v * size_t(slots)], prune);
-    }
+    parallel_for(w.positions.size(), threads, [&](size_t begin, size_t end) {
+        for (size_t v = begin; v < end; ++v) {
+            const int piece = pieces.label[v];
+            if (piece < 0 || proximity_piece[size_t(piece)] || dense[v].empty())
+                dense[v] = proximity_weights(w.positions[v], sources, min_distance);
+            prune_and_normalize(dense[v], slots, &wb[v * size_t(slots)], &ww[v * size_t(slots)], prune);
+        }
+    });
     SkinWeights out;
     out.slots = slots;
     out.bones.resize(mesh.vertex_count() * size_t(slots));
@@ -528,9 +532,9 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     stage("solve");
     if (options.params.symmetrize)
         r.symmetric = symmetrize_weights(dense, mirror_points(w.positions, kMirrorTolerance * w.diagonal),
-                                         mirror_bones(sources, 10.0f * kMirrorTolerance * w.diagonal));
+                                         mirror_bones(sources, 10.0f * kMirrorTolerance * w.diagonal), options.threads);
     SkinWeights out = final_weights(mesh, w, pieces, proximity_piece, dense, sources, so.min_distance, options.max_influences > 4 ? 8 : 4,
-                                   options.params.prune);
+                                   options.params.prune, options.threads);
     r.pieces = piece_reports(w, pieces);
     stage("prune");
     r.timings_ms["total"] = ms_since(start);

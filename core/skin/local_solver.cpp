@@ -17,7 +17,7 @@ struct LocalSolver::Cholmod {
         c.print = 0;  // errors come back as a status, never printed
         c.supernodal = CHOLMOD_SUPERNODAL;
         c.nmethods = 1;
-        c.method[0].ordering = CHOLMOD_METIS;
+        c.method[0].ordering = CHOLMOD_AMD;
         c.quick_return_if_not_posdef = true;
     }
     ~Cholmod() {

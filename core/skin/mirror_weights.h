@@ -23,8 +23,8 @@ std::vector<int> mirror_bones(const std::vector<Bone>& bones, float tolerance);
 // Averages each vertex's (bone, weight) list with its mirror vertex's, bones mapped to their
 // twins: w'(v) = (w(v) + M w(m(v))) / 2. Vertices without an image keep theirs. Needs every
 // bone appearing in a list to have a twin (mirror_bones); returns false and changes nothing
-// otherwise.
+// otherwise. Vertices are split over `threads` threads.
 bool symmetrize_weights(std::vector<std::vector<std::pair<int, float>>>& dense, const std::vector<int>& vertex_mirror,
-                        const std::vector<int>& bone_mirror);
+                        const std::vector<int>& bone_mirror, int threads = 1);
 
 }  // namespace rs
