@@ -9,7 +9,9 @@ namespace rs {
 
 class DocumentBuffers {
 public:
-    void sync(const Document& doc, SceneRenderer& renderer);  // once a frame, before drawing
+    // Once a frame, before drawing. Returns the problems of a newly uploaded mesh's textures
+    // (one line each, for the status bar and the log), so each is named once.
+    std::vector<std::string> sync(const Document& doc, SceneRenderer& renderer);
 
 private:
     Revisions uploaded_;  // all 0: a new document's mesh (revision 1 once opened) uploads first

@@ -1,5 +1,6 @@
 #include "render/gpu_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rs {
@@ -11,6 +12,7 @@ GpuMesh::~GpuMesh() {
         glDeleteBuffers(1, &ebo_);
         glDeleteBuffers(2, skin_vbo_);
         glDeleteBuffers(1, &heat_vbo_);
+        glDeleteBuffers(1, &uv_vbo_);
     }
 }
 
@@ -62,6 +64,22 @@ void GpuMesh::upload_heat(const std::vector<float>& heat) {
     glBindVertexArray(0);
 }
 
+void GpuMesh::upload_uvs(const std::vector<glm::vec2>& uvs) {
+    if (!vao_) return;
+    glBindVertexArray(vao_);
+    if (uvs.empty() || uvs.size() != size_t(vertices_)) {
+        glDisableVertexAttribArray(5);
+        glVertexAttrib2f(5, 0.0f, 0.0f);
+    } else {
+        if (!uv_vbo_) glGenBuffers(1, &uv_vbo_);
+        glBindBuffer(GL_ARRAY_BUFFER, uv_vbo_);
+        glBufferData(GL_ARRAY_BUFFER, uvs.size() * sizeof(glm::vec2), uvs.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(5);
+        glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+    }
+    glBindVertexArray(0);
+}
+
 void GpuMesh::upload(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                      const std::vector<uint32_t>& indices) {
     if (!vao_) {
@@ -81,8 +99,10 @@ void GpuMesh::upload(const std::vector<glm::vec3>& positions, const std::vector<
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(uint32_t), indices.data(), GL_STATIC_DRAW);
     glVertexAttrib1f(4, -1.0f);  // no heat map until one is uploaded
+    glDisableVertexAttribArray(5);  // no texture coordinates until uploaded
     glBindVertexArray(0);
     count_ = GLsizei(indices.size());
+    vertices_ = GLsizei(positions.size());
     skinned_ = false;
 }
 
@@ -90,6 +110,15 @@ void GpuMesh::draw() const {
     if (!count_) return;
     glBindVertexArray(vao_);
     glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void GpuMesh::draw_range(uint32_t first_index, uint32_t index_count) const {
+    if (first_index >= uint32_t(count_)) return;
+    const GLsizei n = GLsizei(std::min<uint32_t>(index_count, uint32_t(count_) - first_index));
+    if (!n) return;
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, reinterpret_cast<const void*>(size_t(first_index) * sizeof(uint32_t)));
     glBindVertexArray(0);
 }
 

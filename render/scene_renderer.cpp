@@ -19,6 +19,10 @@ SceneRenderer::SceneRenderer()
     s_color_ = surface_.uniform("u_color");
     l_view_proj_ = lines_.uniform("u_view_proj");
     s_skinned_ = surface_.uniform("u_skinned");
+    s_material_ = surface_.uniform("u_material");
+    s_factor_ = surface_.uniform("u_factor");
+    s_textured_ = surface_.uniform("u_textured");
+    s_base_color_ = surface_.uniform("u_base_color");
     // The joints' skinning matrices live in a uniform buffer: GL 3.3 guarantees 16 KB, which is
     // 256 matrices, where plain uniforms only guarantee 64.
     surface_.bind_uniform_block("Joints", 0);
@@ -38,7 +42,37 @@ SceneRenderer::~SceneRenderer() {
     if (joints_ubo_) glDeleteBuffers(1, &joints_ubo_);
 }
 
-void SceneRenderer::set_mesh(const Mesh& mesh) { mesh_.upload(mesh.positions, mesh.normals, mesh.indices); }
+std::vector<std::string> SceneRenderer::set_mesh(const Mesh& mesh) {
+    mesh_.upload(mesh.positions, mesh.normals, mesh.indices);
+    mesh_.upload_uvs(mesh.uvs);
+    primitives_ = mesh.primitives;
+    return materials_.upload(mesh);
+}
+
+void SceneRenderer::draw_mesh(bool materials) {
+    const bool any = materials && std::any_of(primitives_.begin(), primitives_.end(),
+                                              [&](const Primitive& p) { return materials_.find(p.material); });
+    if (!any) {  // one flat colour, as a mesh without materials always looked
+        glUniform1i(s_material_, 0);
+        mesh_.draw();
+        return;
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glUniform1i(s_base_color_, 0);
+    for (const Primitive& p : primitives_) {
+        const GpuMaterial* m = materials_.find(p.material);
+        glUniform1i(s_material_, m ? 1 : 0);  // a primitive without a material keeps the flat colour
+        if (m) {
+            surface_.set(s_factor_, m->factor);
+            glUniform1i(s_textured_, m->texture ? 1 : 0);
+            glBindTexture(GL_TEXTURE_2D, m->texture);
+        }
+        mesh_.draw_range(p.first_index, p.index_count);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glUniform1i(s_material_, 0);  // the widget spheres use the same shader
+    glUniform1i(s_textured_, 0);
+}
 
 void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
                          const DrawOptions& o) {
@@ -46,6 +80,7 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // the shader writes display values (shaders/mesh.frag.glsl)
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     const glm::mat4 view_proj = camera.projection(float(width) / float(height)) * camera.view_matrix();
@@ -71,7 +106,7 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
         glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), o.skin_matrices->data());
     }
     glUniform1i(s_skinned_, skinned ? 1 : 0);
-    mesh_.draw();
+    draw_mesh(o.materials);
     glUniform1i(s_skinned_, 0);
     glDepthMask(GL_TRUE);
 

@@ -5,6 +5,7 @@
 #include "core/rig/rig.h"
 #include "core/widgets/widget_set.h"
 #include "render/camera.h"
+#include "render/gpu_materials.h"
 #include "render/gpu_mesh.h"
 #include "render/line_batch.h"
 #include "render/rig_drawing.h"
@@ -28,6 +29,7 @@ struct DrawOptions {
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
     bool show_grid = true;
+    bool materials = true;     // each primitive's base colour and texture; off: mesh_color
     int selected_widget = -1;
     const WidgetMarks* marks = nullptr;  // low-confidence rings, markers (over the widgets)
     const std::vector<int>* selected_widgets = nullptr;  // a multiple selection, highlighted too
@@ -43,7 +45,9 @@ public:
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-    void set_mesh(const Mesh& mesh);  // upload once per loaded mesh
+    // Upload once per loaded mesh. Returns one line per texture that cannot be shown (its
+    // materials then show their colour factor), for the caller to report once.
+    std::vector<std::string> set_mesh(const Mesh& mesh);
     void set_skin(const SkinWeights& weights) { mesh_.upload_skin(weights); }
     void set_heat(const std::vector<float>& heat) { mesh_.upload_heat(heat); }  // empty: off
     // The mesh as skinned on the CPU (dual quaternions): draw it with skin_matrices unset.
@@ -55,6 +59,7 @@ public:
               const DrawOptions& options);
 
 private:
+    void draw_mesh(bool materials);  // the surface shader in use, its colour and opacity set
     void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
                   const std::vector<ControlLook>* looks);
     void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);
@@ -65,8 +70,11 @@ private:
 
     ShaderProgram surface_, lines_;
     GLint s_view_proj_, s_model_, s_eye_, s_color_, s_skinned_, l_view_proj_;
+    GLint s_material_, s_factor_, s_textured_, s_base_color_;
     GLuint joints_ubo_ = 0;  // 256 mat4, std140, binding point 0
     GpuMesh mesh_, sphere_;
+    GpuMaterials materials_;
+    std::vector<Primitive> primitives_;  // the mesh's index runs, each with its material
     LineBatch batch_;
 };
 

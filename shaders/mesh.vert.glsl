@@ -7,6 +7,7 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in uvec4 a_joints;
 layout(location = 3) in vec4 a_weights;
 layout(location = 4) in float a_heat;  // weight of the selected joint, or -1 for none
+layout(location = 5) in vec2 a_uv;     // glTF TEXCOORD_0: (0,0) at the image's top left
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 uniform bool u_skinned;
@@ -14,6 +15,7 @@ layout(std140) uniform Joints { mat4 u_joints[256]; };
 out vec3 v_normal;
 out vec3 v_world;
 out float v_heat;
+out vec2 v_uv;
 void main() {
     mat4 skin = mat4(1.0);
     if (u_skinned) {
@@ -25,5 +27,6 @@ void main() {
     v_world = world.xyz;
     v_normal = mat3(u_model) * mat3(skin) * a_normal;
     v_heat = a_heat;
+    v_uv = a_uv;
     gl_Position = u_view_proj * world;
 }

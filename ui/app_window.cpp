@@ -146,11 +146,12 @@ void run_loop(GLFWwindow* window, Document& doc) {
 
         view.follow(doc);  // a file opened or an undo made this frame
         view.markers.follow(doc);
-        buffers.sync(doc, renderer);
+        for (const std::string& problem : buffers.sync(doc, renderer)) doc.report(problem, true);  // a texture, once
         const WidgetMarks marks = fit_marks(doc, view);
         DrawOptions draw;
         draw.marks = &marks;
         draw.xray = view.xray(doc);  // each mode its own
+        draw.materials = view.show_materials;
         draw.selected_widget = view.selected_widget;
         const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
         draw.selected_widgets = &widget_selection;

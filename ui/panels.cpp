@@ -68,12 +68,16 @@ void draw_main_menu(Document& doc, ViewState& view) {
         if (ImGui::MenuItem("Export pose...")) view.request_export_pose = true;
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool view_open = ImGui::BeginMenu("View");
+    test_hook_item("menu:View");
+    if (view_open) {
         ImGui::MenuItem("Picker", nullptr, &view.show_picker);
         ImGui::MenuItem("Controls", "H", &view.show_controls);
         ImGui::MenuItem("Hide inactive IK/FK controls", nullptr, &view.hide_inactive);
         ImGui::MenuItem("Grabbing an inactive control switches IK/FK", nullptr, &view.switch_on_grab);
         if (ImGui::MenuItem("X-ray", "X", view.xray(doc))) view.toggle_xray(doc);  // each mode its own
+        ImGui::MenuItem("Materials", nullptr, &view.show_materials);
+        test_hook_item("menu:Materials");
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
         if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
         if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);

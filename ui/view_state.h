@@ -33,6 +33,7 @@ struct ViewState {
     // IK/FK clarity: the inactive side of each limb is dimmed, or hidden; grabbing one of its
     // controls switches the limb (matched). show_controls off shows the posed mesh alone.
     bool hide_inactive = false, switch_on_grab = true, show_controls = true;
+    bool show_materials = true;  // the mesh's base colours and textures; off: one flat grey
     char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
     char pose_name[64] = "pose";  // the pose library's fields
     float pose_blend = 50.0f;     // percent
