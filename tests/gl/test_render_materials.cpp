@@ -13,6 +13,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 using namespace rs;
 
@@ -188,6 +189,44 @@ TEST(RenderMaterials, TexturedXrayAndHeatMap) {
     const Image heat = f.render(renderer);
     const glm::vec3 ramp(0.95f * 255.0f, 0.05f * 255.0f, 0.05f * 255.0f);  // heat_ramp(1)
     EXPECT_LE(off_by(f.pixel(heat, p), f.lit(ramp, p)), 3.0f) << f.pixel(heat, p).r << " " << f.pixel(heat, p).g;
+}
+
+// Skinned, the texture goes with the surface: the quad moved 0.3 to the right by its one joint
+// on the GPU, or by new vertices from the CPU (the dual-quaternion path), shows each texel
+// 0.3 to the right of where it was.
+TEST(RenderMaterials, TheTextureFollowsGpuAndCpuSkinning) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GL tests run under Xvfb (scripts/test.sh starts it)";
+    Fixture f;
+    f.camera.distance *= 1.5f;  // room for the moved quad
+    Mesh mesh;
+    add_quad(mesh, -0.6f, -0.6f, 0.6f, 0.6f, 0);
+    const Image tex = checker();
+    mesh.textures.push_back({"checker", "image/png", bytes_of(encode_png(tex))});
+    mesh.materials.push_back({"textured", glm::vec4(1.0f), 0});
+    SkinWeights weights;
+    weights.bones.assign(mesh.positions.size() * 4, 0);
+    weights.weights.assign(mesh.positions.size() * 4, 0.0f);
+    for (size_t v = 0; v < mesh.positions.size(); ++v) weights.weights[v * 4] = 1.0f;  // all on joint 0
+    SceneRenderer renderer;
+    renderer.set_mesh(mesh);
+    renderer.set_skin(weights);
+    const glm::vec3 move(0.3f, 0.0f, 0.0f);
+    const std::vector<glm::mat4> skin = {glm::translate(glm::mat4(1.0f), move)};
+    f.draw.skin_matrices = &skin;
+    const Image gpu = f.render(renderer);
+    f.draw.skin_matrices = nullptr;
+    std::vector<glm::vec3> moved = mesh.positions;
+    for (glm::vec3& p : moved) p += move;
+    renderer.set_vertices(moved, mesh.normals);
+    const Image cpu = f.render(renderer);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const glm::vec3 p = move + glm::vec3(-0.6f + 1.2f * (x + 0.5f) / 4.0f, 0.6f - 1.2f * (y + 0.5f) / 4.0f, 0.0f);
+            const uint8_t* t = &tex.rgba[(y * 4 + x) * 4];
+            const glm::vec3 want = f.lit(glm::vec3(t[0], t[1], t[2]), p);
+            EXPECT_LE(off_by(f.pixel(gpu, p), want), 5.0f) << "GPU, texel " << x << "," << y;
+            EXPECT_LE(off_by(f.pixel(cpu, p), want), 5.0f) << "CPU, texel " << x << "," << y;
+        }
 }
 
 TEST(RenderMaterials, BadTexturesFallBackToTheirFactorWithOneMessageEach) {
