@@ -8,7 +8,7 @@
 #include "app/command_render.h"
 #include "app/command_weights.h"
 #include "app/command_widgets.h"
-#include "core/base/huge_pages.h"
+#include "core/base/process_tuning.h"
 
 #include <cstdio>
 #include <cstring>
@@ -64,7 +64,7 @@ Exit status: 0 success, 1 bad input, 2 bad usage.
 }  // namespace
 
 int main(int argc, char** argv) {
-    rs::restart_with_huge_pages(argv);
+    rs::restart_tuned(argv);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
         std::fputs(kUsage, stdout);

@@ -1,6 +1,7 @@
 // Automatic weights: the makehuman body subdivided once with OpenMesh's Catmull-Clark
 // (about 53,500 vertices) with its 163-bone skeleton (Blender 3.4 takes 8.9 s on this machine;
 // goal under 1 s), the biped rig's own deform joints on that mesh, and the bundled samples.
+#include "core/base/process_tuning.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
@@ -123,3 +124,13 @@ BENCHMARK(BM_WeightsMakehumanSubdivided163Bones)->Arg(1)->Arg(2)->Unit(benchmark
 BENCHMARK(BM_WeightsMakehumanSubdividedBipedRig)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_WeightsBundledSample, biped, "biped")->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_WeightsBundledSample, quadruped, "quadruped")->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// As the app does (app/main.cpp): huge pages and one OpenMP thread, set before the C
+// libraries start (core/base/process_tuning.h), so the figures are the command's.
+int main(int argc, char** argv) {
+    rs::restart_tuned(argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -26,6 +26,7 @@ public:
     bool wait_frames(int frames = 2, double timeout_s = 30.0);
     int wait_exit(double timeout_s = 30.0);  // exit status, -1 on timeout
     bool running() const { return pid_ > 0; }  // not yet reaped by wait_exit
+    pid_t pid() const { return pid_; }
     const std::vector<std::string>& lines() const { return lines_; }
 
 private:
