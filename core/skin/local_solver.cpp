@@ -19,6 +19,11 @@ struct LocalSolver::Cholmod {
         c.nmethods = 1;
         c.method[0].ordering = CHOLMOD_AMD;
         c.quick_return_if_not_posdef = true;
+        // Supernodes amalgamated twice as far as CHOLMOD's default (4, 16, 48 columns): fewer,
+        // larger BLAS calls; the factor of the makehuman body subdivided once took 127 ms of
+        // CPU with the default and 95 ms so, subdivided twice 860 and 700 ms. The local solves
+        // walk the padding zeros too, which costs them less than that on 2 threads.
+        for (size_t& n : c.nrelax) n *= 2;
     }
     ~Cholmod() {
         if (L) cholmod_free_factor(&L, &c);
