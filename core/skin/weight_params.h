@@ -14,7 +14,7 @@ struct WeightParams {
     // alone, 1 is Blender's.
     float normal_bias = 0.6f;
     // Weights below this fraction of a vertex's total are dropped before renormalising.
-    float prune = 0.01f;
+    float prune = 0.02f;
     // A re-aimed leaf ends where it comes nearer another deform bone's head than its own (an
     // IK foot hung from the root, a toe): it must not run into the flesh that bone moves.
     bool leaf_stops_at_heads = true;
