@@ -17,11 +17,18 @@ OUT=assets/readme
 TMP=$(mktemp -d)
 LOG=$TMP/app.log
 APP_PID=
-cleanup() { [ -n "$APP_PID" ] && kill "$APP_PID" 2>/dev/null; rm -rf "$TMP"; }
+cleanup() {
+  if [ -n "$APP_PID" ]; then kill "$APP_PID" 2>/dev/null || true; fi
+  rm -rf "$TMP"
+}
 trap cleanup EXIT
 fail() {  # the app's output kept for a look
-  [ -f "$LOG" ] && cp "$LOG" /tmp/readme_shots_app.log
-  echo "readme_shots: $* (the app's output: /tmp/readme_shots_app.log)" >&2
+  if [ -s "$LOG" ]; then
+    cp "$LOG" /tmp/readme_shots_app.log
+    echo "readme_shots: $* (the app's output: /tmp/readme_shots_app.log)" >&2
+  else
+    echo "readme_shots: $*" >&2
+  fi
   exit 1
 }
 
@@ -46,8 +53,8 @@ wait_for() {  # PREFIX [SECONDS]: a line of the app's output starting with PREFI
   fail "no '$1' within ${2:-30} s"
 }
 frame() { awk '$1 == "frame" { n = $2 } END { print n + 0 }' "$LOG"; }
-wait_frames() {  # [N]: N more frames drawn, so the input sent so far has been handled
-  local until=$(($(frame) + ${1:-2})) i
+wait_frames() {  # two more frames drawn: the input sent so far has been handled
+  local until=$(($(frame) + 2)) i
   for ((i = 0; i < 300; ++i)); do
     [ "$(frame)" -ge "$until" ] && return 0
     sleep 0.1
