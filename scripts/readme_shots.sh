@@ -92,7 +92,7 @@ drag() {  # X Y DX DY: the left button held over ten moves
   for ((i = 1; i <= 10; ++i)); do move $(($1 + $3 * i / 10)) $(($2 + $4 * i / 10)); done
   xdotool mouseup 1; wait_frames
 }
-type_text() { xdotool type --delay 60 "$1"; wait_frames; }
+type_text() { xdotool type --delay 60 -- "$1"; wait_frames; }
 shot() {  # NAME: F12 with the cursor on empty grid (no hover name), saved as OUT/NAME.png
   move 940 760
   press F12
@@ -161,6 +161,23 @@ app_export() {  # the left foot up 0.1, that pose saved to the library, File > E
   hook button:Export >/dev/null
   shot app_export
 }
+app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both arms turned in the channel box
+  [ -f ../shared/assets/CesiumMan.glb ] || { echo "readme_shots: app_textured needs ../shared/assets (kept as it is)"; return 0; }
+  start_app ../shared/assets/CesiumMan.glb
+  build_rig
+  press x
+  click_hook picker:R_shoulderFk_ctrl
+  wait_for "rigstudio: selected R_shoulderFk_ctrl"
+  click_hook field:RotateZ ctrl
+  type_text 30
+  press Return
+  click_hook picker:L_shoulderFk_ctrl
+  wait_for "rigstudio: selected L_shoulderFk_ctrl"
+  click_hook field:RotateZ ctrl
+  type_text -70
+  press Return
+  shot app_textured
+}
 
 # ---- the command line's pictures ---------------------------------------------------------------
 render() { "$BIN" render "$@"; }
@@ -179,7 +196,7 @@ EOF
   render assets/samples/biped.glb --pose "$TMP/pose.json" --size 700x700 --view persp --out "$OUT/biped_posed.png"
 }
 
-ALL=(app app_fit app_rig app_pose app_export quadruped quadruped_rig biped_posed)
+ALL=(app app_fit app_rig app_pose app_export app_textured quadruped quadruped_rig biped_posed)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"
   "$name"
