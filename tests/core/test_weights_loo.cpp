@@ -38,5 +38,5 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
     EXPECT_GE(below, 11);
-    EXPECT_LT(held / 14.0, 0.40);  // 0.394 today; before the treatments and the choice, 0.451 all-in
+    EXPECT_LT(held / 14.0, 0.40);  // 0.393 today; before the treatments and the choice, 0.451 all-in
 }
