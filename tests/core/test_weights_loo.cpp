@@ -3,7 +3,7 @@
 // tests/support/weight_references.cpp is scored on all of them, each is held out in turn and
 // scored under the setting chosen on the other 13. The defaults must be the setting chosen on
 // all 14, and the held-out figures are asserted (the issue's targets are below Blender's on at
-// least 12 and never 0.05 above; today 11 and 0.055: issue #12 stays open).
+// least 12 and never 0.05 above; today 11 and 0.054: issue #12 stays open).
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
