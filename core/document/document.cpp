@@ -47,6 +47,7 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
         Scene next = open_scene(path, options);
         weights_job_.reset();  // the job reads the old mesh: stop it before it goes
         weights_.reset();
+        paint_ = PaintSession{};
         scene_ = std::move(next);
     } catch (const std::exception& e) {
         report(e.what(), true);  // the current scene stays as it was
@@ -87,6 +88,7 @@ bool Document::save_as(const std::string& path) {
     std::string target = path;
     if (!is_project_path(target)) target += ".rig.json";
     capture_project_pose();
+    capture_project_weights();
     try {
         save_project(scene_.project, target);
     } catch (const std::exception& e) {
@@ -112,6 +114,7 @@ void Document::autosave() {
     try {
         fs::create_directories(fs::path(autosave_path()).parent_path());
         capture_project_pose();
+        capture_project_weights();
         save_project(scene_.project, autosave_path());
         autosaved_ = true;
     } catch (const std::exception& e) {
@@ -234,6 +237,16 @@ void Document::update_checks() {
 }
 
 void Document::undo() {
+    if (paint_mode()) {
+        end_stroke();
+        if (weights_) {
+            if (const WeightsStep* step = paint_.history.undo(*weights_)) {
+                weights_changed();
+                report("Undo: " + step->what);
+            }
+        }
+        return;
+    }
     if (rig_mode()) {
         end_pose_edit();
         if (pose_history_.undo(pose_)) {
@@ -252,6 +265,16 @@ void Document::undo() {
 }
 
 void Document::redo() {
+    if (paint_mode()) {
+        end_stroke();
+        if (weights_) {
+            if (const WeightsStep* step = paint_.history.redo(*weights_)) {
+                weights_changed();
+                report("Redo: " + step->what);
+            }
+        }
+        return;
+    }
     if (rig_mode()) {
         end_pose_edit();
         if (pose_history_.redo(pose_)) {
@@ -274,6 +297,7 @@ void Document::redo() {
 bool Document::build_rig() {
     try {
         RigBuildOutput out = build_scene_rig(scene_);
+        capture_project_weights();  // painted weights carry over to the new build by joint name
         // The pose carries over to the new rig by control names (from the project on first build).
         const NamedPose kept = rig_ ? capture_pose(*rig_, pose_) : scene_.project.pose;
         rig_ = std::move(out.result.rig);
@@ -289,6 +313,11 @@ bool Document::build_rig() {
         checks_ = out.checks;
         heat_joint_ = -1;
         ++revisions_.heat;
+        paint_.stroke_start.reset();
+        paint_.history.clear();
+        paint_.automatic.reset();
+        paint_.locks.locked.clear();
+        paint_.bone_mirror = joint_twins(rig_->skeleton);
         weights_.reset();
         ++revisions_.weights;
         // Until the new weights arrive the skin is the rest mesh (uploaded when skinning on the CPU).
@@ -360,10 +389,7 @@ void Document::poll_weights() {
     WeightsJob::Result r = weights_job_->take();
     weights_job_.reset();
     if (!r.weights) return report("Skin weights: " + r.error, !r.cancelled);
-    weights_ = std::move(r.weights);
-    ++revisions_.weights;
-    pose_changed();
-    ++revisions_.heat;
+    arrive_weights(std::move(*r.weights));
     std::string how;
     for (const PieceReport& p : r.report.pieces)
         how += (how.empty() ? "" : ", ") + p.method + (p.reason.empty() ? "" : " (" + p.reason + ")");

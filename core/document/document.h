@@ -7,6 +7,7 @@
 // that grows when it changes, and a view (the renderer's GPU buffers, the picker's layout, the
 // export window's plan) redoes its work when a revision differs from the one it last used.
 #pragma once
+#include "core/document/document_paint.h"
 #include "core/document/undo_stack.h"
 #include "core/pose/pick_walk.h"
 #include "core/project/scene.h"
@@ -110,6 +111,28 @@ public:
     const std::vector<glm::vec3>& skinned_normals() const { return skinned_normals_; }
     const Revisions& revisions() const { return revisions_; }
 
+    // ---- weight painting (document_paint.cpp) ----
+    // The Paint Weights mode: in rig mode, Ctrl+Z undoes strokes and weight commands (the pose's
+    // undo comes back on leaving it). Everything below needs the rig and its weights.
+    void set_paint_mode(bool on);
+    bool paint_mode() const { return paint_.active && rig_mode(); }
+    bool can_paint() const { return rig_ && weights_.has_value(); }
+    const PaintSurface* paint_surface();  // the brush's surface for the open mesh (built once)
+    void begin_stroke();
+    void paint_dab(const Brush& brush, const Dab& dab);  // live; the stroke is one undo step
+    void end_stroke();
+    void set_joint_locked(int joint, bool locked);
+    bool joint_locked(int joint) const { return paint_.locks.is_locked(joint); }
+    bool smooth_joint_weights(int joint, int iterations = 4, float strength = 0.5f);
+    bool prune_weights(float threshold);
+    bool mirror_weights(bool left_to_right);     // left is +x
+    bool reset_weights();                        // back to the automatic weights
+    bool reheat_joint(int joint, float blend = 1.0f);  // the joint and the joints around it
+    int heaviest_joint(int vertex) const;        // the joint with most weight at a vertex, or -1
+    const std::optional<SkinWeights>& automatic_weights() const { return paint_.automatic; }
+    const std::vector<int>& joint_mirror() const { return paint_.bone_mirror; }
+    std::vector<std::string> joint_names() const;
+
     // ---- posing: the control selection, which pose edits act on ----
     void select_control(int control, SelectMode mode = SelectMode::Replace);  // -1 with Replace clears
     void walk(WalkDirection direction);  // pick-walk from the active control (arrow keys)
@@ -156,6 +179,10 @@ private:
     void capture_project_pose();   // the current pose into the project, by name
     RigPose pose_from_names(const NamedPose& named);  // what of it the rig has (skipped names reported)
     void library_changed();
+    void weights_edited(const SkinWeights& before, const std::string& what);  // one undo step, views told
+    void weights_changed();          // revisions, CPU skin, the project's painted record
+    void capture_project_weights();  // the painted record from weights_ against the automatic ones
+    void arrive_weights(SkinWeights automatic);  // the job's result, with the project's painting over it
 
     Scene scene_;
     bool dirty_ = false, autosaved_ = true;
@@ -179,6 +206,7 @@ private:
     PoseHistory pose_history_;
     std::optional<RigPose> pose_edit_start_;
 
+    PaintSession paint_;
     std::unique_ptr<WeightsJob> weights_job_;
     std::optional<SkinWeights> weights_;
     bool dual_quaternion_ = false;

@@ -2,6 +2,7 @@
 #include "core/document/start_folder.h"
 
 #include "core/project/scene_rig.h"
+#include "core/project/scene_weights.h"
 #include "core/skin/rig_binding.h"
 
 #include <filesystem>
@@ -79,10 +80,10 @@ std::optional<ExportReport> export_document(Document& doc, const ExportChoices& 
     try {
         std::optional<SkinWeights> bound;
         const SkinWeights* weights = ready_weights(doc, choices.options.influences);
-        if (!weights) {  // not ready, or fewer influences than chosen: bind now, on this thread
-            WeightOptions w;
-            w.max_influences = choices.options.influences;
-            bound = bind_skin(doc.scene().mesh, doc.rig()->skeleton, w);
+        if (!weights) {  // not ready, or fewer influences than chosen: bind now, on this thread (painting kept)
+            std::vector<std::string> notes;
+            bound = scene_weights(doc.scene(), *doc.rig(), choices.options.influences, &notes);
+            for (const std::string& n : notes) doc.log("export: " + n);
             weights = &*bound;
         }
         const ExportReport report = export_scene(doc.scene(), *doc.rig(), doc.pose(), *weights, choices.options, choices.path);

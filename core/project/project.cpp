@@ -104,7 +104,10 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
     };
     if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
     if (!p.library.empty()) j["poses"] = library_json(p.library);
-    return j.dump(2) + "\n";
+    std::string text = j.dump(2);
+    // Painted weights go on one line: indented, every number would take a line of its own.
+    if (p.painted) text.insert(text.size() - 2, ",\n  \"painted_weights\": " + painted_weights_json(*p.painted).dump());
+    return text + "\n";
 }
 
 Project project_from_json(const std::string& text, const std::string& file) {
@@ -134,6 +137,7 @@ Project project_from_json(const std::string& text, const std::string& file) {
     p.widgets.rebuild_index();
     if (j.contains("pose")) p.pose = named_pose_from_json(j["pose"], file);
     if (j.contains("poses")) p.library = library_from_json(j["poses"], file);
+    if (j.contains("painted_weights")) p.painted = painted_weights_from_json(j["painted_weights"], file);
     for (const Widget& w : p.widgets.widgets) {
         if (!w.def.parent.empty() && p.widgets.find(w.def.parent) < 0)
             throw InputError(file, "widget '" + w.def.name + "' has parent '" + w.def.parent + "', which does not exist");

@@ -1,12 +1,14 @@
 // A RigStudio project: the inputs of a rig (mesh path, axes, template, every widget, options).
 // The rig itself is rebuilt from these; nothing derived is stored. The current pose and
-// the pose library are kept by control name. Saved as .rig.json.
+// the pose library are kept by control name, and painted weights by joint name. Saved as .rig.json.
 #pragma once
 #include "core/mesh/axes.h"
 #include "core/mesh/mesh.h"
 #include "core/pose/named_pose.h"
+#include "core/project/painted_weights.h"
 #include "core/widgets/widget_set.h"
 
+#include <optional>
 #include <string>
 
 namespace rs {
@@ -23,6 +25,7 @@ struct Project {
     ProjectOptions options;
     NamedPose pose;                    // the current pose of the rig (empty: rest)
     std::vector<LibraryPose> library;  // the pose library
+    std::optional<PaintedWeights> painted;  // weights painted by hand (none: the automatic ones)
 };
 
 // The JSON text of a project saved at `project_path` (the mesh path is made relative to it).
