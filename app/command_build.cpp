@@ -6,6 +6,8 @@
 #include "core/pose/named_pose.h"
 #include "core/project/project.h"
 #include "core/project/scene_rig.h"
+#include "core/project/scene_weights.h"
+#include "core/skin/rig_binding.h"
 #include "core/fit/fit_report_json.h"
 #include "core/rig/build_report.h"
 
@@ -15,9 +17,10 @@
 
 namespace rs {
 
-// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--no-fit] [--save P.rig.json] [--report R.json] [--out OUT.glb]
+// rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--no-fit] [--weights W.json] [--save P.rig.json]
+//   [--report R.json] [--out OUT.glb]
 int command_build(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out"}), {"--no-fit"});
+    const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out", "--weights"}), {"--no-fit"});
     if (args.positional.size() != 1) throw UsageError("build needs one FILE");
     if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
     return run_reporting_errors(args.positional[0], [&] {
@@ -28,6 +31,9 @@ int command_build(const std::vector<std::string>& argv) {
         std::map<std::string, double> timings = out.timings_ms;
         timings["load"] = load_ms;
         for (const GuideIssue& g : out.checks) std::fprintf(stderr, "rigstudio: %s\n", format_guide_issue(g).c_str());
+        // Weights from a file become the project's painted weights (saved, and exported by --out).
+        if (args.has("--weights"))
+            import_weights_file(scene, out.result.rig, bind_skin(scene.mesh, out.result.rig.skeleton), args.get("--weights"));
         if (args.has("--save")) save_project(scene.project, args.get("--save"));
         print_fit_notes(scene.fit);
         if (args.has("--report")) {

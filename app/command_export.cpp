@@ -6,6 +6,7 @@
 #include "core/pose/named_pose.h"
 #include "core/pose/pose_file.h"
 #include "core/project/scene_rig.h"
+#include "core/project/scene_weights.h"
 #include "core/skin/rig_binding.h"
 
 #include <cstdio>
@@ -14,9 +15,9 @@ namespace rs {
 
 ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const ExportOptions& options,
                                 const std::string& out) {
-    WeightOptions weight_options;
-    weight_options.max_influences = options.influences;
-    const SkinWeights weights = bind_skin(scene.mesh, rig.skeleton, weight_options);
+    std::vector<std::string> notes;  // painted weights that could not be kept
+    const SkinWeights weights = scene_weights(scene, rig, options.influences, &notes);
+    for (const std::string& n : notes) std::fprintf(stderr, "rigstudio: %s\n", n.c_str());
     const ExportReport report = export_scene(scene, rig, pose, weights, options, out);
     std::printf("export report for %s:\n", out.c_str());
     for (const std::string& line : export_report_lines(report)) std::printf("  %s\n", line.c_str());
@@ -25,7 +26,7 @@ ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPos
 }
 
 int command_export(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"--pose", "--influences", "--out", "--report"};
+    std::set<std::string> valued = {"--pose", "--influences", "--out", "--report", "--weights"};
     valued.insert(kOpenOptions.begin(), kOpenOptions.end());
     const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations"});
     if (args.positional.size() != 1) throw UsageError("export needs one FILE (a project or a mesh)");
@@ -39,8 +40,9 @@ int command_export(const std::vector<std::string>& argv) {
     options.influences = std::stoi(influences);
     const std::string& input = args.positional[0];
     return run_reporting_errors(input, [&] {
-        const Scene scene = open_scene(input, open_options_from(args));
+        Scene scene = open_scene(input, open_options_from(args));
         const Rig rig = build_scene_rig(scene).result.rig;
+        if (args.has("--weights")) import_weights_file(scene, rig, bind_skin(scene.mesh, rig.skeleton), args.get("--weights"));
         const RigPose pose = args.has("--pose") ? load_pose(rig, args.get("--pose"))
                                                 : resolve_pose(rig, scene.project.pose, input);
         const ExportReport report = export_built_scene(scene, rig, pose, options, args.get("--out"));

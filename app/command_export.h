@@ -10,11 +10,11 @@
 namespace rs {
 
 // rigstudio export PROJECT.rig.json|MESH [--template ..] [--widgets ..] [--front ..] [--up ..]
-//   [--pose POSE.json] [--rest] [--poses-as-animations] [--influences 4|8] [--report REPORT.json]
+//   [--weights WEIGHTS.json] [--pose POSE.json] [--rest] [--poses-as-animations] [--influences 4|8] [--report REPORT.json]
 //   --out OUT.glb|OUT.gltf
 int command_export(const std::vector<std::string>& argv);
 
-// Binds the skin (options.influences), exports `scene` built into `rig` in `pose` to `out` and
+// Binds the skin (options.influences; the project's painted weights over it), exports `scene` built into `rig` in `pose` to `out` and
 // prints the report on stdout. Throws InputError naming the file and the problem. Also used by
 // `rigstudio build --out`.
 ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const ExportOptions& options,

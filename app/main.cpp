@@ -30,13 +30,17 @@ Usage:
       --pose skins the mesh on the GPU into a pose file's pose.
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
-  rigstudio build FILE [--save PROJECT.rig.json] [--report REPORT.json] [--out OUT.glb]
+  rigstudio build FILE [--weights WEIGHTS.json] [--save PROJECT.rig.json] [--report REPORT.json]
+                  [--out OUT.glb]
       Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
-      and into the report); --out exports the rigged character right after.
-  rigstudio export FILE --out OUT.glb|OUT.gltf [--pose POSE.json] [--rest] [--poses-as-animations]
-                   [--influences 4|8] [--report REPORT.json]
+      and into the report); --out exports the rigged character right after. --weights takes
+      the skin weights from a file (the layout `rigstudio weights --out` writes, bones named
+      as the rig's joints) as the project's painted weights.
+  rigstudio export FILE --out OUT.glb|OUT.gltf [--weights WEIGHTS.json] [--pose POSE.json] [--rest]
+                   [--poses-as-animations] [--influences 4|8] [--report REPORT.json]
       Builds the rig and the skin weights and writes a skinned glTF 2.0: the mesh, the deform
-      skeleton in the project's pose (or --pose, or --rest), saved poses as one-key animations,
+      skeleton in the project's pose (or --pose, or --rest), with the project's painted
+      weights (or --weights) over the automatic ones, saved poses as one-key animations,
       and the project in the file's extras (rigstudio FILE.glb reopens it). Prints what travels,
       what stays in RigStudio, and anything an engine would mishandle.
   rigstudio pose FILE --pose POSE.json [--mirror] [--blend PERCENT] [--add-to-library NAME]

@@ -87,6 +87,9 @@ void Document::set_paint_mode(bool on) {
     paint_.active = on;
     ++revisions_.heat;
     if (on && !can_paint()) report("Paint Weights: build the rig and wait for its weights first", true);
+    else if (on) report(std::string("Paint Weights: ") + (heat_joint_ >= 0 ? "painting " + rig_->skeleton.joints[size_t(heat_joint_)].name
+                                                                            : "Shift+click the mesh to pick a joint"));
+    else report("Paint Weights off");
 }
 
 const PaintSurface* Document::paint_surface() {
@@ -123,7 +126,7 @@ void Document::end_stroke() {
     const size_t n = step.vertices.size();
     paint_.history.push(std::move(step));
     weights_changed();
-    show_status("Paint stroke: " + std::to_string(n) + " vertices");
+    report("Paint stroke: " + std::to_string(n) + " vertices changed");
 }
 
 void Document::set_joint_locked(int joint, bool locked) {
