@@ -163,7 +163,9 @@ void run_loop(GLFWwindow* window, Document& doc) {
             input.manipulator.overlay(doc, view.camera, height, overlay);
             draw.overlay = &overlay;
             hook_manipulator(doc, view.camera, input.manipulator, width, height);
-            if (doc.weights() && !doc.dual_quaternion()) draw.skin_matrices = &doc.skin_matrices();  // GPU LBS
+            const bool rest_view = doc.paint_mode() && view.paint.show_rest;  // V in Paint Weights
+            if (doc.weights() && !doc.dual_quaternion() && !rest_view) draw.skin_matrices = &doc.skin_matrices();  // GPU LBS
+            view.paint.draw_cursor(doc, view.camera, width, height);
         }
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);
         ImGui::Render();

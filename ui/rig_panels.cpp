@@ -203,11 +203,16 @@ void draw_rig_side_panel(Document& doc, ViewState& view, ThumbnailTextures& thum
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - kRigPanelWidth, vp->WorkPos.y));
     ImGui::SetNextWindowSize(ImVec2(kRigPanelWidth, vp->WorkSize.y - 26.0f));
     ImGui::Begin("Channels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    bool painting = doc.paint_mode();
     ImGui::BeginChild("channelbox", ImVec2(0, ImGui::GetContentRegionAvail().y * 0.55f));
     draw_channel_box(doc);
     ImGui::EndChild();
     ImGui::Separator();
-    draw_pose_library(doc, view, thumbnails);
+    // Paint Weights takes the pose library's place; the channel box stays, so the pose stays live.
+    if (ImGui::Checkbox("Paint Weights (P)", &painting)) doc.set_paint_mode(painting);
+    test_hook_item("button:PaintWeights");
+    if (doc.paint_mode()) view.paint.draw_panel(doc);
+    else draw_pose_library(doc, view, thumbnails);
     ImGui::End();
 }
 

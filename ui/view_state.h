@@ -6,6 +6,7 @@
 #include "render/camera.h"
 #include "ui/export_panel.h"
 #include "ui/marker_mode.h"
+#include "ui/paint_mode.h"
 #include "ui/picker_layout.h"
 
 #include <optional>
@@ -30,6 +31,7 @@ struct ViewState {
     bool show_picker = true;
     bool show_confidence = true;  // amber rings on the widgets the fit is least sure of
     MarkerMode markers;           // the Markers mode (ui/fit_panel.h)
+    PaintMode paint;              // the Paint Weights mode's brush and view (ui/paint_mode.h)
     // IK/FK clarity: the inactive side of each limb is dimmed, or hidden; grabbing one of its
     // controls switches the limb (matched). show_controls off shows the posed mesh alone.
     bool hide_inactive = false, switch_on_grab = true, show_controls = true;

@@ -19,7 +19,7 @@ void ViewportInput::update(Document& doc, ViewState& view, int width, int height
     width_ = width;
     height_ = height;
     if (doc.rig_mode()) transform_.finish(doc, true);
-    if (!io.WantCaptureMouse || drag_ != Drag::None) handle_mouse(doc, view, width, height);
+    if (!io.WantCaptureMouse || drag_ != Drag::None || view.paint.stroking()) handle_mouse(doc, view, width, height);
     if (!io.WantTextInput) handle_keys(doc, view);
     draw_box();
 }
@@ -32,6 +32,7 @@ void ViewportInput::handle_mouse(Document& doc, ViewState& view, int width, int 
     const Scene& scene = doc.scene();
     Camera& camera = view.camera;
     if (drag_ == Drag::None && !doc.rig_mode() && view.markers.handle_mouse(doc, camera, mouse, width, height)) return;
+    if (drag_ == Drag::None && doc.paint_mode() && view.paint.handle_mouse(doc, camera, mouse, width, height)) return;
 
     if (drag_ == Drag::None && transform_.active()) {  // R / S: the cursor turns or scales, a click ends
         if (delta != glm::vec2(0.0f)) transform_.update(doc, mouse);
@@ -215,6 +216,8 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
     if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_KP_5)) view.set_view(View::Persp, doc);
     if (pressed(GLFW_KEY_X)) view.toggle_xray(doc);  // posing and fitting each keep their own
     if (doc.rig_mode()) {
+        if (pressed(GLFW_KEY_P)) doc.set_paint_mode(!doc.paint_mode());  // Paint Weights (ui/paint_mode.h)
+        if (doc.paint_mode()) view.paint.handle_keys(doc);
         handle_rig_keys(doc);
         if (pressed(GLFW_KEY_H)) {  // the posed mesh alone, and back
             view.show_controls = !view.show_controls;
