@@ -127,23 +127,24 @@ void PaintMode::draw_panel(Document& doc) {
     const char* tools[] = {"Add", "Subtract", "Replace", "Smooth", "Blur joints"};
     int tool = int(brush.tool);
     for (int i = 0; i < 5; ++i) {
-        if (i) ImGui::SameLine();
+        if (i % 3) ImGui::SameLine();  // three a row: the panel is narrow
         if (ImGui::RadioButton(tools[i], tool == i)) brush.tool = BrushTool(i);
         test_hook_item(std::string("paint-tool:") + tools[i]);
     }
-    ImGui::SliderFloat("Radius (px, [ ])", &radius_pixels, 4.0f, 400.0f, "%.0f");
+    ImGui::SliderFloat("Radius px", &radius_pixels, 4.0f, 400.0f, "%.0f");
     ImGui::SliderFloat("Strength", &brush.strength, 0.0f, 1.0f, "%.2f");
     if (brush.tool == BrushTool::Replace) ImGui::SliderFloat("Value", &brush.value, 0.0f, 1.0f, "%.2f");
     const char* falloffs[] = {"Smooth", "Linear", "Constant"};
     int falloff = int(brush.falloff);
     if (ImGui::Combo("Falloff", &falloff, falloffs, 3)) brush.falloff = Falloff(falloff);
-    ImGui::Checkbox("Front faces only", &front_only);
+    ImGui::Checkbox("Front only", &front_only);
     ImGui::SameLine();
     ImGui::Checkbox("X-mirror", &brush.x_mirror);
-    ImGui::Checkbox("Rest pose (V)", &show_rest);
+    ImGui::SameLine();
+    ImGui::Checkbox("Rest (V)", &show_rest);
     if (joint >= 0) {
         bool locked = doc.joint_locked(joint);
-        if (ImGui::Checkbox("Lock this joint's weights", &locked)) doc.set_joint_locked(joint, locked);
+        if (ImGui::Checkbox("Lock the joint", &locked)) doc.set_joint_locked(joint, locked);
     }
     ImGui::Separator();
     if (ImGui::Button("Smooth joint")) doc.smooth_joint_weights(joint);
@@ -151,7 +152,7 @@ void PaintMode::draw_panel(Document& doc) {
     ImGui::SameLine();
     if (ImGui::Button("Re-heat joint")) doc.reheat_joint(joint, reheat_blend);
     test_hook_item("button:ReheatJoint");
-    ImGui::SliderFloat("Re-heat blend", &reheat_blend, 0.0f, 1.0f, "%.2f");
+    ImGui::SliderFloat("Blend", &reheat_blend, 0.0f, 1.0f, "%.2f");
     if (ImGui::Button("Mirror L -> R")) doc.mirror_weights(true);
     ImGui::SameLine();
     if (ImGui::Button("Mirror R -> L")) doc.mirror_weights(false);

@@ -204,7 +204,7 @@ void draw_rig_side_panel(Document& doc, ViewState& view, ThumbnailTextures& thum
     ImGui::SetNextWindowSize(ImVec2(kRigPanelWidth, vp->WorkSize.y - 26.0f));
     ImGui::Begin("Channels", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     bool painting = doc.paint_mode();
-    ImGui::BeginChild("channelbox", ImVec2(0, ImGui::GetContentRegionAvail().y * 0.55f));
+    ImGui::BeginChild("channelbox", ImVec2(0, ImGui::GetContentRegionAvail().y * (doc.paint_mode() ? 0.35f : 0.55f)));
     draw_channel_box(doc);
     ImGui::EndChild();
     ImGui::Separator();
