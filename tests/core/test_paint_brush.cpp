@@ -9,6 +9,7 @@
 #include "core/project/scene.h"
 #include "core/skin/paint_brush.h"
 #include "core/skin/paint_commands.h"
+#include "core/skin/paint_pick.h"
 #include "support/test_support.h"
 #include "support/weight_meshes.h"
 
@@ -418,4 +419,20 @@ TEST(WeightsHistory, UndoRestoresEveryValueExactlyAndRedoReapplies) {
     ASSERT_NE(h.redo(w), nullptr);
     EXPECT_EQ(w.weights, after.weights);
     EXPECT_EQ(h.redo(w), nullptr);
+}
+
+TEST(PaintPick, TheNearestTriangleUnderTheRayAndItsPointOnTheRestMesh) {
+    const Mesh m = test::box(glm::vec3(0.5f));
+    const Ray ray{glm::vec3(0.3f, 0.35f, 5.0f), glm::vec3(0.0f, 0.0f, -1.0f)};
+    const auto hit = pick_surface(m.positions, m.indices, ray);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_NEAR(hit->t, 4.5f, 1e-5f);  // the front face (z = 0.5), not the back one
+    EXPECT_NEAR(glm::length(hit->point - glm::vec3(0.3f, 0.35f, 0.5f)), 0.0f, 1e-5f);
+    EXPECT_NEAR(hit->normal.z, 1.0f, 1e-6f);  // facing the ray's origin
+    std::vector<glm::vec3> moved = m.positions;  // the same triangle elsewhere: the point follows
+    for (glm::vec3& p : moved) p += glm::vec3(2.0f, 0.0f, 0.0f);
+    EXPECT_NEAR(glm::length(point_on(*hit, moved, m.indices) - glm::vec3(2.3f, 0.35f, 0.5f)), 0.0f, 1e-5f);
+    const uint32_t corner = nearest_corner(*hit, m.indices);
+    EXPECT_EQ(m.positions[corner], glm::vec3(0.5f, 0.5f, 0.5f));  // its largest barycentric: the (+, +) corner
+    EXPECT_FALSE(pick_surface(m.positions, m.indices, Ray{glm::vec3(3.0f, 0.0f, 5.0f), glm::vec3(0.0f, 0.0f, -1.0f)}).has_value());
 }
