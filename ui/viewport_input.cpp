@@ -121,7 +121,7 @@ void ViewportInput::click_widgets(Document& doc, ViewState& view, glm::vec2 mous
 // The name of the widget or control under the cursor, as a tooltip.
 void ViewportInput::show_hover_name(const Document& doc, const ViewState& view, glm::vec2 mouse, int width, int height) const {
     if (doc.rig_mode()) {
-        if (manipulator.hot_axis >= 0) return;
+        if (manipulator.hot_axis >= 0 || doc.paint_mode()) return;  // painting: the brush circle alone
         const std::vector<ControlLook> looks = control_looks(doc, view);
         const int c = pick_control(*doc.rig(), doc.rig_state(), view.camera, mouse, width, height, 8.0f, &looks);
         if (c >= 0) ImGui::SetTooltip("%s", doc.rig()->controls[c].name.c_str());
