@@ -28,6 +28,7 @@ find_package(OpenMesh REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(assimp 5.2 REQUIRED)  # FBX, Collada, 3DS, .x, .blend (core/io/assimp_load.cpp)
 find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 find_package(Threads REQUIRED)
@@ -71,6 +72,7 @@ target_compile_definitions(rs_core PUBLIC
   RIGSTUDIO_ASSET_DIR="${RIGSTUDIO_ASSET_DIR}")
 target_link_libraries(rs_core PUBLIC glm::glm OpenMeshCore OpenMeshTools Eigen3::Eigen
   tinygltf nlohmann_json::nlohmann_json Threads::Threads stb)
+target_link_libraries(rs_core PRIVATE assimp::assimp)
 
 # ---- shaders are compiled into the binary so it runs from anywhere ----------------------
 file(GLOB SHADER_FILES CONFIGURE_DEPENDS shaders/*.glsl)

@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(cmake g++ make pkg-config
   libglfw3-dev libimgui-dev libstb-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenmesh-dev libeigen3-dev libgtest-dev libbenchmark-dev
+  libassimp-dev
   xvfb xauth libgl1-mesa-dri xdotool)
 
 missing=()

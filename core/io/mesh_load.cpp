@@ -1,4 +1,5 @@
 #include "core/io/mesh_load.h"
+#include "core/io/assimp_load.h"
 #include "core/io/gltf_load.h"
 #include "core/io/obj_load.h"
 #include "core/io/off_load.h"
@@ -26,12 +27,17 @@ std::string lower_extension(const std::string& path) {
 // Larger than any character mesh; refused before reading, so a file cannot exhaust memory.
 constexpr uintmax_t kMaxMeshFileBytes = uintmax_t(1) << 30;
 
-Mesh read_by_extension(const std::string& path, const std::string& ext) {
+bool default_axes(const Axes& axes) { return axes.front == "+Z" && axes.up == "+Y"; }
+
+Mesh read_by_extension(const std::string& path, const std::string& ext, const Axes& axes) {
     std::error_code ec;
     const uintmax_t size = std::filesystem::file_size(path, ec);
     if (ec) throw InputError(path, "cannot read the file (" + ec.message() + ")");
     if (size > kMaxMeshFileBytes) throw InputError(path, "the file is larger than 1 GiB");
     if (ext == ".gltf" || ext == ".glb") return read_gltf(path);
+    if (size == 0) throw InputError(path, "the file is empty");
+    // --front or --up replace the axes the file declares (FBX, Collada); by default they decide.
+    if (is_assimp_extension(ext)) return read_assimp(path, default_axes(axes));
     const std::string bytes = read_text_file(path);
     if (bytes.empty()) throw InputError(path, "the file is empty");
     if (ext == ".obj") return read_obj(bytes, path);
@@ -49,7 +55,8 @@ void apply_rotation(Mesh& mesh, const glm::mat3& r) {
 
 bool is_mesh_extension(const std::string& path) {
     const std::string ext = lower_extension(path);
-    return ext == ".gltf" || ext == ".glb" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+    return ext == ".gltf" || ext == ".glb" || ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl" ||
+           is_assimp_extension(ext);
 }
 
 void validate_mesh(const Mesh& mesh, const std::string& path) {
@@ -74,7 +81,7 @@ Mesh load_mesh(const std::string& path, const Axes& axes) {
     if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a mesh file");
     if (!is_mesh_extension(path))
         throw InputError(path, "unknown file type '" + lower_extension(path) +
-                                   "' (RigStudio reads .glb, .gltf, .obj, .ply, .off and .stl)");
+                                   "' (RigStudio reads .glb, .gltf, .obj, .ply, .off, .stl, .fbx, .dae, .3ds, .x and .blend)");
     glm::mat3 rotation;
     try {
         rotation = axes_to_canonical(axes);
@@ -82,7 +89,7 @@ Mesh load_mesh(const std::string& path, const Axes& axes) {
         throw InputError(path, e.what());
     }
     const std::string ext = lower_extension(path);
-    Mesh mesh = read_by_extension(path, ext);
+    Mesh mesh = read_by_extension(path, ext, axes);
     mesh.source = path;
     validate_mesh(mesh, path);
     if (mesh.normals.size() != mesh.positions.size()) compute_normals(mesh);

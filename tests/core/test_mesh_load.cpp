@@ -173,8 +173,8 @@ TEST(MeshLoad, BadInputGivesOneLineErrorsNamingTheFile) {
     const std::string missing = dir + "/missing.glb";
     EXPECT_NE(expect_load_error(missing).find("missing.glb: no such file"), std::string::npos);
 
-    test::write_file(dir + "/char.fbx", "binary");
-    EXPECT_NE(expect_load_error(dir + "/char.fbx").find("unknown file type '.fbx'"), std::string::npos);
+    test::write_file(dir + "/char.c4d", "binary");
+    EXPECT_NE(expect_load_error(dir + "/char.c4d").find("unknown file type '.c4d'"), std::string::npos);
 
     test::write_file(dir + "/corrupt.glb", "glTF garbage that is not a binary glTF");
     EXPECT_NE(expect_load_error(dir + "/corrupt.glb").find("corrupt.glb: not a readable glTF"), std::string::npos);

@@ -1,0 +1,198 @@
+// FBX, Collada and the other Assimp formats (core/io/assimp_load.h): units and axes from the
+// file's own metadata, --up/--front replacing them, vertex order, UVs, materials, textures, bad
+// files; and the characters of ../shared/assets/exchange/ against the .glb they were made from.
+#include "core/base/input_error.h"
+#include "core/io/mesh_load.h"
+#include "core/project/scene.h"
+#include "core/project/scene_rig.h"
+#include "support/exchange_samples.h"
+#include "support/test_support.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <limits>
+
+using namespace rs;
+
+namespace {
+
+// The hand-written quad's corners in the file, its node's translation added.
+const glm::vec3 kQuad[4] = {{0, 0, 5}, {10, 0, 5}, {10, 0, 25}, {0, 0, 25}};
+
+std::string written(const std::string& name, const std::string& bytes) {
+    const std::string path = test::temp_dir() + "/" + name;
+    test::write_file(path, bytes);
+    return path;
+}
+
+void expect_positions(const Mesh& mesh, const glm::mat3& file_to_rs) {
+    ASSERT_EQ(mesh.vertex_count(), 4u);  // one per corner, in the file's order
+    for (int v = 0; v < 4; ++v)
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(mesh.positions[v][k], (file_to_rs * kQuad[v])[k], 1e-6f) << "vertex " << v;
+}
+
+std::string refusal(const std::string& path, const Axes& axes = {}) {
+    try {
+        load_mesh(path, axes);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        EXPECT_EQ(what.rfind(path + ": ", 0), 0u) << what;
+        return what.substr(path.size() + 2);
+    }
+    ADD_FAILURE() << "no error for " << path;
+    return "";
+}
+
+// Rows as glm wants them: the matrix whose rows are a, b, c.
+glm::mat3 rows(glm::vec3 a, glm::vec3 b, glm::vec3 c) { return glm::transpose(glm::mat3(a, b, c)); }
+
+}  // namespace
+
+TEST(AssimpLoad, FbxUnitAndAxesComeFromItsGlobalSettings) {
+    // 3ds Max's frame: Z up, facing -Y, in inches (2.54 cm per unit).
+    test::FbxGlobals max{2.54, 2, 1, 1, -1, 0, 1};
+    const Mesh mesh = load_mesh(written("max.fbx", test::fbx_quad(max)));
+    expect_positions(mesh, 0.0254f * rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}));  // (x, z, -y) in metres
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+    ASSERT_EQ(mesh.normals.size(), 4u);  // none in the file: computed, facing the file's -Y, now -Z
+    EXPECT_NEAR(std::fabs(mesh.normals[0].z), 1.0f, 1e-5f);
+    ASSERT_EQ(mesh.uvs.size(), 4u);  // the file's (u, v) with v flipped to glTF's top-left origin
+    EXPECT_EQ(mesh.uvs[1], glm::vec2(1.0f, 1.0f));
+    EXPECT_EQ(mesh.uvs[2], glm::vec2(1.0f, 0.0f));
+    ASSERT_EQ(mesh.materials.size(), 1u);
+    EXPECT_EQ(mesh.materials[0].name, "red");
+    EXPECT_EQ(mesh.materials[0].base_color, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+    ASSERT_EQ(mesh.primitives.size(), 1u);
+    EXPECT_EQ(mesh.primitives[0].material, 0);
+
+    // Maya's and Blender's export frame (Y up, facing +Z) in metres: the file as it is.
+    const Mesh metres = load_mesh(written("y.fbx", test::fbx_quad({100.0})));
+    expect_positions(metres, glm::mat3(1.0f));
+}
+
+TEST(AssimpLoad, UpAndFrontReplaceTheFilesAxesButNotItsUnit) {
+    const std::string path = written("max.fbx", test::fbx_quad({2.54, 2, 1, 1, -1, 0, 1}));
+    // Saying what the file says gives the same as the file.
+    expect_positions(load_mesh(path, Axes{"-Y", "+Z"}), 0.0254f * rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}));
+    // Saying it faces -Z, Y up: the file's raw axes turned half round Y, still in inches.
+    expect_positions(load_mesh(path, Axes{"-Z", "+Y"}), 0.0254f * rows({-1, 0, 0}, {0, 1, 0}, {0, 0, -1}));
+}
+
+TEST(AssimpLoad, ColladaUnitAndUpAxisAndItsTextureBesideIt) {
+    const std::string dir = test::temp_dir();
+    const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + "a tiny image, kept encoded";
+    test::write_file(dir + "/skin.png", png);
+    test::write_file(dir + "/quad.dae", test::collada_quad("0.01", "Z_UP", "skin.png"));
+    const Mesh mesh = load_mesh(dir + "/quad.dae");
+    const glm::mat3 z_up_cm = 0.01f * rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0});
+    expect_positions(mesh, z_up_cm);
+    ASSERT_EQ(mesh.uvs.size(), 4u);
+    EXPECT_EQ(mesh.uvs[0], glm::vec2(0.0f, 1.0f));
+    EXPECT_EQ(mesh.uvs[2], glm::vec2(1.0f, 0.0f));
+    ASSERT_EQ(mesh.materials.size(), 1u);
+    EXPECT_EQ(mesh.materials[0].name, "red");
+    ASSERT_EQ(mesh.textures.size(), 1u);
+    EXPECT_EQ(mesh.materials[0].base_color_texture, 0);
+    EXPECT_EQ(mesh.textures[0].mime_type, "image/png");
+    EXPECT_EQ(std::string(mesh.textures[0].encoded.begin(), mesh.textures[0].encoded.end()), png);
+    // --front/--up replace <up_axis> (not <unit>): the file's own words give the same.
+    expect_positions(load_mesh(dir + "/quad.dae", Axes{"-Y", "+Z"}), z_up_cm);
+    // A Y-up file in metres is taken as it is; its red diffuse is the base colour.
+    const Mesh y_up = load_mesh(written("y.dae", test::collada_quad("1", "Y_UP")));
+    expect_positions(y_up, glm::mat3(1.0f));
+    ASSERT_EQ(y_up.materials.size(), 1u);
+    EXPECT_EQ(y_up.materials[0].base_color, glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(y_up.materials[0].base_color_texture, -1);
+}
+
+TEST(AssimpLoad, BadFilesNameTheFileWithAssimpsReason) {
+    const std::string fbx = test::fbx_quad({});
+    // Cut mid-file: Assimp's own words come in parentheses after what was not readable.
+    const std::string cut = refusal(written("cut.fbx", fbx.substr(0, fbx.find("PolygonVertexIndex"))));
+    EXPECT_EQ(cut.rfind("not a readable FBX file (", 0), 0u) << cut;
+    EXPECT_GT(cut.size(), std::string("not a readable FBX file ()").size()) << cut;
+    const std::string dae = refusal(written("bad.dae", "<COLLADA><library_geometries><geometry"));
+    EXPECT_EQ(dae.rfind("not a readable Collada file (", 0), 0u) << dae;
+    EXPECT_EQ(refusal(written("empty.fbx", "")), "the file is empty");
+    // Metadata that makes no frame.
+    EXPECT_EQ(refusal(written("unit.fbx", test::fbx_quad({-1.0}))), "UnitScaleFactor is -1.000000, not a positive number of centimetres");
+    EXPECT_EQ(refusal(written("axes.fbx", test::fbx_quad({100.0, 1, 1, 1, 1}))),
+              "the file's UpAxis, FrontAxis and CoordAxis are not three different axes");
+    EXPECT_EQ(refusal(written("axis.fbx", test::fbx_quad({100.0, 3}))), "UpAxis is 3.000000, not 0, 1 or 2 (X, Y or Z)");
+    // A scene with no mesh at all.
+    std::string no_mesh = fbx;
+    no_mesh.replace(no_mesh.find("\tC: \"OO\",2000,0"), 16, "");
+    EXPECT_EQ(refusal(written("nomesh.fbx", no_mesh)), "the file has no vertices");
+}
+
+// ---- the shared characters in FBX and Collada against their .glb ----------------------------
+
+namespace {
+
+// Per point of `a`, the distance to the nearest point of `b` (searched within `radius` in x, over
+// b sorted by x); infinity when none is that close. The largest such distance.
+float farthest_from(const std::vector<glm::vec3>& a, std::vector<glm::vec3> b, float radius) {
+    std::sort(b.begin(), b.end(), [](const glm::vec3& p, const glm::vec3& q) { return p.x < q.x; });
+    float worst = 0.0f;
+    for (const glm::vec3& p : a) {
+        float best = std::numeric_limits<float>::infinity();
+        auto it = std::lower_bound(b.begin(), b.end(), p.x - radius, [](const glm::vec3& q, float x) { return q.x < x; });
+        for (; it != b.end() && it->x <= p.x + radius; ++it) best = std::min(best, glm::distance(p, *it));
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+const char* kExchange[] = {"CesiumMan", "Fox", "Quaternius_Wolf", "Quaternius_ModularMen_Casual"};
+
+}  // namespace
+
+TEST(AssimpExchange, EveryVertexSitsOnTheGlbsSurface) {
+    RS_REQUIRE_SHARED_ASSET(probe, "exchange/CesiumMan.fbx");
+    for (const char* name : kExchange) {
+        const Mesh glb = load_mesh(test::shared_asset(std::string(name) + ".glb"));
+        const float height = compute_bounds(glb).size().y;
+        for (const char* ext : {".fbx", ".dae"}) {
+            SCOPED_TRACE(std::string(name) + ext);
+            const Mesh mesh = load_mesh(test::shared_asset(std::string("exchange/") + name + ext));
+            EXPECT_EQ(mesh.triangle_count(), glb.triangle_count());
+            EXPECT_EQ(mesh.vertex_count(), 3 * glb.triangle_count());  // one vertex per corner, nothing joined
+            EXPECT_EQ(mesh.normals.size(), mesh.vertex_count());
+            const float off = farthest_from(mesh.positions, glb.positions, 1e-3f * height) / height;
+            const float missed = farthest_from(glb.positions, mesh.positions, 1e-3f * height) / height;  // nothing left out
+            EXPECT_LE(off, 1e-4f);
+            EXPECT_LE(missed, 1e-4f);
+            std::printf("%s%s: farthest vertex %.2g of the height from the .glb's, farthest .glb vertex %.2g\n", name, ext, off, missed);
+            EXPECT_EQ(mesh.materials.size(), glb.materials.size());
+        }
+    }
+}
+
+TEST(AssimpExchange, FittedWidgetsAndTheBuiltRigMatchTheGlbs) {
+    RS_REQUIRE_SHARED_ASSET(probe, "exchange/CesiumMan.fbx");
+    for (const char* name : kExchange) {
+        const Scene glb = open_scene(test::shared_asset(std::string(name) + ".glb"));
+        const Rig glb_rig = build_scene_rig(glb).result.rig;
+        const float tol = 1e-3f * glb.bounds.size().y;
+        for (const char* ext : {".fbx", ".dae"}) {
+            SCOPED_TRACE(std::string(name) + ext);
+            const Scene scene = open_scene(test::shared_asset(std::string("exchange/") + name + ext));
+            EXPECT_EQ(scene.project.template_name, glb.project.template_name);
+            ASSERT_EQ(scene.project.widgets.widgets.size(), glb.project.widgets.widgets.size());
+            float widget_worst = 0.0f;
+            for (size_t w = 0; w < glb.project.widgets.widgets.size(); ++w)
+                widget_worst = std::max(widget_worst, glm::distance(scene.project.widgets.widgets[w].position, glb.project.widgets.widgets[w].position));
+            EXPECT_LE(widget_worst, tol);
+            const Rig rig = build_scene_rig(scene).result.rig;
+            ASSERT_EQ(rig.skeleton.joints.size(), glb_rig.skeleton.joints.size());
+            float joint_worst = 0.0f;
+            for (size_t j = 0; j < rig.skeleton.joints.size(); ++j)
+                joint_worst = std::max(joint_worst, glm::distance(rig.skeleton.joints[j].position(), glb_rig.skeleton.joints[j].position()));
+            EXPECT_LE(joint_worst, tol);
+            std::printf("%s%s: widgets within %.2g of the height of the .glb's, joints within %.2g\n", name, ext,
+                        widget_worst / glb.bounds.size().y, joint_worst / glb.bounds.size().y);
+        }
+    }
+}
