@@ -5,7 +5,9 @@
 #include "core/io/assimp_load.h"
 
 #include "core/base/input_error.h"
+#include "core/base/atomic_write.h"
 #include "core/io/assimp_frame.h"
+#include "core/io/assimp_precheck.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -35,9 +37,13 @@ struct Format {
 };
 constexpr Format kFormats[] = {{".fbx", "FBX"}, {".dae", "Collada"}, {".3ds", "3DS"}, {".x", "DirectX"}, {".blend", "Blender"}};
 
-std::string format_name(const std::string& path) {
+std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+std::string format_name(const std::string& ext) {
     for (const Format& f : kFormats)
         if (ext == f.ext) return f.name;
     return "mesh";
@@ -212,10 +218,15 @@ Mesh read_assimp(const std::string& path, bool file_axes) {
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);   // a skeleton is not a surface
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !file_axes);
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene =
-        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    const std::string ext = lower_extension(path);
+    const std::string bytes = read_text_file(path);
+    precheck_for_assimp(bytes, ext, path);
+    // From memory: the file is read once, and nothing beside it is opened by Assimp.
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                                       aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure,
+                                                       ext.c_str() + 1);
     if (!scene || !scene->mRootNode)
-        throw InputError(path, "not a readable " + format_name(path) + " file (" + one_line_reason(importer.GetErrorString()) + ")");
+        throw InputError(path, "not a readable " + format_name(ext) + " file (" + one_line_reason(importer.GetErrorString()) + ")");
     AssimpReader reader{*scene, path, file_frame(scene->mMetaData, file_axes, path), {}};
     reader.read_materials();
     reader.visit(scene->mRootNode, glm::mat4(1.0f), 0);

@@ -6,6 +6,7 @@
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "support/exchange_samples.h"
+#include "support/fbx_binary.h"
 #include "support/test_support.h"
 
 #include <algorithm>
@@ -72,6 +73,16 @@ TEST(AssimpLoad, FbxUnitAndAxesComeFromItsGlobalSettings) {
     expect_positions(metres, glm::mat3(1.0f));
 }
 
+TEST(AssimpLoad, BinaryFbxReadsAsTheAscii) {
+    const Mesh mesh = load_mesh(written("max_bin.fbx", test::fbx_quad_binary({2.54, 2, 1, 1, -1, 0, 1})));
+    expect_positions(mesh, 0.0254f * rows({1, 0, 0}, {0, 0, 1}, {0, -1, 0}));
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+    // Cut inside a record: Assimp's tokenizer names the offset, after the file's name.
+    const std::string bin = test::fbx_quad_binary({});
+    const std::string cut = refusal(written("cut_bin.fbx", bin.substr(0, bin.size() / 2)));
+    EXPECT_EQ(cut.rfind("not a readable FBX file (FBX-", 0), 0u) << cut;
+}
+
 TEST(AssimpLoad, UpAndFrontReplaceTheFilesAxesButNotItsUnit) {
     const std::string path = written("max.fbx", test::fbx_quad({2.54, 2, 1, 1, -1, 0, 1}));
     // Saying what the file says gives the same as the file.
@@ -125,6 +136,62 @@ TEST(AssimpLoad, BadFilesNameTheFileWithAssimpsReason) {
     std::string no_mesh = fbx;
     no_mesh.replace(no_mesh.find("\tC: \"OO\",2000,0"), 16, "");
     EXPECT_EQ(refusal(written("nomesh.fbx", no_mesh)), "the file has no vertices");
+}
+
+// Assimp 5.2 overflows its stack on deep nesting and loops forever on a <p> list that is not all
+// integers (core/io/assimp_precheck.h): such files are refused before it reads them.
+TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
+    const int deep = 100000;
+    std::string scopes = "; FBX 7.4.0 project file\n";
+    for (int i = 0; i < deep; ++i) scopes += "A: {\n";
+    EXPECT_EQ(refusal(written("deep.fbx", scopes)), "scopes nested deeper than 256 levels");
+    // Binary: each record holds the next; every end offset is the file's end.
+    std::string records = std::string("Kaydara FBX Binary  \0\x1a\0", 23) + test::FbxNode::raw(uint32_t(7400));
+    const size_t end = records.size() + size_t(deep) * 14;
+    for (int i = 0; i < deep; ++i)
+        records += test::FbxNode::raw(uint32_t(end)) + test::FbxNode::raw(uint32_t(0)) + test::FbxNode::raw(uint32_t(0)) + "\x01" + "A";
+    EXPECT_EQ(refusal(written("deep_bin.fbx", records)), "records nested deeper than 256 levels");
+    std::string nodes = test::collada_quad("1", "Y_UP");
+    std::string nested;
+    for (int i = 0; i < deep; ++i) nested += "<node>";
+    nodes.insert(nodes.find("<node id="), nested);
+    EXPECT_EQ(refusal(written("deep.dae", nodes)), "XML elements nested deeper than 256 levels");
+    // Found by the fuzzer (seed 16, case 788): an index written as a float.
+    std::string hang = test::collada_quad("0.01", "Z_UP");
+    hang.replace(hang.find("<p>0 0 1"), 8, "<p>0 0 1e300");
+    EXPECT_EQ(refusal(written("hang.dae", hang)), "not a readable Collada file (<p> list 1 holds 'e', not an index)");
+    // The node tree: an FBX chain of Models (each the child of the one before), a Collada cycle.
+    std::string chain = test::fbx_quad({});
+    std::string models, links;
+    for (int i = 0; i < 2001; ++i) {
+        models += "\tModel: " + std::to_string(10000 + i) + ", \"Model::m\", \"Null\" {\n\t}\n";
+        links += "\tC: \"OO\"," + std::to_string(10000 + i) + "," + std::to_string(i ? 9999 + i : 0) + "\n";
+    }
+    chain.insert(chain.find("Objects:  {\n") + 12, models);
+    chain.insert(chain.find("Connections:  {\n") + 16, links);
+    EXPECT_EQ(refusal(written("chain.fbx", chain)), "more than 2000 Model objects");
+    std::string cycle = test::collada_quad("1", "Y_UP");
+    cycle.insert(cycle.find("<library_visual_scenes>"), R"(<library_nodes><node id="A"><instance_node url="#B"/></node>
+      <node id="B"><node id="C"><instance_node url="#A"/></node></node></library_nodes>)");
+    cycle.insert(cycle.find("<instance_geometry"), R"(<instance_node url="#A"/>)");
+    EXPECT_EQ(refusal(written("cycle.dae", cycle)), "the node tree instances itself (a cycle of <instance_node>)");
+    std::string doubling = test::collada_quad("1", "Y_UP"), library = "<library_nodes><node id=\"L0\"/>";
+    for (int i = 1; i <= 30; ++i)  // 2^30 nodes once expanded
+        library += "<node id=\"L" + std::to_string(i) + "\"><instance_node url=\"#L" + std::to_string(i - 1) +
+                   "\"/><instance_node url=\"#L" + std::to_string(i - 1) + "\"/></node>";
+    doubling.insert(doubling.find("<library_visual_scenes>"), library + "</library_nodes>");
+    EXPECT_EQ(refusal(written("doubling.dae", doubling)), "the node tree expands to more than a million nodes");
+    // Found by the fuzzer (seed 16): a float_array's count lost, its accessor reading past it.
+    std::string past = test::collada_quad("1", "Y_UP");
+    past.replace(past.find(R"(count="12")"), 10, R"(cou="12")");
+    EXPECT_EQ(refusal(written("past.dae", past)), "the accessor of 'pa' reads 12 values, its array has 0");
+    // A 256-deep file is still read: the limit is the nesting, not the format.
+    std::string fine = test::collada_quad("1", "Y_UP");
+    std::string wrap, unwrap;
+    for (int i = 0; i < 240; ++i) wrap += "<node>", unwrap += "</node>";
+    fine.insert(fine.find("<node id="), wrap);
+    fine.insert(fine.find("</visual_scene>"), unwrap);
+    EXPECT_EQ(load_mesh(written("fine.dae", fine)).vertex_count(), 4u);
 }
 
 // ---- the shared characters in FBX and Collada against their .glb ----------------------------

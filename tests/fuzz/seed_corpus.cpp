@@ -7,6 +7,8 @@
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "core/widgets/widgets_file.h"
+#include "support/exchange_samples.h"
+#include "support/fbx_binary.h"
 #include "support/test_support.h"
 
 #include <cstring>
@@ -209,6 +211,9 @@ std::vector<Seed> make_seeds(const FuzzContext& context) {
         {"cube_bin.stl", Target::Mesh, cube_stl(true), false},
         {"tetra.glb", Target::Mesh, glb(tetra), false},
         {"tetra.gltf", Target::Mesh, gltf_with_data_uri(tetra), true},
+        {"quad.fbx", Target::Mesh, test::fbx_quad({2.54, 2, 1, 1, -1, 0, 1}), false},
+        {"quad_bin.fbx", Target::Mesh, test::fbx_quad_binary({}), false},
+        {"quad.dae", Target::Mesh, test::collada_quad("0.01", "Z_UP"), false},
         {"seed.rig.json", Target::Project, project_json, true},
         {"seed.widgets.json", Target::Widgets, widgets_to_json(context.widgets, "quadruped"), true},
         {"seed.pose.json", Target::Pose, named_pose_json(project.pose).dump(2), true},

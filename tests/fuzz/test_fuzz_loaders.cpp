@@ -88,7 +88,8 @@ TEST(FuzzLoaders, TheSeedsThemselvesAreRead) {
     const std::string dir = test::temp_dir();
     const std::map<std::string, size_t> expected_items = {
         {"cube.obj", 8}, {"cube.ply", 8}, {"cube_le.ply", 8}, {"cube_be.ply", 8}, {"cube.off", 8}, {"cube.stl", 8},
-        {"cube_bin.stl", 8}, {"tetra.glb", 4}, {"tetra.gltf", 4}, {"seed.skel.json", 3}, {"seed.weights.json", 4},
+        {"cube_bin.stl", 8}, {"tetra.glb", 4}, {"tetra.gltf", 4},
+        {"quad.fbx", 4}, {"quad_bin.fbx", 4}, {"quad.dae", 4}, {"seed.skel.json", 3}, {"seed.weights.json", 4},
         {"seed.widgets.json", context.widgets.widgets.size()}, {"seed.pose.json", context.rig.controls.size()}};
     for (const Seed& seed : make_seeds(context)) {
         SCOPED_TRACE(seed.file);

@@ -1,0 +1,263 @@
+#include "core/io/assimp_precheck.h"
+
+#include "core/base/input_error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <vector>
+
+namespace rs {
+
+namespace {
+
+void too_deep(const std::string& path, const char* what) {
+    throw InputError(path, std::string(what) + " nested deeper than " + std::to_string(kMaxAssimpNesting) + " levels");
+}
+
+void too_many_models(const std::string& path) {
+    throw InputError(path, "more than " + std::to_string(kMaxAssimpModels) + " Model objects");
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// ASCII FBX and text .x: braces outside quoted strings and comments (`comment` to the line's
+// end). For FBX (`models`), the "Model:" objects, which sit one level in (under "Objects:").
+void check_braces(std::string_view s, const char* comment, const std::string& path, bool models) {
+    int depth = 0, model_count = 0;
+    bool line_start = true;
+    for (size_t i = 0; i < s.size(); ++i) {
+        const char c = s[i];
+        if (line_start && models && depth == 1 && s.compare(i, 6, "Model:") == 0 && ++model_count > kMaxAssimpModels)
+            too_many_models(path);
+        line_start = c == '\n' || (line_start && is_space(c));
+        if (c == '"') {
+            const size_t close = s.find('"', i + 1);
+            if (close == std::string_view::npos) return;  // Assimp refuses the open string
+            i = close;
+        } else if (s.compare(i, std::strlen(comment), comment) == 0) {
+            const size_t eol = s.find('\n', i);
+            if (eol == std::string_view::npos) return;
+            i = eol - 1;
+        } else if (c == '{' && ++depth > kMaxAssimpNesting) {
+            too_deep(path, "scopes");
+        } else if (c == '}') {
+            --depth;
+        }
+    }
+}
+
+template <class T>
+uint64_t read_le(std::string_view s, size_t at) {
+    T v;
+    std::memcpy(&v, s.data() + at, sizeof v);
+    return uint64_t(v);
+}
+
+// Binary FBX: each record's nested records lie between its properties and its end offset
+// (32-bit fields before version 7500, 64-bit from it). Walked without recursion; where the
+// records stop making sense the walk stops, and Assimp's tokenizer refuses the file.
+void check_fbx_records(std::string_view s, const std::string& path) {
+    constexpr size_t kHeader = 27;
+    if (s.size() < kHeader) return;
+    const bool wide = read_le<uint32_t>(s, 23) >= 7500;
+    const size_t head = wide ? 25 : 13;
+    std::vector<uint64_t> ends;  // of the records we are inside
+    std::string top;             // the name of the top-level record we are in
+    int models = 0;
+    size_t pos = kHeader;
+    while (true) {
+        while (!ends.empty() && pos >= ends.back()) ends.pop_back();
+        if (pos + head > s.size()) return;
+        const uint64_t end = wide ? read_le<uint64_t>(s, pos) : read_le<uint32_t>(s, pos);
+        if (end == 0) {  // the null record closing a nested list, or the top level
+            if (ends.empty()) return;
+            pos += head;
+            continue;
+        }
+        const uint64_t props = wide ? read_le<uint64_t>(s, pos + 16) : read_le<uint32_t>(s, pos + 8);
+        const size_t name_length = uint8_t(s[pos + head - 1]);
+        const uint64_t children = uint64_t(pos) + head + name_length + props;
+        if (end <= pos || end > s.size() || props > s.size() || children > end) return;
+        const std::string_view name = s.substr(pos + head, name_length);
+        if (ends.empty()) top = name;
+        else if (ends.size() == 1 && top == "Objects" && name == "Model" && ++models > kMaxAssimpModels) too_many_models(path);
+        if (children < end) {
+            ends.push_back(end);
+            if (ends.size() > size_t(kMaxAssimpNesting)) too_deep(path, "records");
+            pos = size_t(children);
+        } else {
+            pos = size_t(end);
+        }
+    }
+}
+
+// The value of attribute `name` in the tag text `tag`, "" when absent.
+std::string attribute(std::string_view tag, const char* name) {
+    const std::string key = std::string(name) + "=";
+    for (size_t at = tag.find(key); at != std::string_view::npos; at = tag.find(key, at + 1)) {
+        if (at == 0 || !is_space(tag[at - 1]) || at + key.size() >= tag.size()) continue;
+        const char quote = tag[at + key.size()];
+        const size_t close = tag.find(quote, at + key.size() + 1);
+        if (close == std::string_view::npos) return "";
+        return std::string(tag.substr(at + key.size() + 1, close - at - key.size() - 1));
+    }
+    return "";
+}
+
+// Collada's node graph: nodes hold nodes and <instance_node url="#id"> references, which
+// Assimp expands recursively. A cycle never ends, a long chain overflows the stack, and nodes
+// instanced twice at every level grow exponentially: all refused, in one iterative pass.
+struct ColladaNodes {
+    std::map<std::string, int> id_to_index;
+    std::vector<std::vector<int>> children;      // structural children
+    std::vector<std::vector<std::string>> refs;  // instance_node targets
+    std::vector<int> roots;                      // nodes not inside a node
+
+    void check(const std::string& path) const {
+        const size_t n = children.size();
+        std::vector<std::vector<int>> out(n);
+        for (size_t v = 0; v < n; ++v) {
+            out[v] = children[v];
+            for (const std::string& r : refs[v])
+                if (const auto it = id_to_index.find(r); it != id_to_index.end()) out[v].push_back(it->second);
+        }
+        constexpr double kMaxExpanded = 1e6;
+        std::vector<char> state(n, 0);  // 0 new, 1 on the path, 2 done
+        std::vector<double> size(n, 1.0);
+        std::vector<int> depth(n, 1);
+        for (size_t start = 0; start < n; ++start) {
+            if (state[start]) continue;
+            std::vector<std::pair<int, size_t>> stack{{int(start), 0}};
+            state[start] = 1;
+            while (!stack.empty()) {
+                auto& [v, next] = stack.back();
+                if (next < out[v].size()) {
+                    const int w = out[v][next++];
+                    if (state[w] == 1) throw InputError(path, "the node tree instances itself (a cycle of <instance_node>)");
+                    if (state[w] == 0) state[w] = 1, stack.push_back({w, 0});
+                    continue;
+                }
+                for (int w : out[v]) size[v] += size[w], depth[v] = std::max(depth[v], depth[w] + 1);
+                if (depth[v] > kMaxAssimpNesting) too_deep(path, "nodes (with their instances)");
+                if (size[v] > kMaxExpanded) throw InputError(path, "the node tree expands to more than a million nodes");
+                state[v] = 2;
+                stack.pop_back();
+            }
+        }
+    }
+};
+
+// Collada's <accessor>s: Assimp checks an index against the accessor's count but never the
+// accessor against its array, so an accessor longer than its array reads past it.
+struct ColladaAccessor {
+    std::string source;
+    long long count = 0, stride = 1, offset = 0, params = 0;
+};
+
+long long number_attribute(std::string_view tag, const char* name, long long fallback) {
+    const std::string text = attribute(tag, name);
+    return text.empty() ? fallback : std::strtoll(text.c_str(), nullptr, 10);
+}
+
+void check_accessors(const std::vector<ColladaAccessor>& accessors, const std::map<std::string, long long>& arrays,
+                     const std::string& path) {
+    for (const ColladaAccessor& a : accessors) {
+        const auto array = arrays.find(a.source);
+        if (array == arrays.end()) continue;  // Assimp refuses an unresolved source
+        if (a.count < 0 || a.stride < 1 || a.offset < 0 || a.count > (1ll << 32) || a.stride > (1ll << 16))
+            throw InputError(path, "the accessor of '" + a.source + "' has a negative or huge count, stride or offset");
+        const long long needed = a.count == 0 ? 0 : a.offset + (a.count - 1) * a.stride + std::max(a.stride, a.params);
+        if (needed > array->second)
+            throw InputError(path, "the accessor of '" + a.source + "' reads " + std::to_string(needed) + " values, its array has " +
+                                       std::to_string(array->second));
+    }
+}
+
+// Collada: element depth, the node graph, the accessors, and every <p> list made of integers
+// (Assimp's strtol10 does not advance over anything else, and its loop runs until the text ends).
+void check_collada(std::string_view s, const std::string& path) {
+    int depth = 0, p_lists = 0;
+    std::vector<std::string> open;  // element names
+    std::vector<int> open_nodes;    // the <node> elements we are inside
+    ColladaNodes nodes;
+    std::map<std::string, long long> arrays;  // id -> its count
+    std::vector<ColladaAccessor> accessors;
+    for (size_t i = s.find('<'); i != std::string_view::npos; i = s.find('<', i + 1)) {
+        const auto skip_to = [&](const char* close) {
+            const size_t at = s.find(close, i);
+            return at == std::string_view::npos ? s.size() : at + std::strlen(close) - 1;
+        };
+        if (s.compare(i, 4, "<!--") == 0) { i = skip_to("-->"); continue; }
+        if (s.compare(i, 9, "<![CDATA[") == 0) { i = skip_to("]]>"); continue; }
+        if (s.compare(i, 2, "<?") == 0 || s.compare(i, 2, "<!") == 0) { i = skip_to(">"); continue; }
+        if (s.compare(i, 2, "</") == 0) {
+            --depth;
+            if (!open.empty()) {
+                if (open.back() == "node" && !open_nodes.empty()) open_nodes.pop_back();
+                open.pop_back();
+            }
+            continue;
+        }
+        size_t close = i + 1;  // the tag's '>', past quoted attribute values
+        for (char quote = 0; close < s.size() && (quote || s[close] != '>'); ++close)
+            if (s[close] == '"' || s[close] == '\'') quote = quote == s[close] ? 0 : quote ? quote : s[close];
+        if (close >= s.size()) break;  // Assimp refuses the open tag
+        const std::string_view tag = s.substr(i + 1, close - i - 1);
+        const std::string name(tag.substr(0, std::min(tag.size(), tag.find_first_of(" \t\r\n/"))));
+        const bool self_closing = s[close - 1] == '/';
+        if (name == "node") {
+            const int index = int(nodes.children.size());
+            const std::string id = attribute(tag, "id");
+            if (!id.empty()) nodes.id_to_index.emplace(id, index);
+            nodes.children.emplace_back();
+            nodes.refs.emplace_back();
+            (open_nodes.empty() ? nodes.roots : nodes.children[open_nodes.back()]).push_back(index);
+            if (!self_closing) open_nodes.push_back(index);
+        } else if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0) {
+            arrays[attribute(tag, "id")] = std::max(0ll, number_attribute(tag, "count", 0));
+        } else if (name == "accessor") {
+            const std::string source = attribute(tag, "source");
+            accessors.push_back({source.empty() ? "" : source.substr(1), number_attribute(tag, "count", 0),
+                                 number_attribute(tag, "stride", 1), number_attribute(tag, "offset", 0), 0});
+        } else if (name == "param" && !open.empty() && open.back() == "accessor") {
+            ++accessors.back().params;
+        } else if (name == "instance_node" && !open_nodes.empty()) {
+            const std::string url = attribute(tag, "url");
+            nodes.refs[open_nodes.back()].push_back(url.empty() || url[0] != '#' ? url : url.substr(1));
+        }
+        if (!self_closing) {
+            open.push_back(name);
+            if (++depth > kMaxAssimpNesting) too_deep(path, "XML elements");
+        }
+        if (name == "p" && !self_closing) {
+            ++p_lists;
+            const size_t text_end = std::min(s.find('<', close), s.size());
+            for (size_t k = close + 1; k < text_end; ++k)
+                if (!is_space(s[k]) && !std::isdigit(static_cast<unsigned char>(s[k])) && s[k] != '-' && s[k] != '+')
+                    throw InputError(path, "not a readable Collada file (<p> list " + std::to_string(p_lists) + " holds '" +
+                                               std::string(1, s[k]) + "', not an index)");
+        }
+        i = close;
+    }
+    nodes.check(path);
+    check_accessors(accessors, arrays, path);
+}
+
+}  // namespace
+
+void precheck_for_assimp(std::string_view bytes, const std::string& ext, const std::string& path) {
+    if (ext == ".fbx") {
+        if (bytes.substr(0, 18) == "Kaydara FBX Binary") check_fbx_records(bytes, path);
+        else check_braces(bytes, ";", path, true);
+    } else if (ext == ".dae") {
+        check_collada(bytes, path);
+    } else if (ext == ".x") {
+        if (bytes.size() >= 12 && bytes.substr(8, 4) == "txt ") check_braces(bytes, "//", path, false);  // "xof 0303txt 0032"
+    }
+}
+
+}  // namespace rs
