@@ -21,8 +21,8 @@ const char* kUsage = R"(RigStudio - rig biped and quadruped characters in minute
 Usage:
   rigstudio [FILE] [--template biped|quadruped] [--widgets WIDGETS.json] [--front AXIS] [--up AXIS]
             [--size WxH]
-      Opens the app on a mesh (.glb .gltf .obj .ply .off .stl) or a project (.rig.json);
-      with no FILE, on the bundled quadruped sample.
+      Opens the app on a mesh (.glb .gltf .obj .ply .off .stl .fbx .dae .3ds .x .blend) or a
+      project (.rig.json); with no FILE, on the bundled quadruped sample.
   rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
                    [--heat JOINT] [--pose POSE.json]
       Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built

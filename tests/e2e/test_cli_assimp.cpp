@@ -1,5 +1,6 @@
 // FBX and Collada through the command line: the round trip (import FBX, build, export glTF, the
 // Khronos validator clean) and bad files (exit 1, one line naming the file, Assimp's reason).
+#include "core/base/json_util.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "support/exchange_samples.h"
@@ -38,11 +39,19 @@ TEST(CliAssimp, FbxBuildsAndExportsAValidGltf) {
 }
 
 TEST(CliAssimp, ColladaWidgetsFromTheCommandLine) {
+    // The quad in centimetres, Z up: in RigStudio it stands from y = 0.05 to 0.25 m, and the
+    // template placed in its bounds stays inside them, the root on its floor.
     const std::string dir = test::temp_dir();
     test::write_file(dir + "/quad.dae", test::collada_quad("0.01", "Z_UP"));
     const auto r = test::run_rigstudio("widgets " + q(dir + "/quad.dae") + " --no-fit --out " + q(dir + "/w.json"));
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(fs::exists(dir + "/w.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json w = parse_json(test::read_file(dir + "/w.json"), "w.json");
+    ASSERT_GT(w["widgets"].size(), 10u);
+    EXPECT_NEAR(w["widgets"][0]["position"][1].get<float>(), 0.05f, 1e-6f);
+    for (const json& widget : w["widgets"]) {
+        EXPECT_GE(widget["position"][1].get<float>(), 0.05f - 1e-6f) << widget["name"];
+        EXPECT_LE(widget["position"][1].get<float>(), 0.25f + 1e-6f) << widget["name"];
+    }
 }
 
 TEST(CliAssimp, BadFilesAreOneLineNamingTheFileWithAssimpsReason) {
