@@ -156,7 +156,56 @@ struct ColladaNodes {
 struct ColladaAccessor {
     std::string source;
     long long count = 0, stride = 1, offset = 0, params = 0;
+    std::string owner;  // the <source> it is in
 };
+
+// A skin's <vertex_weights>: Assimp indexes its per-vertex lists by the mesh's position index,
+// its bones by the joint index and the weights by the weight index, none of them checked.
+struct ColladaWeights {
+    std::string geometry;            // the skin's source mesh
+    long long count = 0;             // vertices with a list
+    std::string joints, weights;     // the JOINT and WEIGHT <source>s
+    long long max_joint = -1, max_weight = -1;
+};
+
+std::string without_hash(const std::string& url) { return url.empty() || url[0] != '#' ? url : url.substr(1); }
+
+// The leading integers of the text's tokens, as Assimp's strtoul10 reads them (it stops, reading
+// zeros, at the first token that does not start with a digit).
+std::vector<long long> integers(std::string_view text) {
+    std::vector<long long> out;
+    size_t i = 0;
+    while (i < text.size()) {
+        while (i < text.size() && is_space(text[i])) ++i;
+        if (i >= text.size() || !std::isdigit(static_cast<unsigned char>(text[i]))) break;
+        long long v = 0;
+        for (; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) v = std::min(v * 10 + (text[i] - '0'), 1ll << 40);
+        out.push_back(v);
+        while (i < text.size() && !is_space(text[i])) ++i;
+    }
+    return out;
+}
+
+void check_weights(const std::vector<ColladaWeights>& skins, const std::vector<ColladaAccessor>& accessors,
+                   const std::map<std::string, std::string>& positions, const std::string& path) {
+    const auto count_of = [&](const std::string& source) -> long long {
+        for (const ColladaAccessor& a : accessors)
+            if (a.owner == source) return a.count;
+        return -1;  // unresolved: Assimp refuses it
+    };
+    for (const ColladaWeights& w : skins) {
+        const long long joints = count_of(w.joints), weights = count_of(w.weights);
+        if (joints >= 0 && w.max_joint >= joints)
+            throw InputError(path, "a skin's <v> uses joint " + std::to_string(w.max_joint) + " of " + std::to_string(joints));
+        if (weights >= 0 && w.max_weight >= weights)
+            throw InputError(path, "a skin's <v> uses weight " + std::to_string(w.max_weight) + " of " + std::to_string(weights));
+        const auto mesh = positions.find(w.geometry);
+        const long long vertices = mesh == positions.end() ? -1 : count_of(mesh->second);
+        if (vertices > w.count)
+            throw InputError(path, "a skin's <vertex_weights> has " + std::to_string(w.count) + " lists for " + std::to_string(vertices) +
+                                       " positions");
+    }
+}
 
 long long number_attribute(std::string_view tag, const char* name, long long fallback) {
     const std::string text = attribute(tag, name);
@@ -186,6 +235,9 @@ void check_collada(std::string_view s, const std::string& path) {
     ColladaNodes nodes;
     std::map<std::string, long long> arrays;  // id -> its count
     std::vector<ColladaAccessor> accessors;
+    std::vector<ColladaWeights> skins;
+    std::map<std::string, std::string> positions;  // geometry id -> its POSITION source
+    std::string source, geometry, skin;            // the <source>, <geometry> and <skin> we are in
     for (size_t i = s.find('<'); i != std::string_view::npos; i = s.find('<', i + 1)) {
         const auto skip_to = [&](const char* close) {
             const size_t at = s.find(close, i);
@@ -220,9 +272,31 @@ void check_collada(std::string_view s, const std::string& path) {
         } else if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0) {
             arrays[attribute(tag, "id")] = std::max(0ll, number_attribute(tag, "count", 0));
         } else if (name == "accessor") {
-            const std::string source = attribute(tag, "source");
-            accessors.push_back({source.empty() ? "" : source.substr(1), number_attribute(tag, "count", 0),
-                                 number_attribute(tag, "stride", 1), number_attribute(tag, "offset", 0), 0});
+            accessors.push_back({without_hash(attribute(tag, "source")), number_attribute(tag, "count", 0),
+                                 number_attribute(tag, "stride", 1), number_attribute(tag, "offset", 0), 0, source});
+        } else if (name == "source") {
+            source = attribute(tag, "id");
+        } else if (name == "geometry") {
+            geometry = attribute(tag, "id");
+        } else if (name == "skin") {
+            skin = without_hash(attribute(tag, "source"));
+        } else if (name == "vertex_weights") {
+            ColladaWeights w;
+            w.geometry = skin;
+            w.count = number_attribute(tag, "count", 0);
+            skins.push_back(w);
+        } else if (name == "input" && !open.empty() && open.back() == "vertex_weights" && !skins.empty()) {
+            const std::string semantic = attribute(tag, "semantic");
+            if (semantic == "JOINT") skins.back().joints = without_hash(attribute(tag, "source"));
+            if (semantic == "WEIGHT") skins.back().weights = without_hash(attribute(tag, "source"));
+        } else if (name == "input" && !open.empty() && open.back() == "vertices" && attribute(tag, "semantic") == "POSITION") {
+            positions[geometry] = without_hash(attribute(tag, "source"));
+        } else if (name == "v" && !self_closing && !open.empty() && open.back() == "vertex_weights" && !skins.empty()) {
+            const std::vector<long long> v = integers(s.substr(close + 1, std::min(s.find('<', close), s.size()) - close - 1));
+            for (size_t k = 0; k < v.size(); ++k) {
+                long long& most = k % 2 ? skins.back().max_weight : skins.back().max_joint;
+                most = std::max(most, v[k]);
+            }
         } else if (name == "param" && !open.empty() && open.back() == "accessor") {
             ++accessors.back().params;
         } else if (name == "instance_node" && !open_nodes.empty()) {
@@ -245,6 +319,7 @@ void check_collada(std::string_view s, const std::string& path) {
     }
     nodes.check(path);
     check_accessors(accessors, arrays, path);
+    check_weights(skins, accessors, positions, path);
 }
 
 }  // namespace

@@ -194,6 +194,19 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     EXPECT_EQ(load_mesh(written("fine.dae", fine)).vertex_count(), 4u);
 }
 
+// A skin's <vertex_weights> index three arrays Assimp 5.2 never checks (both cases crashed it).
+TEST(AssimpLoad, ColladaSkinIndicesAreCheckedFirst) {
+    RS_REQUIRE_SHARED_ASSET(dae, "exchange/CesiumMan.dae");
+    const std::string good = test::read_file(dae);
+    std::string joint = good;
+    const size_t v = joint.find("<v>") + 3;
+    joint.replace(v, joint.find(' ', v) - v, "90000000");
+    EXPECT_EQ(refusal(written("joint.dae", joint)), "a skin's <v> uses joint 90000000 of 19");
+    std::string lists = good;
+    lists.replace(lists.find(R"(<vertex_weights count="3273">)"), 29, R"(<vertex_weights count="10">)");
+    EXPECT_EQ(refusal(written("lists.dae", lists)), "a skin's <vertex_weights> has 10 lists for 3273 positions");
+}
+
 // ---- the shared characters in FBX and Collada against their .glb ----------------------------
 
 namespace {
