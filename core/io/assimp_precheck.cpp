@@ -238,6 +238,8 @@ void check_collada(std::string_view s, const std::string& path) {
     std::vector<ColladaWeights> skins;
     std::map<std::string, std::string> positions;  // geometry id -> its POSITION source
     std::string source, geometry, skin;            // the <source>, <geometry> and <skin> we are in
+    long long polylist = 0;                        // the last <polylist>'s count
+    bool vcount = false;                           // and whether its <vcount> came
     for (size_t i = s.find('<'); i != std::string_view::npos; i = s.find('<', i + 1)) {
         const auto skip_to = [&](const char* close) {
             const size_t at = s.find(close, i);
@@ -274,6 +276,10 @@ void check_collada(std::string_view s, const std::string& path) {
         } else if (name == "accessor") {
             accessors.push_back({without_hash(attribute(tag, "source")), number_attribute(tag, "count", 0),
                                  number_attribute(tag, "stride", 1), number_attribute(tag, "offset", 0), 0, source});
+        } else if (name == "polylist") {
+            polylist = number_attribute(tag, "count", 0), vcount = false;
+        } else if (name == "vcount") {
+            vcount = true;
         } else if (name == "source") {
             source = attribute(tag, "id");
         } else if (name == "geometry") {
@@ -309,6 +315,9 @@ void check_collada(std::string_view s, const std::string& path) {
         }
         if (name == "p" && !self_closing) {
             ++p_lists;
+            // A polygon list's sizes come first: without them Assimp reads sizes past an empty list.
+            if (open.size() >= 2 && open[open.size() - 2] == "polylist" && polylist > 0 && !vcount)
+                throw InputError(path, "not a readable Collada file (<p> list " + std::to_string(p_lists) + " is in a <polylist> without a <vcount> before it)");
             const size_t text_end = std::min(s.find('<', close), s.size());
             for (size_t k = close + 1; k < text_end; ++k)
                 if (!is_space(s[k]) && !std::isdigit(static_cast<unsigned char>(s[k])) && s[k] != '-' && s[k] != '+')

@@ -185,6 +185,10 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string past = test::collada_quad("1", "Y_UP");
     past.replace(past.find(R"(count="12")"), 10, R"(cou="12")");
     EXPECT_EQ(refusal(written("past.dae", past)), "the accessor of 'pa' reads 12 values, its array has 0");
+    // Found by the fuzzer (seed 19): a polygon list whose <vcount> was lost.
+    std::string sizes = test::collada_quad("1", "Y_UP");
+    sizes.replace(sizes.find("<vcount>4</vcount>"), 18, "");
+    EXPECT_EQ(refusal(written("sizes.dae", sizes)), "not a readable Collada file (<p> list 1 is in a <polylist> without a <vcount> before it)");
     // A 256-deep file is still read: the limit is the nesting, not the format.
     std::string fine = test::collada_quad("1", "Y_UP");
     std::string wrap, unwrap;
