@@ -1,17 +1,10 @@
-// Assimp's scene, walked as the glTF reader walks its nodes: each mesh a node holds is read with
-// the node's world transform and the file's frame (assimp_frame.h) applied. No post-process that
-// joins, splits or reorders vertices is asked for: Triangulate keeps the vertices (it only
-// re-indexes faces), SortByPType only drops points and lines.
+// Assimp's scene (assimp_scene.h), walked as the glTF reader walks its nodes: each mesh a node
+// holds is read with the node's world transform and the file's frame applied.
 #include "core/io/assimp_load.h"
 
 #include "core/base/input_error.h"
-#include "core/base/atomic_write.h"
-#include "core/io/assimp_frame.h"
-#include "core/io/assimp_precheck.h"
+#include "core/io/assimp_scene.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -27,40 +20,8 @@ namespace rs {
 
 namespace {
 
-constexpr int kMaxNodeDepth = 1000;               // far past any character's hierarchy; bounds the recursion
 constexpr size_t kMaxElements = size_t(1) << 25;  // as for glTF: 32M vertices or triangle corners
 constexpr uintmax_t kMaxTextureBytes = uintmax_t(1) << 28;
-
-struct Format {
-    const char* ext;
-    const char* name;
-};
-constexpr Format kFormats[] = {{".fbx", "FBX"}, {".dae", "Collada"}, {".3ds", "3DS"}, {".x", "DirectX"}, {".blend", "Blender"}};
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-std::string format_name(const std::string& ext) {
-    for (const Format& f : kFormats)
-        if (ext == f.ext) return f.name;
-    return "mesh";
-}
-
-// Assimp's message as one short line (some quote a token or a path).
-std::string one_line_reason(const char* text) {
-    std::string s = text && *text ? text : "unknown error";
-    for (char& c : s)
-        if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-    while (!s.empty() && s.back() == ' ') s.pop_back();
-    return s.size() > 160 ? s.substr(0, 160) + "..." : s;
-}
-
-glm::mat4 to_glm(const aiMatrix4x4& m) {  // Assimp's matrices are row-major, glm's column-major
-    return glm::mat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
-}
 
 // PNG and JPEG are what a glTF export can carry; anything else is left out.
 std::string image_mime(const uint8_t* bytes, size_t size) {
@@ -72,28 +33,13 @@ std::string image_mime(const uint8_t* bytes, size_t size) {
 struct AssimpReader {
     const aiScene& scene;
     const std::string& path;
-    glm::mat3 frame;
     Mesh mesh;
     bool missing_normals = false, any_uvs = false;
     std::map<std::string, int> texture_of_path{};
 
-    void visit(const aiNode* node, const glm::mat4& parent, int depth) {
-        if (depth > kMaxNodeDepth) throw InputError(path, "the node tree is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
-        const glm::mat4 world = parent * to_glm(node->mTransformation);
-        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-            if (node->mMeshes[i] >= scene.mNumMeshes || !scene.mMeshes[node->mMeshes[i]])
-                throw InputError(path, std::string("node '") + node->mName.C_Str() + "' uses a mesh that does not exist");
-            read_mesh(*scene.mMeshes[node->mMeshes[i]], world);
-        }
-        for (unsigned c = 0; c < node->mNumChildren; ++c)
-            if (node->mChildren[c]) visit(node->mChildren[c], world, depth + 1);
-    }
-
-    void read_mesh(const aiMesh& m, const glm::mat4& world) {
-        if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !m.mVertices || m.mNumVertices == 0) return;
+    void read_mesh(const aiMesh& m, const glm::mat4& to_rs) {
         if (mesh.positions.size() + m.mNumVertices > kMaxElements) throw InputError(path, "the scene has more than 32M vertices");
         if (mesh.indices.size() + size_t(m.mNumFaces) * 3 > kMaxElements) throw InputError(path, "the scene has more than 32M triangle corners");
-        const glm::mat4 to_rs = glm::mat4(frame) * world;
         const glm::mat3 normal_matrix = glm::inverseTranspose(glm::mat3(to_rs));
         const uint32_t base = uint32_t(mesh.positions.size());
         for (unsigned v = 0; v < m.mNumVertices; ++v) {
@@ -206,30 +152,11 @@ struct AssimpReader {
 
 }  // namespace
 
-bool is_assimp_extension(const std::string& ext) {
-    for (const Format& f : kFormats)
-        if (ext == f.ext) return true;
-    return false;
-}
-
 Mesh read_assimp(const std::string& path, bool file_axes) {
-    Assimp::Importer importer;
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, false);  // only the bind pose is used
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);   // a skeleton is not a surface
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !file_axes);
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const std::string ext = lower_extension(path);
-    const std::string bytes = read_text_file(path);
-    precheck_for_assimp(bytes, ext, path);
-    // From memory: the file is read once, and nothing beside it is opened by Assimp.
-    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(),
-                                                       aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure,
-                                                       ext.c_str() + 1);
-    if (!scene || !scene->mRootNode)
-        throw InputError(path, "not a readable " + format_name(ext) + " file (" + one_line_reason(importer.GetErrorString()) + ")");
-    AssimpReader reader{*scene, path, file_frame(scene->mMetaData, file_axes, path), {}};
+    const AssimpScene imported = import_assimp(path, file_axes);
+    AssimpReader reader{*imported.scene, path, {}};
     reader.read_materials();
-    reader.visit(scene->mRootNode, glm::mat4(1.0f), 0);
+    for_each_mesh(imported, path, [&](const aiMesh& m, const glm::mat4& to_rs) { reader.read_mesh(m, to_rs); });
     if (reader.missing_normals) reader.mesh.normals.clear();
     if (!reader.any_uvs) reader.mesh.uvs.clear();
     return std::move(reader.mesh);

@@ -3,14 +3,12 @@
 // its skeleton set aside as glTF's is), normals, UVs, materials and embedded textures, one vertex
 // per polygon corner in the file's own order (nothing is joined or reordered).
 #pragma once
+#include "core/io/assimp_scene.h"
 #include "core/mesh/mesh.h"
 
 #include <string>
 
 namespace rs {
-
-// `ext` lower-case with its dot: ".fbx" ".dae" ".3ds" ".x" ".blend".
-bool is_assimp_extension(const std::string& ext);
 
 // The mesh in metres (the file's own unit: FBX UnitScaleFactor, Collada <unit>). With
 // `file_axes` the file's own axes (FBX UpAxis/FrontAxis/CoordAxis, Collada <up_axis>) turn it
