@@ -2,6 +2,8 @@
 // file's own metadata, --up/--front replacing them, vertex order, UVs, materials, textures, bad
 // files; and the characters of ../shared/assets/exchange/ against the .glb they were made from.
 #include "core/base/input_error.h"
+#include "core/base/json_util.h"
+#include "core/io/assimp_skin.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
@@ -13,6 +15,8 @@
 #include <cstdio>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <numeric>
 
 using namespace rs;
 
@@ -277,6 +281,72 @@ TEST(AssimpExchange, FittedWidgetsAndTheBuiltRigMatchTheGlbs) {
             EXPECT_LE(joint_worst, tol);
             std::printf("%s%s: widgets within %.2g of the height of the .glb's, joints within %.2g\n", name, ext,
                         widget_worst / glb.bounds.size().y, joint_worst / glb.bounds.size().y);
+        }
+    }
+}
+
+// The skin set aside, read back (core/io/assimp_skin.h) as read_gltf_skin reads the .glb's: the
+// same bones, FBX's at the artist's joint positions (NAME.joints.json), and each vertex weighted
+// as the .glb vertex at its place.
+TEST(AssimpExchange, TheSkinSetAsideMatchesTheGlbs) {
+    RS_REQUIRE_SHARED_ASSET(probe, "exchange/CesiumMan.fbx");
+    for (const char* name : {"CesiumMan", "Fox"}) {
+        const std::string stem = name;
+        const Mesh glb_mesh = load_mesh(test::shared_asset(stem + ".glb"));
+        const GltfSkin glb = read_gltf_skin(test::shared_asset(stem + ".glb"));
+        const float height = compute_bounds(glb_mesh).size().y;
+        const json joints = parse_json(test::read_file(test::shared_asset(stem + ".joints.json")), stem);
+        for (const char* ext : {".fbx", ".dae"}) {
+            SCOPED_TRACE(stem + ext);
+            const std::string file = test::shared_asset("exchange/" + stem + ext);
+            const Mesh mesh = load_mesh(file);
+            const GltfSkin skin = read_assimp_skin(file);
+            ASSERT_EQ(skin.weights.vertex_count(), mesh.vertex_count());
+            // Bones by name (Collada's may carry the armature's name in front).
+            std::vector<int> glb_joint(skin.names.size(), -1);
+            float joint_worst = 0.0f;
+            size_t matched = 0;
+            for (size_t j = 0; j < skin.names.size(); ++j) {
+                for (size_t g = 0; g < glb.names.size(); ++g)
+                    if (skin.names[j] == glb.names[g] || skin.names[j].ends_with("_" + glb.names[g])) glb_joint[j] = int(g);
+                for (const json& a : joints["joints"])
+                    if (glb_joint[j] >= 0 && a["name"] == glb.names[glb_joint[j]]) {
+                        const glm::vec3 want(a["position"][0].get<float>(), a["position"][1].get<float>(), a["position"][2].get<float>());
+                        joint_worst = std::max(joint_worst, glm::distance(glm::vec3(glm::inverse(skin.inverse_bind[j])[3]), want));
+                        ++matched;
+                    }
+            }
+            EXPECT_EQ(std::count(glb_joint.begin(), glb_joint.end(), -1), 0);
+            EXPECT_GE(matched, glb.names.size() - 2);  // Collada may leave out unweighted bones
+            // Collada's inverse binds are taken as the file states them; Blender writes CesiumMan's
+            // relative to its rotated armature (1.1 of the height off; Fox's armature is not
+            // rotated: 8e-7), so only FBX's are held to the artist's joints.
+            if (std::string(ext) == ".fbx") {
+                EXPECT_LE(joint_worst, 1e-4f * height);
+            }
+            // Weights: per vertex, the L1 distance to the .glb vertex at the same place (0 to 2).
+            std::vector<size_t> order(glb_mesh.vertex_count());
+            std::iota(order.begin(), order.end(), size_t(0));
+            std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return glb_mesh.positions[a].x < glb_mesh.positions[b].x; });
+            float worst = 0.0f;
+            for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+                const glm::vec3 p = mesh.positions[v];
+                size_t best = order[0];
+                for (size_t k = 0; k < order.size(); ++k)  // nearest: the first within 1e-4 of the height
+                    if (glm::distance(glb_mesh.positions[order[k]], p) <= 1e-4f * height) { best = order[k]; break; }
+                std::map<int, float> diff;
+                for (int k = 0; k < skin.weights.slots; ++k)
+                    if (skin.weights.weights[v * skin.weights.slots + k] > 0.0f)
+                        diff[glb_joint[skin.weights.bones[v * skin.weights.slots + k]]] += skin.weights.weights[v * skin.weights.slots + k];
+                for (int k = 0; k < glb.weights.slots; ++k)
+                    diff[glb.weights.bones[best * glb.weights.slots + k]] -= glb.weights.weights[best * glb.weights.slots + k];
+                float l1 = 0.0f;
+                for (const auto& [joint, d] : diff) l1 += std::fabs(d);
+                worst = std::max(worst, l1);
+            }
+            EXPECT_LE(worst, 1e-3f);
+            std::printf("%s%s: %zu bones, joints within %.2g of the height, weights within %.2g (L1)\n", name, ext, skin.names.size(),
+                        joint_worst / height, worst);
         }
     }
 }
