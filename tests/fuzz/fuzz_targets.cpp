@@ -2,6 +2,7 @@
 
 #include "core/base/atomic_write.h"
 #include "core/base/input_error.h"
+#include "core/io/assimp_skin.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/pose/pose_file.h"
@@ -38,6 +39,12 @@ ReadSummary read_input(const std::string& path, Target target, const FuzzContext
         case Target::Mesh: {
             const Mesh mesh = load_mesh(path);
             if (is_gltf(path)) read_gltf_extras_and_skin(path);
+            if (path.ends_with(".fbx") || path.ends_with(".dae")) {
+                try {
+                    read_assimp_skin(path);  // a file without bones is refused there, like any refusal
+                } catch (const InputError&) {
+                }
+            }
             return {mesh.vertex_count()};
         }
         case Target::Project: return {load_project(path).widgets.widgets.size()};
