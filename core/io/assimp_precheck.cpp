@@ -22,6 +22,11 @@ void too_many_models(const std::string& path) {
     throw InputError(path, "more than " + std::to_string(kMaxAssimpModels) + " Model objects");
 }
 
+// Assimp reads a geometry's "Layer" index without checking it is there (found by the fuzzer).
+void layer_without_index(const std::string& path) {
+    throw InputError(path, "not a readable FBX file (a Layer has no index)");
+}
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 // ASCII FBX and text .x: braces outside quoted strings and comments (`comment` to the line's
@@ -33,6 +38,10 @@ void check_braces(std::string_view s, const char* comment, const std::string& pa
         const char c = s[i];
         if (line_start && models && depth == 1 && s.compare(i, 6, "Model:") == 0 && ++model_count > kMaxAssimpModels)
             too_many_models(path);
+        if (line_start && models && s.compare(i, 6, "Layer:") == 0) {
+            const size_t value = s.find_first_not_of(" \t", i + 6);
+            if (value == std::string_view::npos || s[value] == '{' || s[value] == '\n' || s[value] == '\r') layer_without_index(path);
+        }
         line_start = c == '\n' || (line_start && is_space(c));
         if (c == '"') {
             const size_t close = s.find('"', i + 1);
@@ -83,6 +92,8 @@ void check_fbx_records(std::string_view s, const std::string& path) {
         const uint64_t children = uint64_t(pos) + head + name_length + props;
         if (end <= pos || end > s.size() || props > s.size() || children > end) return;
         const std::string_view name = s.substr(pos + head, name_length);
+        const uint64_t property_count = wide ? read_le<uint64_t>(s, pos + 8) : read_le<uint32_t>(s, pos + 4);
+        if (name == "Layer" && property_count == 0) layer_without_index(path);
         if (ends.empty()) top = name;
         else if (ends.size() == 1 && top == "Objects" && name == "Model" && ++models > kMaxAssimpModels) too_many_models(path);
         if (children < end) {

@@ -193,6 +193,10 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string sizes = test::collada_quad("1", "Y_UP");
     sizes.replace(sizes.find("<vcount>4</vcount>"), 18, "");
     EXPECT_EQ(refusal(written("sizes.dae", sizes)), "not a readable Collada file (<p> list 1 is in a <polylist> without a <vcount> before it)");
+    // Found by the fuzzer (seed 19): a geometry's Layer without its index.
+    std::string layer = test::fbx_quad({});
+    layer.replace(layer.find("Layer: 0 {"), 10, "Layer:  {");
+    EXPECT_EQ(refusal(written("layer.fbx", layer)), "not a readable FBX file (a Layer has no index)");
     // A 256-deep file is still read: the limit is the nesting, not the format.
     std::string fine = test::collada_quad("1", "Y_UP");
     std::string wrap, unwrap;
