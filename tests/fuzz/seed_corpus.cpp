@@ -227,6 +227,11 @@ std::vector<Seed> make_seeds(const FuzzContext& context) {
         seeds.push_back({"Fox.glb", Target::Mesh, test::read_file(fox), false});
         seeds.push_back({"Fox.skel.json", Target::Skeleton, test::read_file(test::shared_asset("Fox.skel.json")), true});
     }
+    // The same fox skinned and animated as Blender writes FBX and Collada: Assimp's skin paths.
+    if (const std::string fbx = test::shared_asset("exchange/Fox.fbx"); !fbx.empty()) {
+        seeds.push_back({"Fox.fbx", Target::Mesh, test::read_file(fbx), false});
+        seeds.push_back({"Fox.dae", Target::Mesh, test::read_file(test::shared_asset("exchange/Fox.dae")), false});
+    }
     return seeds;
 }
 
