@@ -199,13 +199,27 @@ void check_collada(std::string_view s, const std::string& path) {
             (open_nodes.empty() ? nodes.roots : nodes.children[open_nodes.back()]).push_back(index);
             if (!self_closing) open_nodes.push_back(index);
         } else if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0) {
-            arrays[attribute(tag, "id")] = std::max(0ll, number_attribute(tag, "count", 0));
+            // Assimp reserves the count before reading the values: a count the text cannot hold
+            // (each value takes at least two bytes) is refused first.
+            const long long count = std::max(0ll, number_attribute(tag, "count", 0));
+            const size_t text = self_closing ? 0 : std::min(s.find('<', close), s.size()) - close - 1;
+            if (count > static_cast<long long>(text / 2 + 1))
+                throw InputError(path, "<" + name + "> '" + attribute(tag, "id") + "' says " + std::to_string(count) +
+                                           " values, its text holds at most " + std::to_string(text / 2 + 1));
+            arrays[attribute(tag, "id")] = count;
         } else if (name == "accessor") {
             accessors.push_back({without_hash(attribute(tag, "source")), number_attribute(tag, "count", 0),
                                  number_attribute(tag, "stride", 1), number_attribute(tag, "offset", 0), 0, source});
         } else if (name == "polylist") {
             polylist = number_attribute(tag, "count", 0), vcount = false;
-        } else if (name == "vcount") {
+        }
+        if (name == "polylist" || name == "triangles" || name == "polygons" || name == "lines" || name == "linestrips" ||
+            name == "tristrips" || name == "trifans") {
+            // Assimp reserves room for the count's indices before reading them.
+            if (number_attribute(tag, "count", 0) > static_cast<long long>(s.size()))
+                throw InputError(path, "<" + name + "> says " + attribute(tag, "count") + " primitives, more than the file could hold");
+        }
+        if (name == "vcount") {
             vcount = true;
         } else if (name == "source") {
             source = attribute(tag, "id");
@@ -217,6 +231,8 @@ void check_collada(std::string_view s, const std::string& path) {
             ColladaWeights w;
             w.geometry = skin;
             w.count = number_attribute(tag, "count", 0);
+            if (w.count < 0 || w.count > static_cast<long long>(s.size()))  // Assimp allocates a list per vertex first
+                throw InputError(path, "a skin's <vertex_weights> count " + std::to_string(w.count) + " is more than the file could hold");
             skins.push_back(w);
         } else if (name == "input" && !open.empty() && open.back() == "vertex_weights" && !skins.empty()) {
             const std::string semantic = attribute(tag, "semantic");

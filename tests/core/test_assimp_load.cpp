@@ -197,6 +197,13 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string layer = test::fbx_quad({});
     layer.replace(layer.find("Layer: 0 {"), 10, "Layer:  {");
     EXPECT_EQ(refusal(written("layer.fbx", layer)), "not a readable FBX file (a Layer has no index)");
+    // Found by the fuzzer in the sanitizer build (seed 16): a count Assimp reserves before reading.
+    std::string huge = test::collada_quad("1", "Y_UP");
+    huge.replace(huge.find(R"(count="12")"), 10, R"(count="4294967295")");
+    EXPECT_EQ(refusal(written("huge.dae", huge)), "<float_array> 'pa' says 4294967295 values, its text holds at most 14");
+    std::string primitives = test::collada_quad("1", "Y_UP");
+    primitives.replace(primitives.find(R"(<polylist material="m" count="1")"), 32, R"(<polylist material="m" count="99999999")");
+    EXPECT_EQ(refusal(written("primitives.dae", primitives)), "<polylist> says 99999999 primitives, more than the file could hold");
     // A 256-deep file is still read: the limit is the nesting, not the format.
     std::string fine = test::collada_quad("1", "Y_UP");
     std::string wrap, unwrap;
