@@ -64,6 +64,38 @@ uint64_t read_le(std::string_view s, size_t at) {
     return uint64_t(v);
 }
 
+// A binary FBX record's array properties: Assimp sizes its buffer from the element count and
+// copies (encoding 0) or inflates (1) the stored bytes into it, trusting both, in 32 bits.
+void check_fbx_arrays(std::string_view s, size_t at, size_t end, const std::string& path) {
+    while (at < end) {
+        const char type = s[at++];
+        const auto fixed = [&](size_t n) { at += n; };
+        switch (type) {
+            case 'C': fixed(1); break;
+            case 'Y': fixed(2); break;
+            case 'I': case 'F': fixed(4); break;
+            case 'D': case 'L': fixed(8); break;
+            case 'S': case 'R':
+                if (at + 4 > end) return;
+                at += 4 + read_le<uint32_t>(s, at);
+                break;
+            case 'f': case 'i': case 'd': case 'l': case 'b': {
+                if (at + 12 > end) return;
+                const uint64_t count = read_le<uint32_t>(s, at), encoding = read_le<uint32_t>(s, at + 4),
+                               stored = read_le<uint32_t>(s, at + 8);
+                const uint64_t bytes = count * (type == 'f' || type == 'i' ? 4 : type == 'b' ? 1 : 8);
+                // 1032: deflate's largest ratio.
+                if ((encoding == 0 && bytes != stored) || (encoding == 1 && (bytes > 1032 * stored + 64 || bytes >= (uint64_t(1) << 30))))
+                    throw InputError(path, "not a readable FBX file (an array of " + std::to_string(count) + " elements stores " +
+                                               std::to_string(stored) + " bytes)");
+                at += 12 + stored;
+                break;
+            }
+            default: return;  // Assimp's tokenizer refuses an unknown type
+        }
+    }
+}
+
 // Binary FBX: each record's nested records lie between its properties and its end offset
 // (32-bit fields before version 7500, 64-bit from it). Walked without recursion; where the
 // records stop making sense the walk stops, and Assimp's tokenizer refuses the file.
@@ -92,6 +124,7 @@ void check_fbx_records(std::string_view s, const std::string& path) {
         const std::string_view name = s.substr(pos + head, name_length);
         const uint64_t property_count = wide ? read_le<uint64_t>(s, pos + 8) : read_le<uint32_t>(s, pos + 4);
         if (name == "Layer" && property_count == 0) layer_without_index(path);
+        check_fbx_arrays(s, pos + head + name_length, size_t(children), path);
         if (ends.empty()) top = name;
         else if (ends.size() == 1 && top == "Objects" && name == "Model" && ++models > kMaxAssimpModels) too_many_models(path);
         if (children < end) {

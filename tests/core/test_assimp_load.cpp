@@ -197,6 +197,11 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string layer = test::fbx_quad({});
     layer.replace(layer.find("Layer: 0 {"), 10, "Layer:  {");
     EXPECT_EQ(refusal(written("layer.fbx", layer)), "not a readable FBX file (a Layer has no index)");
+    // Binary arrays: Assimp copies the stored bytes into a buffer sized by the element count.
+    std::string copied = test::fbx_quad_binary({});
+    const size_t vertices = copied.find("Vertices") + 8;  // then 'd', the count, the encoding, the bytes
+    copied.replace(vertices + 1, 4, test::FbxNode::raw(uint32_t(2)));
+    EXPECT_EQ(refusal(written("copied.fbx", copied)), "not a readable FBX file (an array of 2 elements stores 96 bytes)");
     // Found by the fuzzer in the sanitizer build (seed 16): a count Assimp reserves before reading.
     std::string huge = test::collada_quad("1", "Y_UP");
     huge.replace(huge.find(R"(count="12")"), 10, R"(count="4294967295")");
