@@ -86,5 +86,6 @@ std::string bundled_asset(const std::string& relative) {
 }  // namespace rs::test
 
 // Assimp 5.2 leaks parts of its FBX parse tree when it refuses a malformed FBX (a truncated ASCII
-// file is enough): its leaks, not RigStudio's, are kept out of the sanitizer build's leak check.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\n"; }
+// file is enough), and the zlib streams of arrays it fails to inflate (RigStudio calls no zlib):
+// its leaks, not RigStudio's, are kept out of the sanitizer build's leak check.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so\nleak:libz.so\n"; }
