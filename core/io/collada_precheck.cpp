@@ -219,6 +219,8 @@ void check_collada(std::string_view s, const std::string& path) {
             if (number_attribute(tag, "count", 0) > static_cast<long long>(s.size()))
                 throw InputError(path, "<" + name + "> says " + attribute(tag, "count") + " primitives, more than the file could hold");
         }
+        if (name == "input" && number_attribute(tag, "offset", 0) > 255)  // Assimp reserves count * (offset + 1) indices
+            throw InputError(path, "an <input> offset of " + attribute(tag, "offset") + " (more than 255)");
         if (name == "vcount") {
             vcount = true;
         } else if (name == "source") {

@@ -209,6 +209,9 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string primitives = test::collada_quad("1", "Y_UP");
     primitives.replace(primitives.find(R"(<polylist material="m" count="1")"), 32, R"(<polylist material="m" count="99999999")");
     EXPECT_EQ(refusal(written("primitives.dae", primitives)), "<polylist> says 99999999 primitives, more than the file could hold");
+    std::string offset = test::collada_quad("1", "Y_UP");
+    offset.replace(offset.find(R"(offset="1")"), 10, R"(offset="4294967296")");
+    EXPECT_EQ(refusal(written("offset.dae", offset)), "an <input> offset of 4294967296 (more than 255)");
     // A 256-deep file is still read: the limit is the nesting, not the format.
     std::string fine = test::collada_quad("1", "Y_UP");
     std::string wrap, unwrap;
