@@ -4,7 +4,9 @@
 #include "core/base/input_error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -49,6 +51,11 @@ void check_braces(std::string_view s, const char* comment, const std::string& pa
             const size_t eol = s.find('\n', i);
             if (eol == std::string_view::npos) return;
             i = eol - 1;
+        } else if (c == '*' && models && i + 1 < s.size() && std::isdigit(static_cast<unsigned char>(s[i + 1]))) {
+            // An array's "*count": Assimp reserves that many elements before reading them.
+            const unsigned long long count = std::strtoull(std::string(s.substr(i + 1, 24)).c_str(), nullptr, 10);
+            if (count > s.size())
+                throw InputError(path, "not a readable FBX file (an array says " + std::to_string(count) + " elements, more than the file could hold)");
         } else if (c == '{' && ++depth > kMaxAssimpNesting) {
             too_deep(path, "scopes");
         } else if (c == '}') {

@@ -212,6 +212,9 @@ TEST(AssimpLoad, WhatAssimpWouldCrashOrHangOnIsRefusedFirst) {
     std::string offset = test::collada_quad("1", "Y_UP");
     offset.replace(offset.find(R"(offset="1")"), 10, R"(offset="4294967296")");
     EXPECT_EQ(refusal(written("offset.dae", offset)), "an <input> offset of 4294967296 (more than 255)");
+    std::string count = test::fbx_quad({});
+    count.replace(count.find("Vertices: *12"), 13, "Vertices: *4294967296");
+    EXPECT_EQ(refusal(written("count.fbx", count)), "not a readable FBX file (an array says 4294967296 elements, more than the file could hold)");
     // A 256-deep file is still read: the limit is the nesting, not the format.
     std::string fine = test::collada_quad("1", "Y_UP");
     std::string wrap, unwrap;
