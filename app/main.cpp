@@ -68,7 +68,6 @@ Exit status: 0 success, 1 bad input, 2 bad usage.
 }  // namespace
 
 int main(int argc, char** argv) {
-    rs::restart_tuned(argv);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
         std::fputs(kUsage, stdout);
@@ -78,6 +77,7 @@ int main(int argc, char** argv) {
         std::printf("rigstudio %s\n", RIGSTUDIO_VERSION);
         return 0;
     }
+    rs::restart_tuned(argv);  // only for the commands that compute or draw
     try {
         const std::string command = args.empty() ? "" : args[0];
         const std::vector<std::string> rest(args.begin() + (args.empty() ? 0 : 1), args.end());

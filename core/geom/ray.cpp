@@ -5,25 +5,29 @@
 
 namespace rs {
 
+std::optional<TriangleHit> ray_triangle(const Ray& ray, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float min_det) {
+    const glm::vec3 e1 = b - a, e2 = c - a;
+    const glm::vec3 p = glm::cross(ray.direction, e2);
+    const float det = glm::dot(e1, p);
+    if (std::fabs(det) < min_det) return std::nullopt;  // ray parallel to the triangle
+    const float inv = 1.0f / det;
+    const glm::vec3 s = ray.origin - a;
+    const float u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return std::nullopt;
+    const glm::vec3 q = glm::cross(s, e1);
+    const float v = glm::dot(ray.direction, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return std::nullopt;
+    const float t = glm::dot(e2, q) * inv;
+    if (!(t > 0.0f)) return std::nullopt;
+    return TriangleHit{t, u, v};
+}
+
 std::vector<float> ray_hits(const Mesh& mesh, const Ray& ray) {
     std::vector<float> hits;
-    const float eps = 1e-12f;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const glm::vec3& a = mesh.positions[mesh.indices[t]];
-        const glm::vec3 e1 = mesh.positions[mesh.indices[t + 1]] - a;
-        const glm::vec3 e2 = mesh.positions[mesh.indices[t + 2]] - a;
-        const glm::vec3 p = glm::cross(ray.direction, e2);
-        const float det = glm::dot(e1, p);
-        if (std::fabs(det) < eps) continue;  // ray parallel to the triangle
-        const float inv = 1.0f / det;
-        const glm::vec3 s = ray.origin - a;
-        const float u = glm::dot(s, p) * inv;
-        if (u < 0.0f || u > 1.0f) continue;
-        const glm::vec3 q = glm::cross(s, e1);
-        const float v = glm::dot(ray.direction, q) * inv;
-        if (v < 0.0f || u + v > 1.0f) continue;
-        const float dist = glm::dot(e2, q) * inv;
-        if (dist > 0.0f) hits.push_back(dist);
+        const auto hit = ray_triangle(ray, mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                      mesh.positions[mesh.indices[t + 2]], 1e-12f);
+        if (hit) hits.push_back(hit->t);
     }
     std::sort(hits.begin(), hits.end());
     return hits;

@@ -278,7 +278,7 @@ struct GltfReader {
     }
 
     bool missing_normals = false;
-    std::vector<bool> visited;
+    std::vector<bool> visited = {};
 };
 
 // External buffers and images (a .gltf's "uri"): only regular files of a sane size are read, so a

@@ -1,29 +1,17 @@
 #include "core/skin/paint_pick.h"
 
-#include <cmath>
-
 namespace rs {
 
 std::optional<SurfaceHit> pick_surface(std::span<const glm::vec3> shown, std::span<const uint32_t> indices, const Ray& ray) {
     std::optional<SurfaceHit> best;
     for (size_t t = 0; t + 2 < indices.size(); t += 3) {
         if (indices[t] >= shown.size() || indices[t + 1] >= shown.size() || indices[t + 2] >= shown.size()) continue;
-        const glm::vec3 a = shown[indices[t]], e1 = shown[indices[t + 1]] - a, e2 = shown[indices[t + 2]] - a;
-        const glm::vec3 p = glm::cross(ray.direction, e2);
-        const float det = glm::dot(e1, p);
-        if (std::fabs(det) < 1e-20f) continue;
-        const float inv = 1.0f / det;
-        const glm::vec3 s = ray.origin - a;
-        const float u = glm::dot(s, p) * inv;
-        if (u < 0.0f || u > 1.0f) continue;
-        const glm::vec3 q = glm::cross(s, e1);
-        const float v = glm::dot(ray.direction, q) * inv;
-        if (v < 0.0f || u + v > 1.0f) continue;
-        const float dist = glm::dot(e2, q) * inv;
-        if (dist <= 0.0f || (best && dist >= best->t)) continue;
-        glm::vec3 n = glm::normalize(glm::cross(e1, e2));
+        const glm::vec3 a = shown[indices[t]], b = shown[indices[t + 1]], c = shown[indices[t + 2]];
+        const auto hit = ray_triangle(ray, a, b, c, 1e-20f);
+        if (!hit || (best && hit->t >= best->t)) continue;
+        glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
         if (glm::dot(n, ray.direction) > 0.0f) n = -n;
-        best = SurfaceHit{int(t / 3), u, v, dist, ray.origin + dist * ray.direction, n};
+        best = SurfaceHit{int(t / 3), hit->u, hit->v, hit->t, ray.origin + hit->t * ray.direction, n};
     }
     return best;
 }

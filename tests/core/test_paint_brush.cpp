@@ -298,7 +298,9 @@ TEST(PaintCommands, MirrorLeftToRightMakesTheBipedsWeightsMirrorImages) {
     for (size_t i = 0; i < s.size(); ++i) {
         const size_t v = size_t(s.representative(int(i))), mv = size_t(s.representative(s.mirror[i]));
         for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(weight_of(w, v, j) - weight_of(w, mv, twins[size_t(j)])));
-        if (mesh.positions[v].x > 0.01f) EXPECT_EQ(weight_of(w, v, 2), 0.0f);
+        if (mesh.positions[v].x > 0.01f) {
+            EXPECT_EQ(weight_of(w, v, 2), 0.0f);
+        }
     }
     EXPECT_LT(worst, 1e-6f);
     expect_valid(w, 4);
