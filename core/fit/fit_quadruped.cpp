@@ -4,9 +4,11 @@
 #include "core/fit/fit_quadruped.h"
 
 #include "core/fit/fit_tail.h"
+#include "core/fit/snout_line.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rs {
 
@@ -73,24 +75,12 @@ LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int in
 }
 
 void fit_neck_head(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float chest_z, float front_top) {
-    const glm::vec3* nose = nullptr;
-    for (const glm::vec3& p : s.positions())
-        if (std::isfinite(p.z) && (!nose || p.z > nose->z)) nose = &p;
-    if (!nose || !(nose->z > chest_z)) {
+    const std::vector<glm::vec3> line = snout_line(s, parts, t.at("C_chest_wdg"), chest_z, -std::numeric_limits<float>::infinity(),
+                                                   [&](const SliceCluster& c) { return c.lo.y < front_top; });
+    if (line.empty()) {
         t.report.notes.push_back("no head in front of the chest: template placement kept");
         return;
     }
-    TrackOptions o;
-    o.axis = 2;
-    o.step = -kNeckStepFraction * s.bounds().size().z;
-    o.start = nose->z + o.step;
-    o.max_steps = static_cast<int>((nose->z - chest_z) / -o.step);
-    o.link = parts.link;
-    o.grow_limit = 4.0f;
-    const LimbTrack track = track_limb(s, o, {0.0f, nose->y, nose->z}, [&](const SliceCluster& c) { return c.lo.y < front_top; });
-    std::vector<glm::vec3> line{t.at("C_chest_wdg")};
-    for (size_t i = track.samples.size(); i-- > 0;) line.push_back({0.0f, track.samples[i].piece.centre.y, track.samples[i].value});
-    line.push_back({0.0f, nose->y, nose->z});
     std::vector<std::string> chain = {"C_chest_wdg"};
     for (const char* n : {"C_neck1_wdg", "C_neck2_wdg", "C_neck3_wdg", "C_head_wdg", "C_headEnd_wdg"})
         if (t.has(n)) chain.push_back(n);

@@ -13,6 +13,5 @@ void fit_quadruped(FitTarget& t, const MeshSlicer& slicer, const BodyParts& part
 
 // The chest sits over the front legs' tops (the tuned constants are in fit_params.h).
 constexpr float kChestInset = 0.0f;
-constexpr float kNeckStepFraction = 0.01f;  // of the bounds' length, between neck sections
 
 }  // namespace rs

@@ -4,6 +4,7 @@
 // the Z sections from the snout back to the chest, the template's neck and head widgets at their
 // arc-length fractions along the chest-to-snout line.
 #include "core/fit/horizontal_torso.h"
+#include "core/fit/snout_line.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,24 +34,11 @@ namespace {
 // The neck and head from the chest to the snout (the front-most point above the crotch).
 void fit_neck_to_snout(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, float crotch) {
     const glm::vec3 chest = t.at("C_chest_wdg");
-    const glm::vec3* nose = nullptr;
-    for (const glm::vec3& p : s.positions())
-        if (std::isfinite(p.z) && p.y > crotch && (!nose || p.z > nose->z)) nose = &p;
-    if (!nose || !(nose->z > chest.z)) {
+    const std::vector<glm::vec3> line = snout_line(s, parts, chest, chest.z, crotch);
+    if (line.empty()) {
         t.report.notes.push_back("no head in front of the chest: template placement kept for the neck and head");
         return;
     }
-    TrackOptions o;
-    o.axis = 2;
-    o.step = -kSnoutStepFraction * s.bounds().size().z;
-    o.start = nose->z + o.step;
-    o.max_steps = static_cast<int>((nose->z - chest.z) / -o.step);
-    o.link = parts.link;
-    o.grow_limit = 4.0f;
-    const LimbTrack track = track_limb(s, o, {0.0f, nose->y, nose->z});
-    std::vector<glm::vec3> line{chest};
-    for (size_t i = track.samples.size(); i-- > 0;) line.push_back({0.0f, track.samples[i].piece.centre.y, track.samples[i].value});
-    line.push_back({0.0f, nose->y, nose->z});
     const std::vector<std::string> chain = {"C_chest_wdg", "C_neck1_wdg", "C_neck2_wdg", "C_head_wdg", "C_headEnd_wdg"};
     const std::vector<float> f = chain_fractions(t, chain);
     for (size_t i = 1; i < chain.size(); ++i) t.put(chain[i], along_polyline(line, f[i]), kConfidenceMeasured);

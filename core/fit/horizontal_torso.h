@@ -23,6 +23,4 @@ glm::vec3 body_section_middle(const MeshSlicer& slicer, float link, float z, flo
 void fit_horizontal_spine(FitTarget& t, const MeshSlicer& slicer, const BodyParts& parts, float crotch, const glm::vec3& hips,
                           const glm::vec3* shoulder);
 
-constexpr float kSnoutStepFraction = 0.01f;  // of the bounds' length, between neck and head sections
-
 }  // namespace rs
