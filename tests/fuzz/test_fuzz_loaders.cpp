@@ -149,11 +149,15 @@ TEST(FuzzLoaders, EveryMutationIsReadOrRefusedInOneLine) {
     }
     std::cout << "fuzz: " << total << " cases (seed " << seed << ") in " << seconds << " s; slowest " << slowest_ms << " ms: " << slowest << "\n";
     EXPECT_EQ(failures, 0u);
-    if (failures == 0) EXPECT_EQ(total, cases);
+    if (failures == 0) {
+        EXPECT_EQ(total, cases);
+    }
     // Every seed was mutated, and the mutations both keep some files readable and break others:
     // a fuzzer whose every case is refused at the first byte tests nothing.
     for (const Seed& s : seeds) {
         EXPECT_GT(tally[s.file].refused, 0u) << s.file;
-        if (cases >= 2000) EXPECT_GT(tally[s.file].read, 0u) << s.file;
+        if (cases >= 2000) {
+            EXPECT_GT(tally[s.file].read, 0u) << s.file;
+        }
     }
 }
