@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <thread>
 
 namespace rs {
@@ -194,6 +196,72 @@ std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh
     }
     if (std::none_of(out.begin(), out.end(), [](const Bone& b) { return b.deform; })) return bones;
     return out;
+}
+
+namespace {
+
+bool descends_from(const std::vector<Bone>& bones, size_t j, size_t c) {
+    for (int k = int(j); k >= 0; k = bones[size_t(k)].parent)
+        if (size_t(k) == c) return true;
+    return false;
+}
+
+// The deform bone whose segment is nearest bone c's head, among those not starting there (its
+// siblings on the same spot) and not in c's own chain (c and its descendants), or -1.
+int nearest_other_bone(const std::vector<Bone>& bones, size_t c, float tol) {
+    int best = -1;
+    float best_d = std::numeric_limits<float>::max();
+    for (size_t j = 0; j < bones.size(); ++j) {
+        if (!bones[j].deform || glm::length(bones[j].head - bones[c].head) <= tol || descends_from(bones, j, c)) continue;
+        const float d = point_segment_distance(bones[c].head, bones[j].head, bones[j].tail).distance;
+        if (d < best_d) best_d = d, best = int(j);
+    }
+    return best;
+}
+
+// Whether bone c's mirror image (x -> -x) is at its parent's tail: the importer aimed the
+// parent at c's twin.
+bool twin_of_aimed_child(const std::vector<Bone>& bones, size_t c, float tol) {
+    const Bone& parent = bones[size_t(bones[c].parent)];
+    const glm::vec3 mirror(-bones[c].head.x, bones[c].head.y, bones[c].head.z);
+    return glm::length(mirror - parent.tail) <= 10.0f * tol;
+}
+
+}  // namespace
+
+SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches) {
+    SourceSegments s;
+    s.segments = sources;
+    s.owner.resize(sources.size());
+    std::iota(s.owner.begin(), s.owner.end(), uint16_t(0));
+    if (branches == Branches::Off) return s;
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Bone& b : sources) lo = glm::min(lo, glm::min(b.head, b.tail)), hi = glm::max(hi, glm::max(b.head, b.tail));
+    const float tol = 1e-4f * glm::length(hi - lo);
+    for (size_t c = 0; c < sources.size(); ++c) {
+        const int p = sources[c].parent;
+        if (p < 0 || size_t(p) >= sources.size() || !sources[c].deform || !sources[size_t(p)].deform) continue;
+        const Bone& parent = sources[size_t(p)];
+        if (glm::length(sources[c].head - parent.tail) <= tol || glm::length(sources[c].head - parent.head) <= tol) continue;
+        if (branches == Branches::AimedTwin && !twin_of_aimed_child(sources, c, tol)) continue;
+        if (nearest_other_bone(sources, c, tol) != p) continue;  // the child starts in another bone's flesh
+        Bone branch = parent;
+        branch.tail = sources[c].head;
+        s.segments.push_back(branch);
+        s.owner.push_back(uint16_t(p));
+    }
+    return s;
+}
+
+void segments_to_bones(std::vector<VertexSources>& sources, const std::vector<uint16_t>& owner) {
+    for (VertexSources& v : sources) {
+        uint8_t n = 0;
+        for (uint8_t k = 0; k < v.count; ++k) {
+            const uint16_t b = owner[v.bones[k]];
+            if (std::find(v.bones.begin(), v.bones.begin() + n, b) == v.bones.begin() + n) v.bones[n++] = b;
+        }
+        v.count = n;
+    }
 }
 
 VertexSources nearest_bones(const glm::vec3& position, const glm::vec3& normal, const std::vector<Bone>& bones,

@@ -44,6 +44,18 @@ SegmentPoint point_segment_distance(const glm::vec3& p, const glm::vec3& a, cons
 std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh& surface, const InsideMesh& inside,
                                const WeightParams& params = {}, std::vector<BoneTreatment>* treated = nullptr);
 
+// The source bones' segments for the distances: every source bone's own segment first
+// (segment i is bone i), then branches (WeightParams::branches): segments from a deform bone's
+// head to a deform child's head that is not at its tail, when that head is nearer this bone
+// than any other bone outside the child's own chain (the child starts in this bone's flesh).
+// AimedTwin adds only the mirror twin of the child the bone was aimed at (a head aimed at one
+// of two ears); Nearest adds every such child. owner[s] is segment s's bone.
+struct SourceSegments {
+    std::vector<Bone> segments;
+    std::vector<uint16_t> owner;
+};
+SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches);
+
 // What one vertex gets from its bones: the bones heating it (Baran's p_j = 1/count for each,
 // so on a mirror plane the left and right bones share it) and the distance for H = c / d^2.
 struct VertexSources {
@@ -81,5 +93,9 @@ std::vector<VertexSources> nearest_visible_bones(std::span<const glm::vec3> posi
 // The same without visibility: the nearest deform bones (ties shared).
 VertexSources nearest_bones(const glm::vec3& position, const glm::vec3& normal, const std::vector<Bone>& bones,
                             const SourceOptions& options);
+
+// Sources found over segments, turned into sources over their bones: each segment index
+// becomes its owner, a bone tied with itself (two of its segments) counted once.
+void segments_to_bones(std::vector<VertexSources>& sources, const std::vector<uint16_t>& owner);
 
 }  // namespace rs

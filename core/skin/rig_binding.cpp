@@ -80,6 +80,7 @@ std::vector<Bone> skeleton_bones(const Skeleton& s) {
         Bone& b = bones[j];
         b.name = joint.name;
         b.head = b.tail = joint.position();
+        b.parent = joint.parent;
         const int child = aimed_child(s, int(j));
         if (child >= 0) b.tail = s.joints[child].position();
         // The root sits on the ground under the hips: moving it moves everything, deforming

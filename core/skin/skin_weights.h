@@ -20,6 +20,7 @@ struct Bone {
     std::string name;
     glm::vec3 head{0.0f}, tail{0.0f};
     bool deform = true;  // only deform bones receive weights
+    int parent = -1;     // index in the bone list, -1 for a root (or unknown)
 };
 
 struct WeightOptions {

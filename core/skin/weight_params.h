@@ -6,6 +6,9 @@
 
 namespace rs {
 
+// Which extra segments a bone heats through (WeightParams::branches).
+enum class Branches { Off, AimedTwin, Nearest };
+
 struct WeightParams {
     // Baran's c in H = c / d^2: larger is a sharper blend at the joints (the blend length
     // scales as d / sqrt(c)).
@@ -23,6 +26,12 @@ struct WeightParams {
     // carry the flesh. A bone that never enters (an open sheet's) is left alone.
     bool drop_outside_parents = true;
     float outside_entry = 0.25f;
+    // A bone's flesh lies between its head and its children's heads, not only along the one
+    // segment to its tail. Importers aim a bone with several children at one of them
+    // (Blender's glTF importer aims a head with two ears at one ear, a pelvis at one thigh),
+    // leaving the other side to the children. Branches (core/skin/bone_distance.h:
+    // source_segments) add segments from a bone's head to its other children's heads.
+    Branches branches = Branches::AimedTwin;
     // On a mirror-symmetric mesh with mirror-symmetric bones (plane x = 0), the weights are
     // averaged with their mirror image, so they are symmetric by construction.
     bool symmetrize = true;

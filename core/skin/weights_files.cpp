@@ -26,7 +26,9 @@ std::vector<Bone> load_skeleton_bones(const std::string& path) {
         bone.head = read_vec3(json_member(b, "head", named), path, "joint '" + bone.name + "' head");
         bone.tail = read_vec3(json_member(b, "tail", named), path, "joint '" + bone.name + "' tail");
         bone.deform = json_bool_or(b, "deform", true, named);
-        json_int_or(b, "parent", -1, -1, int(joints.size()) - 1, named);  // checked; the bones' order carries no hierarchy here
+        bone.parent = json_int_or(b, "parent", -1, -1, int(joints.size()) - 1, named);
+        if (bone.parent >= int(bones.size()))
+            throw InputError(path, "joint '" + bone.name + "' comes before its parent " + std::to_string(bone.parent));
         bones.push_back(bone);
     }
     return bones;

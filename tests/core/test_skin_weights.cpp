@@ -314,6 +314,34 @@ TEST(SkinWeights, ALeafBonePointingOutOfTheMeshIsReAimedThroughIt) {
         }
 }
 
+TEST(SkinWeights, ABoneAimedAtOneOfTwinChildrenAlsoReachesTheOther) {
+    // A head aimed at its right ear (as Blender's importer aims a bone with several children at
+    // one of them): the aimed-twin branch adds the segment to the left ear's head, owned by the
+    // head; the neck's child at its tail gets nothing. Nearest adds the same here, and also the
+    // jaw, which starts in the head's flesh; never the tail hung far off, nearer the neck.
+    std::vector<Bone> bones = {bone("neck", {0, 0, 0}, {0, 1, 0}), bone("head", {0, 1, 0}, {-0.5f, 2, 0}),
+                               bone("ear.R", {-0.5f, 2, 0}, {-0.6f, 2.5f, 0}), bone("ear.L", {0.5f, 2, 0}, {0.6f, 2.5f, 0}),
+                               bone("jaw", {0, 1.3f, 0.3f}, {0, 1.2f, 0.6f}), bone("tail", {0, 0.2f, -1}, {0, 0, -1.5f})};
+    bones[1].parent = 0, bones[2].parent = 1, bones[3].parent = 1, bones[4].parent = 1, bones[5].parent = 1;
+    const SourceSegments off = source_segments(bones, Branches::Off);
+    EXPECT_EQ(off.segments.size(), bones.size());
+    const SourceSegments twin = source_segments(bones, Branches::AimedTwin);
+    ASSERT_EQ(twin.segments.size(), bones.size() + 1);
+    EXPECT_EQ(twin.owner.back(), 1);
+    EXPECT_EQ(twin.segments.back().head, bones[1].head);
+    EXPECT_EQ(twin.segments.back().tail, bones[3].head);
+    const SourceSegments nearest = source_segments(bones, Branches::Nearest);
+    ASSERT_EQ(nearest.segments.size(), bones.size() + 2);  // ear.L and the jaw; the tail starts nearer the neck
+    EXPECT_EQ(nearest.segments[bones.size() + 1].tail, bones[4].head);
+    // A vertex tied between two segments of one bone is that bone's alone.
+    std::vector<VertexSources> v(1);
+    v[0].count = 3, v[0].bones = {6, 1, 3, 0};
+    segments_to_bones(v, twin.owner);
+    EXPECT_EQ(v[0].count, 2);
+    EXPECT_EQ(v[0].bones[0], 1);
+    EXPECT_EQ(v[0].bones[1], 3);
+}
+
 // ---- exact answers on small meshes -----------------------------------------------------------
 
 TEST(SkinWeights, TwoSeparateBoxesEachTakeTheirOwnBone) {
@@ -542,7 +570,7 @@ TEST(SkinWeights, CancelStopsWithWeightsCancelled) {
 // not beat Blender yet (issue #12), the test holds the line against regressions: no worse
 // than today's figure + 0.01.
 const std::map<std::string, double> kNotBelowBlenderYet = {
-    {"Quaternius_ShibaInu", 0.475}, {"Quaternius_Stegosaurus", 0.263}, {"Quaternius_platformer_game_Character", 0.708}};
+    {"Quaternius_ShibaInu", 0.474}, {"Quaternius_Stegosaurus", 0.264}};
 
 TEST(SkinWeights, ArtistWeightsAreCloserThanBlenders) {
     RS_REQUIRE_SHARED_ASSET(probe, "CesiumMan.glb");

@@ -3,7 +3,7 @@
 // tests/support/weight_references.cpp is scored on all of them, each is held out in turn and
 // scored under the setting chosen on the other 13. The defaults must be the setting chosen on
 // all 14, and the held-out figures are asserted (the issue's targets are below Blender's on at
-// least 12 and never 0.05 above; today 11 and 0.054: issue #12 stays open).
+// least 12 and never 0.05 above; today 12, and at most 0.035 above on ShibaInu).
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
@@ -27,6 +27,7 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     EXPECT_EQ(chosen.normal_bias, defaults.normal_bias);
     EXPECT_EQ(chosen.leaf_stops_at_heads, defaults.leaf_stops_at_heads);
     EXPECT_EQ(chosen.drop_outside_parents, defaults.drop_outside_parents);
+    EXPECT_EQ(chosen.branches, defaults.branches);
     double held = 0.0, all = 0.0;
     int below = 0;
     for (size_t c = 0; c < cases.size(); ++c) {
@@ -34,9 +35,9 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
                   << cases[c].blender_l1 << ")\n";
         held += loo.held_out[c], all += scores[loo.all_in][c];
         below += loo.held_out[c] < cases[c].blender_l1;
-        EXPECT_LT(loo.held_out[c], cases[c].blender_l1 + 0.06) << cases[c].name;
+        EXPECT_LT(loo.held_out[c], cases[c].blender_l1 + 0.05) << cases[c].name;
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
-    EXPECT_GE(below, 11);
-    EXPECT_LT(held / 14.0, 0.40);  // 0.393 today; before the treatments and the choice, 0.451 all-in
+    EXPECT_GE(below, 12);
+    EXPECT_LT(held / 14.0, 0.39);  // 0.386 today (0.378 all-in); before the treatments and the choice, 0.451 all-in
 }

@@ -2,8 +2,9 @@
 // characters (mean L1 to the artist's weights, Blender's figure beside) and chooses them by
 // leave-one-out over a grid. Not a test: run it when changing the weights.
 //   weights_study                     the defaults, per character, with the treated bones
-//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym)
+//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1|2)
 //   weights_study --grid              the grid, the all-in choice and the leave-one-out figures
+//   SCORES=grid.csv weights_study --grid   also writes every setting's score per character
 #include "support/weight_references.h"
 
 #include "core/skin/heat_weights.h"
@@ -32,6 +33,7 @@ bool set(WeightParams& p, const std::string& kv) {
     else if (k == "entry") p.outside_entry = float(v);
     else if (k == "drop") p.drop_outside_parents = v != 0.0;
     else if (k == "sym") p.symmetrize = v != 0.0;
+    else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 2));
     else return false;
     return true;
 }
@@ -72,6 +74,21 @@ void print_one(const std::vector<test::WeightCase>& cases, const WeightParams& p
     std::printf("mean %.4f, below Blender on %d of %zu\n", sum / double(cases.size()), better, cases.size());
 }
 
+// The whole grid as CSV (setting, then one column per character), to compare choice rules.
+void write_scores(const char* path, const std::vector<WeightParams>& settings, const std::vector<std::vector<double>>& scores,
+                  const std::vector<test::WeightCase>& cases) {
+    FILE* f = std::fopen(path, "w");
+    if (!f) return;
+    std::fprintf(f, "setting");
+    for (const auto& c : cases) std::fprintf(f, ",%s (Blender %.3f)", c.name.c_str(), c.blender_l1);
+    for (size_t s = 0; s < settings.size(); ++s) {
+        std::fprintf(f, "\n\"%s\"", test::describe(settings[s]).c_str());
+        for (double v : scores[s]) std::fprintf(f, ",%.5f", v);
+    }
+    std::fprintf(f, "\n");
+    std::fclose(f);
+}
+
 void grid(const std::vector<test::WeightCase>& cases) {
     const std::vector<WeightParams> settings = test::weight_grid();
     std::vector<std::vector<double>> scores;
@@ -81,6 +98,7 @@ void grid(const std::vector<test::WeightCase>& cases) {
         for (const auto& c : cases) sum += scores.back().emplace_back(test::weight_score(c, p));
         std::printf("%-80s mean %.4f\n", test::describe(p).c_str(), sum / double(cases.size()));
     }
+    if (const char* path = std::getenv("SCORES")) write_scores(path, settings, scores, cases);
     const test::LeaveOneOut loo = test::leave_one_out(scores, cases);
     std::printf("\nchosen on all 14: %s\n", test::describe(settings[loo.all_in]).c_str());
     std::printf("%-40s %8s %8s %8s\n", "character", "all-in", "LOO", "Blender");

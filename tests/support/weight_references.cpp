@@ -45,18 +45,21 @@ std::vector<WeightParams> weight_grid() {
         for (float bias : {0.4f, 0.45f, 0.5f, 0.55f, 0.6f, 0.65f, 0.7f})
             for (float prune : {0.01f, 0.02f})
                 for (bool stop : {false, true})
-                    for (bool drop : {false, true}) {
-                        WeightParams p;
-                        p.heat = heat, p.normal_bias = bias, p.prune = prune, p.leaf_stops_at_heads = stop, p.drop_outside_parents = drop;
-                        out.push_back(p);
-                    }
+                    for (bool drop : {false, true})
+                        for (Branches branch : {Branches::Off, Branches::AimedTwin, Branches::Nearest}) {
+                            WeightParams p;
+                            p.heat = heat, p.normal_bias = bias, p.prune = prune, p.leaf_stops_at_heads = stop, p.drop_outside_parents = drop;
+                            p.branches = branch;
+                            out.push_back(p);
+                        }
     return out;
 }
 
 std::string describe(const WeightParams& p) {
     char s[200];
-    std::snprintf(s, sizeof s, "heat %.1f, bias %.2f, prune %.2f, leaves stop at heads %s, outside roots dropped %s", p.heat,
-                  p.normal_bias, p.prune, p.leaf_stops_at_heads ? "on" : "off", p.drop_outside_parents ? "on" : "off");
+    std::snprintf(s, sizeof s, "heat %.1f, bias %.2f, prune %.2f, leaves stop at heads %s, outside roots dropped %s, branches %s",
+                  p.heat, p.normal_bias, p.prune, p.leaf_stops_at_heads ? "on" : "off", p.drop_outside_parents ? "on" : "off",
+                  p.branches == Branches::Off ? "off" : p.branches == Branches::AimedTwin ? "aimed twin" : "nearest");
     return s;
 }
 
