@@ -11,35 +11,11 @@
 // A .glb is binary; a .gltf embeds its buffer as a data URI, so either is one file, written
 // atomically: a failure leaves no partial file and keeps an old one.
 #pragma once
-#include "core/base/json_util.h"
-#include "core/export/export_report.h"
-#include "core/mesh/mesh.h"
-#include "core/pose/named_pose.h"
-#include "core/rig/rig.h"
-#include "core/skin/skin_weights.h"
+#include "core/export/export_content.h"
 
 #include <string>
 
 namespace rs {
-
-struct ExportOptions {
-    bool rest = false;                 // the rest pose on the nodes instead of `pose`
-    bool poses_as_animations = false;  // each library pose as a one-key animation
-    int influences = 4;                // 4 or 8 slots per vertex
-};
-
-// Everything an export writes, gathered by the caller (core/project/scene_export.h gathers it
-// from a scene): `mesh` built into `rig`, posed by `pose`, skinned by `weights` (bone index =
-// skeleton joint, one entry per mesh vertex; at least `influences` slots to keep 8).
-struct ExportInput {
-    const Mesh& mesh;
-    const Rig& rig;
-    const RigPose& pose;
-    const SkinWeights& weights;
-    const std::vector<LibraryPose>& library;  // saved poses: clips with poses_as_animations
-    json extras;                              // asset.extras.rigstudio: the project to reopen
-    size_t widgets = 0;                       // widgets riding in the extras (for the report)
-};
 
 // What the export would carry, without writing anything. Throws InputError(path, problem)
 // when it cannot be exported.
@@ -48,7 +24,5 @@ ExportReport plan_gltf_export(const ExportInput& input, const ExportOptions& opt
 // Writes the export to `path` (.glb or .gltf) and returns its report (with the file's size).
 // Throws InputError(path, problem) on bad input or a failed write; nothing is left behind.
 ExportReport write_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path);
-
-bool is_export_path(const std::string& path);  // ends with .glb or .gltf
 
 }  // namespace rs
