@@ -18,11 +18,11 @@
 namespace rs {
 
 // rigstudio build MESH|PROJECT [--template ..] [--widgets ..] [--no-fit] [--weights W.json] [--save P.rig.json]
-//   [--report R.json] [--out OUT.glb]
+//   [--report R.json] [--out OUT.glb|OUT.fbx]
 int command_build(const std::vector<std::string>& argv) {
     const Args args = parse_args(argv, with_open_options({"--save", "--report", "--out", "--weights"}), {"--no-fit"});
     if (args.positional.size() != 1) throw UsageError("build needs one FILE");
-    if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
+    if (args.has("--out") && !is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb, .gltf or .fbx");
     return run_reporting_errors(args.positional[0], [&] {
         const auto t0 = std::chrono::steady_clock::now();
         Scene scene = open_scene(args.positional[0], open_options_from(args));

@@ -30,8 +30,8 @@ int command_export(const std::vector<std::string>& argv) {
     valued.insert(kOpenOptions.begin(), kOpenOptions.end());
     const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations"});
     if (args.positional.size() != 1) throw UsageError("export needs one FILE (a project or a mesh)");
-    if (!args.has("--out")) throw UsageError("export needs --out OUT.glb or OUT.gltf");
-    if (!is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb or .gltf");
+    if (!args.has("--out")) throw UsageError("export needs --out OUT.glb, OUT.gltf or OUT.fbx");
+    if (!is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb, .gltf or .fbx");
     const std::string influences = args.get("--influences", "4");
     if (influences != "4" && influences != "8") throw UsageError("--influences must be 4 or 8");
     ExportOptions options;

@@ -32,17 +32,18 @@ Usage:
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
   rigstudio build FILE [--weights WEIGHTS.json] [--save PROJECT.rig.json] [--report REPORT.json]
-                  [--out OUT.glb]
+                  [--out OUT.glb|OUT.fbx]
       Builds the skeleton and the control rig from the widgets (the guide checks go to stderr
       and into the report); --out exports the rigged character right after. --weights takes
       the skin weights from a file (the layout `rigstudio weights --out` writes, bones named
       as the rig's joints) as the project's painted weights.
-  rigstudio export FILE --out OUT.glb|OUT.gltf [--weights WEIGHTS.json] [--pose POSE.json] [--rest]
+  rigstudio export FILE --out OUT.glb|OUT.gltf|OUT.fbx [--weights WEIGHTS.json] [--pose POSE.json] [--rest]
                    [--poses-as-animations] [--influences 4|8] [--report REPORT.json]
       Builds the rig and the skin weights and writes a skinned glTF 2.0: the mesh, the deform
       skeleton in the project's pose (or --pose, or --rest), with the project's painted
       weights (or --weights) over the automatic ones, saved poses as one-key animations,
-      and the project in the file's extras (rigstudio FILE.glb reopens it). Prints what travels,
+      and the project in the file's extras (rigstudio FILE.glb reopens it); OUT.fbx writes a
+      binary FBX 7.4 with the same skeleton, weights, pose and takes. Prints what travels,
       what stays in RigStudio, and anything an engine would mishandle.
   rigstudio pose FILE --pose POSE.json [--mirror] [--blend PERCENT] [--add-to-library NAME]
                  --out POSED.rig.json

@@ -36,7 +36,7 @@ const SkinWeights* ready_weights(const Document& doc, int influences) {
 
 std::string why_not(const Document& doc, const ExportChoices& choices) {
     if (!doc.rig()) return "Build the rig first (Build Rig or B).";
-    if (!is_export_path(choices.path)) return "The file must end with .glb or .gltf.";
+    if (!is_export_path(choices.path)) return "The file must end with .glb, .gltf or .fbx.";
     if (!rig_matches_widgets(doc)) return "The widgets moved since the last build: build the rig again (B) to export them.";
     return "";
 }

@@ -38,7 +38,7 @@ void check_inputs(const ExportInput& in, const ExportOptions& options, const std
     const Rig& rig = in.rig;
     const RigPose& pose = in.pose;
     const SkinWeights& weights = in.weights;
-    if (!is_export_path(path)) throw InputError(path, "an export is written as .glb or .gltf");
+    if (!is_export_path(path)) throw InputError(path, "an export is written as .glb, .gltf or .fbx");
     if (options.influences != 4 && options.influences != 8) throw InputError(path, "influences must be 4 or 8");
     if (weights.vertex_count() != mesh.vertex_count())
         throw InputError(path, "the skin weights are for " + std::to_string(weights.vertex_count()) + " vertices, the mesh has " +
@@ -140,6 +140,8 @@ ExportContent prepare_export(const ExportInput& in, const ExportOptions& options
     return c;
 }
 
-bool is_export_path(const std::string& path) { return ends_with(path, ".glb") || ends_with(path, ".gltf"); }
+bool is_export_path(const std::string& path) { return ends_with(path, ".glb") || ends_with(path, ".gltf") || is_fbx_path(path); }
+
+bool is_fbx_path(const std::string& path) { return ends_with(path, ".fbx"); }
 
 }  // namespace rs

@@ -58,6 +58,7 @@ struct ExportContent {
 // InputError(path, problem) when it cannot be exported (see is_export_path for the formats).
 ExportContent prepare_export(const ExportInput& input, const ExportOptions& options, const std::string& path);
 
-bool is_export_path(const std::string& path);  // ends with .glb or .gltf
+bool is_export_path(const std::string& path);  // ends with .glb, .gltf or .fbx
+bool is_fbx_path(const std::string& path);     // ends with .fbx
 
 }  // namespace rs

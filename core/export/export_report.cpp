@@ -21,7 +21,8 @@ std::vector<std::string> export_report_lines(const ExportReport& r) {
     lines.push_back("stays in RigStudio: " + count(r.controls, "control") + ", " + count(r.solvers, "IK solver") + ", " +
                     count(r.constraints, "constraint") + ", " + count(r.driven_curves, "driven curve") + " of " +
                     count(r.attributes, "attribute") + " (the widgets, template and " + count(r.library_poses, "saved pose") +
-                    " ride in the file's extras, so RigStudio can reopen it and rebuild the rig)");
+                    (r.project_in_file ? " ride in the file's extras, so RigStudio can reopen it and rebuild the rig)"
+                                       : " stay in the project: FBX has no place for them, so reopening the FBX gives the template)"));
     if (r.flags.empty()) lines.push_back("flags: none");
     for (const std::string& f : r.flags) lines.push_back("flag: " + f);
     return lines;

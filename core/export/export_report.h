@@ -22,6 +22,7 @@ struct ExportReport {
     size_t controls = 0, attributes = 0, solvers = 0, constraints = 0, driven_curves = 0;
     size_t library_poses = 0;    // saved poses (in the extras; clips only with poses as animations)
     size_t widgets = 0;
+    bool project_in_file = true;  // the project rides in the file (glTF's extras; FBX has no place for it)
     // Problems an engine would mishandle, each with what was done about it.
     std::vector<std::string> flags;
     size_t bytes = 0;            // file size, once written

@@ -1,5 +1,7 @@
 #include "core/project/scene_export.h"
 
+#include "core/export/fbx_export.h"
+
 namespace rs {
 
 namespace {
@@ -19,7 +21,7 @@ ExportInput gather(const Scene& scene, const Rig& rig, const RigPose& pose, cons
     // The extras need a pose made for this rig; the export's own check reports a mismatch.
     const bool pose_fits = pose.channels.size() == rig.controls.size() && pose.attributes.size() == rig.attributes.size();
     return ExportInput{scene.mesh, rig, pose, weights, scene.project.library,
-                       pose_fits && is_export_path(path) ? export_project(scene, rig, pose, path) : json(),
+                       pose_fits && is_export_path(path) && !is_fbx_path(path) ? export_project(scene, rig, pose, path) : json(),
                        scene.project.widgets.size()};
 }
 
@@ -27,12 +29,14 @@ ExportInput gather(const Scene& scene, const Rig& rig, const RigPose& pose, cons
 
 ExportReport plan_export(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
                          const ExportOptions& options, const std::string& path) {
-    return plan_gltf_export(gather(scene, rig, pose, weights, path), options, path);
+    const ExportInput input = gather(scene, rig, pose, weights, path);
+    return is_fbx_path(path) ? plan_fbx_export(input, options, path) : plan_gltf_export(input, options, path);
 }
 
 ExportReport export_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
                           const ExportOptions& options, const std::string& path) {
-    return write_gltf_export(gather(scene, rig, pose, weights, path), options, path);
+    const ExportInput input = gather(scene, rig, pose, weights, path);
+    return is_fbx_path(path) ? write_fbx_export(input, options, path) : write_gltf_export(input, options, path);
 }
 
 }  // namespace rs

@@ -409,8 +409,8 @@ TEST(GltfExport, FailuresLeaveNoFileBehind) {
         EXPECT_EQ(std::string(e.what()).find(missing + ": "), 0u) << e.what();
     }
     EXPECT_FALSE(fs::exists(dir + "/no"));
-    // Not .glb or .gltf.
-    EXPECT_THROW(export_scene(c.scene, c.rig, rest, c.weights, {}, dir + "/out.fbx"), InputError);
+    // Not .glb, .gltf or .fbx.
+    EXPECT_THROW(export_scene(c.scene, c.rig, rest, c.weights, {}, dir + "/out.obj"), InputError);
     // Weights of another mesh: refused before anything is written; an old file stays as it was.
     const std::string old = dir + "/old.glb";
     test::write_file(old, "old bytes");

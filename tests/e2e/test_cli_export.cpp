@@ -128,7 +128,7 @@ TEST(CliExport, BadInputIsOneLineNamingTheFileAndLeavesNoOutput) {
     EXPECT_EQ(r.err.find("rigstudio: " + dir + "/nowhere/out.glb: "), 0u) << r.err;
     EXPECT_FALSE(fs::exists(dir + "/nowhere"));
     // Usage errors.
-    EXPECT_EQ(test::run_rigstudio("export " + q(bundled_sample("biped")) + " --out " + q(dir + "/x.fbx")).exit_code, 2);
+    EXPECT_EQ(test::run_rigstudio("export " + q(bundled_sample("biped")) + " --out " + q(dir + "/x.obj")).exit_code, 2);
     EXPECT_EQ(test::run_rigstudio("export " + q(bundled_sample("biped")) + " --influences 5 --out " + q(out)).exit_code, 2);
     EXPECT_EQ(test::run_rigstudio("export " + q(bundled_sample("biped"))).exit_code, 2);
     EXPECT_EQ(test::run_rigstudio("build " + q(bundled_sample("biped")) + " --out " + q(dir + "/x.obj")).exit_code, 2);
