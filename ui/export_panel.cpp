@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+
+namespace fs = std::filesystem;
 
 namespace rs {
 
@@ -33,6 +36,21 @@ void refresh_plan(const Document& doc, ExportWindow& w) {
     w.report = plan_document_export(doc, choices_of(w), &w.why);
 }
 
+// The format follows the typed path's extension; choosing one rewrites the extension.
+void draw_format(ExportWindow& w) {
+    static const char* const kExtensions[3] = {".glb", ".gltf", ".fbx"};
+    static const char* const kLabels[3] = {"glTF binary", "glTF (one text file)", "FBX"};
+    static const char* const kHooks[3] = {"radio:FormatGlb", "radio:FormatGltf", "radio:FormatFbx"};
+    const std::string path = w.path;
+    for (int i = 0; i < 3; ++i) {
+        if (i) ImGui::SameLine();
+        const bool chosen = path.ends_with(kExtensions[i]);
+        if (ImGui::RadioButton(kLabels[i], chosen) && !chosen)
+            std::snprintf(w.path, sizeof w.path, "%s", fs::path(path).replace_extension(kExtensions[i]).string().c_str());
+        test_hook_item(kHooks[i]);
+    }
+}
+
 void draw_report(const ExportReport& report) {
     for (const std::string& line : export_report_lines(report)) {
         const bool flag = line.starts_with("flag:");
@@ -45,7 +63,7 @@ void draw_report(const ExportReport& report) {
 }  // namespace
 
 void draw_export_menu_items(const Document& doc, ExportWindow& w) {
-    const bool clicked = ImGui::MenuItem("Export glTF...");
+    const bool clicked = ImGui::MenuItem("Export (glTF, FBX)...");
     test_hook_item("menu:ExportglTF");
     if (clicked) {
         w.open = true;
@@ -63,12 +81,12 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     ImGui::SetNextWindowSize(ImVec2(460, std::min(520.0f, display.y - 60.0f)), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(360.0f, display.x), std::min(240.0f, display.y)),
                                         ImVec2(std::max(display.x, 1.0f), std::max(display.y - 20.0f, 1.0f)));
-    if (!ImGui::Begin("Export glTF", &w.open)) {
+    if (!ImGui::Begin("Export", &w.open)) {
         ImGui::End();
         return;
     }
     ImGui::InputText("File", w.path, sizeof w.path, ImGuiInputTextFlags_AutoSelectAll);
-    ImGui::TextDisabled(".glb (binary) or .gltf (one text file)");
+    draw_format(w);
     int pose = w.rest ? 1 : 0;
     ImGui::RadioButton("Current pose", &pose, 0);
     ImGui::SameLine();

@@ -1,5 +1,6 @@
-// File > Export glTF...: a small window with the export's choices (path, rest or current pose,
-// saved poses as animations, 4 or 8 influences), the report of what travels and what stays in
+// File > Export (glTF, FBX)...: a small window with the export's choices (path; format glTF
+// binary, glTF or FBX, which the path's extension decides and the choice rewrites; rest or
+// current pose; saved poses as animations; 4 or 8 influences), the report of what travels and what stays in
 // RigStudio, and an Export button. Thin over core/document/document_export.h, which holds the
 // logic (tests run it without a window).
 #pragma once
@@ -21,7 +22,7 @@ struct ExportWindow {
     std::string key;  // what the cached plan was made from
 };
 
-// Menu items for an open File menu: "Export glTF..." opens the export window.
+// Menu items for an open File menu: "Export (glTF, FBX)..." opens the export window.
 void draw_export_menu_items(const Document& doc, ExportWindow& window);
 // The export window, when open; call once a frame.
 void draw_export_window(Document& doc, ExportWindow& window);

@@ -1,6 +1,8 @@
 // A user exporting from the app (real X input under Xvfb): pose the left foot in the channel
-// box, then File > Export glTF... > Export. The file validates clean with the Khronos
-// validator, and its joints carry the pose: the left ankle is raised as in RigStudio.
+// box, then File > Export (glTF, FBX)... > Export. The file validates clean with the Khronos
+// validator, and its joints carry the pose: the left ankle is raised as in RigStudio. The same
+// with the FBX format chosen in the window: an FBX whose joints, read back by Assimp, carry it.
+#include "core/io/assimp_skin.h"
 #include "core/io/gltf_load.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
@@ -48,6 +50,54 @@ TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
     EXPECT_EQ(v.warnings, 0) << v.messages;
     // The file's left ankle sits 0.1 m above the rest one (the foot's translate Y is up).
     const GltfSkin skin = read_gltf_skin(out);
+    const Rig rig = build_scene_rig(open_scene(mesh)).result.rig;
+    const auto world = gltf_joint_world(skin, skin.nodes);
+    const int ankle = int(std::find(skin.names.begin(), skin.names.end(), "L_ankle_jnt") - skin.names.begin());
+    ASSERT_LT(ankle, int(skin.names.size()));
+    const glm::vec3 rest = rig.skeleton.joints[rig.skeleton.find("L_ankle_jnt")].position();
+    const glm::vec3 posed(world[ankle][3]);
+    EXPECT_NEAR(posed.y - rest.y, 0.1f, 1e-4f);
+    EXPECT_NEAR(posed.x, rest.x, 1e-4f);
+}
+
+TEST(GuiExport, ChoosingFbxInTheWindowWritesAPosedFbx) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir();
+    const std::string mesh = dir + "/hero.glb";
+    fs::copy_file(bundled_sample("biped"), mesh);
+    test::GuiSession ui(mesh, dir);
+    ASSERT_TRUE(ui.start());
+    test::AppProcess& app = ui.app;
+    ui.press("b");
+    ASSERT_TRUE(app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
+    ASSERT_TRUE(ui.click_hook("picker:L_legIk_ctrl"));
+    ASSERT_TRUE(app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(ui.click_hook("field:TranslateY", "ctrl"));
+    test::xdotool("type --delay 50 0.1");
+    app.wait_frames();
+    ui.press("Return");
+
+    ASSERT_TRUE(ui.click_hook("menu:File"));
+    ASSERT_TRUE(ui.click_hook("menu:ExportglTF")) << "no Export item in the File menu";
+    ASSERT_TRUE(ui.click_hook("radio:FormatFbx")) << "no format choice in the export window";
+    app.wait_frames();
+    ui.press("F12");  // the window with FBX chosen and its plan
+    const auto shot = app.seen_or_wait("rigstudio: screenshot ");
+    ASSERT_TRUE(shot.has_value());
+    if (const char* keep = std::getenv("RIGSTUDIO_KEEP_SHOTS")) {  // to look at it
+        const std::string png = shot->substr(shot->find_last_of(' ') + 1);
+        fs::copy_file(png, std::string(keep) + "/gui_export_fbx.png", fs::copy_options::overwrite_existing);
+    }
+    ASSERT_TRUE(ui.click_hook("button:Export"));
+    const auto done = app.seen_or_wait("rigstudio: exported ");
+    ASSERT_TRUE(done.has_value());
+    const std::string out = dir + "/hero_rigged.fbx";
+    EXPECT_EQ(done->rfind("rigstudio: exported " + out, 0), 0u) << *done;
+    ui.quit();
+
+    EXPECT_EQ(test::read_file(out).substr(0, 20), "Kaydara FBX Binary  ");
+    const GltfSkin skin = read_assimp_skin(out);
+    EXPECT_EQ(skin.names.size(), 59u);  // Assimp's bones are the weighted joints: all 60 but the root
     const Rig rig = build_scene_rig(open_scene(mesh)).result.rig;
     const auto world = gltf_joint_world(skin, skin.nodes);
     const int ankle = int(std::find(skin.names.begin(), skin.names.end(), "L_ankle_jnt") - skin.names.begin());

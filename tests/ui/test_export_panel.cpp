@@ -45,7 +45,7 @@ TEST(ExportPanel, TheMenuItemOpensTheWindowAndItDrawsHeadless) {
         }
     };
     frames(8, 2);  // a click (press, release) on the menu item, then frames of the window
-    const ImGuiWindow* window = ImGui::FindWindowByName("Export glTF");
+    const ImGuiWindow* window = ImGui::FindWindowByName("Export");
     ASSERT_NE(window, nullptr);
     EXPECT_TRUE(window->Active);
     EXPECT_TRUE(export_window.open);
@@ -100,7 +100,7 @@ TEST(ExportPanel, TheExportButtonStaysVisibleInASmallWindow) {
         ImGui::Render();
     }
     ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
-    const ImGuiWindow* window = ImGui::FindWindowByName("Export glTF");
+    const ImGuiWindow* window = ImGui::FindWindowByName("Export");
     ASSERT_NE(window, nullptr);
     EXPECT_LE(window->Pos.y + window->Size.y, io.DisplaySize.y);
     // Everything drawn (the last row: the Export button) ends inside the window.

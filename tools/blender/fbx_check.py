@@ -4,7 +4,8 @@
 # Per file: "armatures" (how many), "bones" (the first armature's bone names), "meshes", and for
 # the skinned mesh "groups" (per vertex, how many vertex groups weigh it above 0), "positions"
 # (per vertex, its world position after the modifiers, the armature's among them, in the current
-# frame, flattened x y z in Blender's frame: Z up), "materials" (name and base colour RGBA),
+# frame, flattened x y z in Blender's frame: Z up), "materials" (name, base colour RGBA, and whether an
+# embedded image feeds the base colour),
 # "images" (how many carry pixels) and "clips": per action on the armature (an FBX take,
 # "ARMATURE|TAKE"), the positions with that action applied at its first frame.
 # Several files in one run, because starting Blender takes most of the time.
@@ -48,13 +49,17 @@ def check(path):
     result["materials"] = []
     for slot in body.material_slots:
         color = [1.0, 1.0, 1.0, 1.0]
+        textured = False
         material = slot.material
         if material and material.use_nodes:
             bsdf = next((n for n in material.node_tree.nodes if n.type == 'BSDF_PRINCIPLED'), None)
             if bsdf:
                 color = list(bsdf.inputs['Base Color'].default_value)
                 color[3] = bsdf.inputs['Alpha'].default_value
-        result["materials"].append({"name": material.name if material else "", "color": color})
+                links = bsdf.inputs['Base Color'].links
+                image = links[0].from_node.image if links and links[0].from_node.type == 'TEX_IMAGE' else None
+                textured = bool(image and image.packed_file)
+        result["materials"].append({"name": material.name if material else "", "color": color, "textured": textured})
     result["images"] = sum(1 for i in bpy.data.images if i.has_data or i.packed_file)
     result["clips"] = {}
     arm = armatures[0]
