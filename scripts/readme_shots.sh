@@ -142,7 +142,7 @@ app_pose() {  # the arm switched to IK by its IK box; foot roll dragged 42 px (2
   press w
   shot app_pose
 }
-app_export() {  # the left foot up 0.1, that pose saved to the library, File > Export glTF
+app_export() {  # the left foot up 0.1, that pose saved to the library, File > Export (glTF, FBX)
   start_app assets/samples/biped.glb
   build_rig
   click_hook picker:L_legIk_ctrl
