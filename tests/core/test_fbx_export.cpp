@@ -1,9 +1,10 @@
 // The FBX writer's parts: the binary record encoding (walked back by offsets as any reader
-// does), FBX's Euler angles, and the whole export read back by Assimp (RigStudio's FBX importer,
+// does), FBX's Euler angles, a multi-frame take's keys, and the whole export read back by Assimp (RigStudio's FBX importer,
 // another implementation than the writer): the same vertices, joints, inverse binds, weights,
 // and materials. Blender's importer is the e2e check (tests/e2e/test_cli_fbx.cpp).
 #include "core/export/fbx_binary.h"
 #include "core/export/fbx_objects.h"
+#include "core/export/fbx_takes.h"
 #include "core/io/assimp_skin.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene_export.h"
@@ -151,4 +152,114 @@ TEST(FbxExport, AssimpReadsBackTheVerticesJointsBindsAndWeights) {
     }
     EXPECT_LT(worst_weight, 1e-6f);
     EXPECT_LT(worst_bind, 1e-5f);
+}
+
+namespace {
+
+// The properties of a record, decoded: strings and integers as text and numbers, arrays as
+// numbers (enough to read the take writer's records back).
+struct Props {
+    std::vector<std::string> strings;
+    std::vector<int64_t> ints;
+    std::vector<double> numbers;  // D scalars and every array's values, in order
+};
+
+Props decode(const FbxRecord& r) {
+    Props p;
+    const std::string& s = r.properties;
+    size_t at = 0;
+    while (at < s.size()) {
+        const char type = s[at++];
+        if (type == 'S') {
+            const uint32_t n = u32(s, at);
+            p.strings.push_back(s.substr(at + 4, n));
+            at += 4 + n;
+        } else if (type == 'I') {
+            p.ints.push_back(int32_t(u32(s, at)));
+            at += 4;
+        } else if (type == 'L') {
+            int64_t v = 0;
+            std::memcpy(&v, s.data() + at, 8);
+            p.ints.push_back(v);
+            at += 8;
+        } else if (type == 'D') {
+            double v = 0;
+            std::memcpy(&v, s.data() + at, 8);
+            p.numbers.push_back(v);
+            at += 8;
+        } else {  // an array: count, encoding (0), bytes, values
+            const uint32_t n = u32(s, at), bytes = u32(s, at + 8);
+            for (uint32_t i = 0; i < n; ++i) {
+                const char* v = s.data() + at + 12 + i * (bytes / n);
+                if (type == 'f') p.numbers.push_back(*reinterpret_cast<const float*>(v));
+                if (type == 'd') p.numbers.push_back(*reinterpret_cast<const double*>(v));
+                if (type == 'i') p.numbers.push_back(*reinterpret_cast<const int32_t*>(v));
+                if (type == 'l') p.numbers.push_back(double(*reinterpret_cast<const int64_t*>(v)));
+            }
+            at += 12 + bytes;
+        }
+    }
+    return p;
+}
+
+const FbxRecord* child(const FbxRecord& r, const std::string& name) {
+    for (const FbxRecord& c : r.children)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+}  // namespace
+
+TEST(FbxTakes, AMultiFrameClipIsKeyedAtItsFramesWithUnwoundAngles) {
+    // One joint turning about Z through 180 degrees (170, 190, 210) while it moves along X.
+    ExportClip clip{"turn", 30.0, {}};
+    for (int f = 0; f < 3; ++f) {
+        LocalPose frame;
+        frame.local.push_back({glm::dvec3(f, 0, 0), glm::angleAxis(glm::radians(170.0 + 20.0 * f), glm::dvec3(0, 0, 1))});
+        clip.frames.push_back(frame);
+    }
+    ExportClip held{"held", 30.0, {clip.frames[0]}};
+    FbxObjects objects;
+    const int64_t joint = 42;
+    EXPECT_EQ(add_fbx_takes(objects, {clip, held}, {joint}), 2 * kFbxSecond / 30);
+    EXPECT_EQ(objects.counts().at("AnimationStack"), 2);
+    EXPECT_EQ(objects.counts().at("AnimationCurveNode"), 4);
+    EXPECT_EQ(objects.counts().at("AnimationCurve"), 12);
+    const FbxRecord all = objects.take_objects(), links = objects.take_connections();
+
+    // Curve node -> (the model's property it drives); curve -> (its node, its axis).
+    std::map<int64_t, std::string> node_property;
+    std::map<int64_t, std::pair<int64_t, std::string>> curve_axis;
+    for (const FbxRecord& c : links.children) {
+        const Props p = decode(c);
+        if (p.strings[0] != "OP") continue;
+        if (p.ints[1] == joint) node_property[p.ints[0]] = p.strings[1];
+        else curve_axis[p.ints[0]] = {p.ints[1], p.strings[1]};
+    }
+    EXPECT_EQ(node_property.size(), 4u);
+    int checked = 0;
+    for (const FbxRecord& o : all.children) {
+        if (o.name != "AnimationCurve") continue;
+        const auto [node, axis] = curve_axis.at(decode(o).ints[0]);
+        const std::vector<double> times = decode(*child(o, "KeyTime")).numbers, values = decode(*child(o, "KeyValueFloat")).numbers;
+        const int flags = int(decode(*child(o, "KeyAttrFlags")).numbers.at(0));
+        if (times.size() == 1) {  // the held clip: one constant key at 0
+            EXPECT_EQ(times[0], 0.0);
+            EXPECT_EQ(flags, 0x2);
+            continue;
+        }
+        ASSERT_EQ(times.size(), 3u);
+        EXPECT_EQ(times[1], double(kFbxSecond / 30 + (kFbxSecond % 30 >= 15)));
+        EXPECT_EQ(flags, 0x4);  // linear
+        const std::string& property = node_property.at(node);
+        if (property == "Lcl Rotation" && axis == "d|Z") {
+            for (int f = 0; f < 3; ++f) EXPECT_NEAR(values[f], 170.0 + 20.0 * f, 1e-4);  // 190, not -170
+            ++checked;
+        }
+        if (property == "Lcl Translation" && axis == "d|X") {
+            for (int f = 0; f < 3; ++f) EXPECT_EQ(values[f], double(f));
+            ++checked;
+        }
+    }
+    EXPECT_EQ(checked, 2);
 }
