@@ -39,7 +39,9 @@ size_t walk(const std::string& s, size_t at, std::vector<std::string>& names) {
         const size_t name_length = uint8_t(s[at + 12]);
         names.push_back(s.substr(at + 13, name_length));
         const size_t children = at + 13 + name_length + props;
-        if (children < end) EXPECT_EQ(walk(s, children, names), end);
+        if (children < end) {
+            EXPECT_EQ(walk(s, children, names), end);
+        }
         at = end;
     }
 }
