@@ -4,11 +4,11 @@
 //   Blender, which divides by 100 for its metres, imports at the size the glTF does;
 // - Objects: the mesh Model with its Geometry (control points in the input's vertex order,
 //   triangles, per-vertex normals, UVs with FBX's bottom-left origin, a material per triangle),
-//   a Material per mesh material (base colour, opacity) with its texture embedded (Video
-//   Content), a LimbNode Model per exported joint with its pose (the current or the rest pose) in
-//   Lcl Translation and Lcl Rotation, a Skin deformer with one Cluster per joint (the vertices
-//   it moves and their weights, Transform = the inverse bind, TransformLink = the joint's bind
-//   world), a BindPose, and the clips as takes (fbx_takes.h);
+//   a Material per mesh material with its texture embedded (fbx_materials.h), a LimbNode Model
+//   per exported joint with its pose (the current or the rest pose) in Lcl Translation and Lcl
+//   Rotation, a Skin deformer with one Cluster per weighted joint (the vertices it moves and
+//   their weights, Transform = the inverse bind, TransformLink = the joint's bind world), a
+//   BindPose of every joint, and the clips as takes (fbx_takes.h);
 // - Connections, and Definitions counting the objects of each type.
 #pragma once
 #include "core/export/export_content.h"
