@@ -57,6 +57,9 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
     ++revisions_.mesh;
     ++revisions_.weights;
     history_.clear();
+    anim_ = AnimSession{};
+    anim_.clip = scene_.project.clips.empty() ? -1 : 0;
+    if (anim_.clip >= 0) anim_.frame = float(scene_.project.clips[0].start);
     rig_.reset();
     rig_mode_ = false;
     control_selection_.clear();
@@ -249,9 +252,15 @@ void Document::undo() {
     }
     if (rig_mode()) {
         end_pose_edit();
-        if (pose_history_.undo(pose_)) {
+        if (anim_.undo_is_key.empty()) return;
+        const bool key = anim_.undo_is_key.back();
+        KeyState state{scene_.project.clips, pose_};
+        if (key ? anim_.history.undo(state) : pose_history_.undo(pose_)) {
+            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true;
+            anim_.undo_is_key.pop_back();
+            anim_.redo_is_key.push_back(key);
             pose_changed();
-            report("Undo");
+            report(key ? "Undo (keys)" : "Undo");
         }
         return;
     }
@@ -277,9 +286,15 @@ void Document::redo() {
     }
     if (rig_mode()) {
         end_pose_edit();
-        if (pose_history_.redo(pose_)) {
+        if (anim_.redo_is_key.empty()) return;
+        const bool key = anim_.redo_is_key.back();
+        KeyState state{scene_.project.clips, pose_};
+        if (key ? anim_.history.redo(state) : pose_history_.redo(pose_)) {
+            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true;
+            anim_.redo_is_key.pop_back();
+            anim_.undo_is_key.push_back(key);
             pose_changed();
-            report("Redo");
+            report(key ? "Redo (keys)" : "Redo");
         }
         return;
     }
@@ -303,6 +318,9 @@ bool Document::build_rig() {
         rig_ = std::move(out.result.rig);
         pose_ = pose_from_names(kept);
         pose_history_.clear();
+        anim_.history.clear();
+        anim_.undo_is_key.clear();
+        anim_.redo_is_key.clear();
         pose_edit_start_.reset();
         pick_walk_table_ = make_pick_walk_table(*rig_);
         ++revisions_.rig;
@@ -457,7 +475,11 @@ void Document::edit_pose(const RigPose& next) {
 
 void Document::end_pose_edit() {
     if (!pose_edit_start_) return;
-    pose_history_.push(*pose_edit_start_, pose_);
+    if (anim_.auto_key && rig_ && !same_pose(*pose_edit_start_, pose_)) {  // the edit and its keys, one step
+        const RigPose start = *std::exchange(pose_edit_start_, std::nullopt);
+        return auto_key_edit(start);
+    }
+    if (pose_history_.push(*pose_edit_start_, pose_)) note_rig_step(false);
     if (!same_pose(*pose_edit_start_, pose_)) {
         dirty_ = true;
         autosaved_ = false;
@@ -468,7 +490,13 @@ void Document::end_pose_edit() {
 void Document::set_pose(const RigPose& next, const std::string& what) {
     if (!rig_) return;
     end_pose_edit();
-    pose_history_.push(pose_, next);
+    if (anim_.auto_key && rig_mode() && !same_pose(pose_, next)) {
+        const RigPose start = std::exchange(pose_, next);
+        pose_changed();
+        auto_key_edit(start);
+        return report(what);
+    }
+    if (pose_history_.push(pose_, next)) note_rig_step(false);
     pose_ = next;
     dirty_ = true;
     autosaved_ = false;

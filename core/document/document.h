@@ -7,6 +7,7 @@
 // that grows when it changes, and a view (the renderer's GPU buffers, the picker's layout, the
 // export window's plan) redoes its work when a revision differs from the one it last used.
 #pragma once
+#include "core/document/document_anim.h"
 #include "core/document/document_paint.h"
 #include "core/document/undo_stack.h"
 #include "core/pose/pick_walk.h"
@@ -164,6 +165,41 @@ public:
     bool import_poses(const std::string& path);  // a pose file, or another character's project (transferred)
     bool export_pose(const std::string& path);   // the current pose as a pose file
 
+    // ---- animation (document_anim.cpp; see core/document/document_anim.h) ----
+    // Clips are the project's; the current clip's keys show at the current frame. Key and clip
+    // edits are undo steps (with the rig's pose edits, in order); the frame, the clip chosen,
+    // auto-key and playback are not. Keying without a clip makes one ("clip", 24 fps, 1..24).
+    const std::vector<Clip>& clips() const { return scene_.project.clips; }
+    int current_clip() const { return anim_.clip; }
+    const Clip* clip() const;  // the current clip, or nullptr
+    float current_frame() const { return anim_.frame; }
+    bool add_clip(const std::string& name, int fps = 24, int start = 1, int end = 24);  // becomes current
+    bool remove_clip(int index);
+    void set_current_clip(int index);
+    bool set_clip_range(int start, int end);
+    bool set_clip_fps(int fps);
+    void set_frame(float frame);  // the current clip sampled into the pose
+    void set_key_interpolation(Interpolation interp) { anim_.interp = interp; }
+    Interpolation key_interpolation() const { return anim_.interp; }
+    void key_selected();                          // S: every channel of the selected controls
+    void key_all();                               // every control
+    void key_channel(int control, int channel);   // one channel (0..5) from the channel box
+    void key_attribute(int attribute);            // one attribute from the channel box
+    int delete_keys_here();                       // the selected controls' keys on this frame (all with none selected)
+    int move_keys(float from, float to);          // likewise, from one frame to another
+    void copy_keys();                             // the selected controls' keys on this frame
+    void paste_keys(bool mirrored);               // on this frame
+    void set_auto_key(bool on);
+    bool auto_key() const { return anim_.auto_key; }
+    void set_playing(bool on);
+    bool playing() const { return anim_.playing; }
+    void set_loop(bool on) { anim_.loop = on; }
+    bool loop() const { return anim_.loop; }
+    void advance(double seconds);  // playback: the frame moves by seconds x fps, looping or stopping at the end
+    void step_frame(int direction);  // one frame back (-1) or on (+1), wrapping in the range
+    void step_key(int direction);    // to the previous or next key of the selected controls (all with none)
+    std::vector<float> selected_keyed_frames() const;  // the ticks: frames keyed on the selected controls
+
     // ---- messages: the status bar's last line, and every report since the app printed them ----
     void report(const std::string& message, bool error = false);  // status and log
     void show_status(const std::string& message);                 // status only
@@ -206,6 +242,14 @@ private:
     PoseHistory pose_history_;
     std::optional<RigPose> pose_edit_start_;
 
+    KeyState key_start();  // the state before a key edit (closing an open pose edit first)
+    void key_edit(const KeyState& before, const std::string& what);  // one undo step, reported
+    void note_rig_step(bool key);
+    void auto_key_edit(const RigPose& start);  // keys the controls changed since `start` (auto-key)  // a new rig-mode undo step: clears both redos
+    std::vector<std::string> selected_control_names() const;
+    Clip* edit_clip();             // the current clip, made when there is none
+
+    AnimSession anim_;
     PaintSession paint_;
     std::unique_ptr<WeightsJob> weights_job_;
     std::optional<SkinWeights> weights_;

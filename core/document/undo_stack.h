@@ -19,11 +19,13 @@ inline bool same_state(const RigPose& a, const RigPose& b) { return same_pose(a,
 template <class State>
 class History {
 public:
-    void push(const State& before, const State& after) {  // no-op when nothing changed
-        if (same_state(before, after)) return;
+    bool push(const State& before, const State& after) {  // no-op (false) when nothing changed
+        if (same_state(before, after)) return false;
         undo_.push_back({before, after});
         redo_.clear();
+        return true;
     }
+    void clear_redo() { redo_.clear(); }
     bool can_undo() const { return !undo_.empty(); }
     bool can_redo() const { return !redo_.empty(); }
     bool undo(State& current) { return step(undo_, redo_, current, &Step::before); }  // the state before the last step

@@ -105,6 +105,13 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
     if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
     if (!p.library.empty()) j["poses"] = library_json(p.library);
     std::string text = j.dump(2);
+    // Clips one to a line, and painted weights on one line: indented, every number would take
+    // a line of its own.
+    if (!p.clips.empty()) {
+        std::string clips = ",\n  \"clips\": [";
+        for (size_t i = 0; i < p.clips.size(); ++i) clips += (i ? ",\n    " : "\n    ") + clip_json(p.clips[i]).dump();
+        text.insert(text.size() - 2, clips + "\n  ]");
+    }
     // Painted weights go on one line: indented, every number would take a line of its own.
     if (p.painted) text.insert(text.size() - 2, ",\n  \"painted_weights\": " + painted_weights_json(*p.painted).dump());
     return text + "\n";
@@ -138,6 +145,13 @@ Project project_from_json(const std::string& text, const std::string& file) {
     if (j.contains("pose")) p.pose = named_pose_from_json(j["pose"], file);
     if (j.contains("poses")) p.library = library_from_json(j["poses"], file);
     if (j.contains("painted_weights")) p.painted = painted_weights_from_json(j["painted_weights"], file);
+    if (j.contains("clips")) {
+        for (const json& c : json_array_member(j, "clips", top)) {
+            p.clips.push_back(clip_from_json(c, file, "clip " + std::to_string(p.clips.size())));
+            for (size_t k = 0; k + 1 < p.clips.size(); ++k)
+                if (p.clips[k].name == p.clips.back().name) throw InputError(file, "two clips are named '" + p.clips[k].name + "'");
+        }
+    }
     for (const Widget& w : p.widgets.widgets) {
         if (!w.def.parent.empty() && p.widgets.find(w.def.parent) < 0)
             throw InputError(file, "widget '" + w.def.name + "' has parent '" + w.def.parent + "', which does not exist");

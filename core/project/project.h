@@ -1,7 +1,9 @@
 // A RigStudio project: the inputs of a rig (mesh path, axes, template, every widget, options).
 // The rig itself is rebuilt from these; nothing derived is stored. The current pose and
-// the pose library are kept by control name, and painted weights by joint name. Saved as .rig.json.
+// the pose library and the animation clips are kept by control name, and painted weights by
+// joint name. Saved as .rig.json.
 #pragma once
+#include "core/anim/clip.h"
 #include "core/mesh/axes.h"
 #include "core/mesh/mesh.h"
 #include "core/pose/named_pose.h"
@@ -26,6 +28,7 @@ struct Project {
     NamedPose pose;                    // the current pose of the rig (empty: rest)
     std::vector<LibraryPose> library;  // the pose library
     std::optional<PaintedWeights> painted;  // weights painted by hand (none: the automatic ones)
+    std::vector<Clip> clips;                // animation clips, keyed by control name (names unique)
 };
 
 // The JSON text of a project saved at `project_path` (the mesh path is made relative to it).
