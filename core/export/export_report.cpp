@@ -17,6 +17,7 @@ std::vector<std::string> export_report_lines(const ExportReport& r) {
                           count(r.joints, "deform joint") + " under one root, " + std::to_string(r.influences) +
                           " influences per vertex, the " + (r.rest_pose ? "rest" : "current") + " pose on the joints";
     if (!r.clips.empty()) travels += ", " + count(r.clips.size(), "pose") + " as one-key animations";
+    if (!r.animations.empty()) travels += ", " + count(r.animations.size(), "clip") + " baked as animations";
     lines.push_back(travels);
     lines.push_back("stays in RigStudio: " + count(r.controls, "control") + ", " + count(r.solvers, "IK solver") + ", " +
                     count(r.constraints, "constraint") + ", " + count(r.driven_curves, "driven curve") + " of " +
@@ -32,7 +33,7 @@ json export_report_json(const ExportReport& r) {
         {"path", r.path},
         {"travels", {{"vertices", r.vertices}, {"triangles", r.triangles}, {"primitives", r.primitives},
                      {"materials", r.materials}, {"textures", r.textures}, {"joints", r.joints},
-                     {"influences", r.influences}, {"pose", r.rest_pose ? "rest" : "current"}, {"clips", r.clips}}},
+                     {"influences", r.influences}, {"pose", r.rest_pose ? "rest" : "current"}, {"clips", r.clips}, {"animations", r.animations}}},
         {"stays", {{"controls", r.controls}, {"attributes", r.attributes}, {"solvers", r.solvers},
                    {"constraints", r.constraints}, {"driven_curves", r.driven_curves},
                    {"library_poses", r.library_poses}, {"widgets", r.widgets}}},

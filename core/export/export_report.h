@@ -18,6 +18,7 @@ struct ExportReport {
     int influences = 4;          // slots per vertex: 4 (JOINTS_0) or 8 (JOINTS_0 and JOINTS_1)
     bool rest_pose = false;      // the nodes carry the rest pose (else the current pose)
     std::vector<std::string> clips;  // library poses written as one-key animations
+    std::vector<std::string> animations;  // animation clips baked at their fps, by name
     // What stays in RigStudio (it rebuilds them from the project in the file's extras).
     size_t controls = 0, attributes = 0, solvers = 0, constraints = 0, driven_curves = 0;
     size_t library_poses = 0;    // saved poses (in the extras; clips only with poses as animations)

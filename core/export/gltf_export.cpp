@@ -4,6 +4,7 @@
 #include "core/base/input_error.h"
 #include "core/export/export_skeleton.h"
 #include "core/export/export_weights.h"
+#include "core/export/gltf_animation.h"
 #include "core/export/gltf_builder.h"
 #include "core/export/gltf_mesh.h"
 #include "core/pose/named_pose.h"
@@ -294,12 +295,16 @@ tinygltf::Model build_model(const Mesh& mesh, const ExportContent& c) {
 bool is_export_path(const std::string& path) { return ends_with(path, ".glb") || ends_with(path, ".gltf"); }
 
 ExportReport plan_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path) {
-    return prepare(input, options, path).report;
+    ExportReport report = prepare(input, options, path).report;
+    report_baked_clips(input.baked, report);
+    return report;
 }
 
 ExportReport write_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path) {
     ExportContent c = prepare(input, options, path);
-    const tinygltf::Model model = build_model(input.mesh, c);
+    tinygltf::Model model = build_model(input.mesh, c);
+    add_baked_animations(model, input.baked);
+    report_baked_clips(input.baked, c.report);
     const bool binary = ends_with(path, ".glb");
     std::ostringstream stream;
     tinygltf::TinyGLTF writer;

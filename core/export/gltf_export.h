@@ -5,13 +5,15 @@
 // - the deform skeleton only, as nodes with translation, rotation and scale 1 under one root,
 //   and a skin with its inverse bind matrices (the bind pose) and that root as skeleton;
 // - the current pose on the nodes (or the rest pose), and each saved library pose as a named
-//   animation with one keyframe when asked;
+//   animation with one keyframe when asked; animation clips baked at their fps as named
+//   animations with LINEAR samplers (gltf_animation.h);
 // - the project (widgets, template, options, pose, pose library) in asset.extras.rigstudio, so
 //   open_scene on the file restores the widgets and the rig rebuilds identically.
 // A .glb is binary; a .gltf embeds its buffer as a data URI, so either is one file, written
 // atomically: a failure leaves no partial file and keeps an old one.
 #pragma once
 #include "core/base/json_util.h"
+#include "core/export/baked_clip.h"
 #include "core/export/export_report.h"
 #include "core/mesh/mesh.h"
 #include "core/pose/named_pose.h"
@@ -26,6 +28,7 @@ struct ExportOptions {
     bool rest = false;                 // the rest pose on the nodes instead of `pose`
     bool poses_as_animations = false;  // each library pose as a one-key animation
     int influences = 4;                // 4 or 8 slots per vertex
+    std::vector<std::string> clips;    // the project's animation clips to bake, by name; {"all"}: every one
 };
 
 // Everything an export writes, gathered by the caller (core/project/scene_export.h gathers it
@@ -39,6 +42,7 @@ struct ExportInput {
     const std::vector<LibraryPose>& library;  // saved poses: clips with poses_as_animations
     json extras;                              // asset.extras.rigstudio: the project to reopen
     size_t widgets = 0;                       // widgets riding in the extras (for the report)
+    std::vector<BakedClip> baked;             // animation clips, each a named animation (bake_clip.h)
 };
 
 // What the export would carry, without writing anything. Throws InputError(path, problem)

@@ -1,5 +1,10 @@
 #include "core/project/scene_export.h"
 
+#include "core/base/input_error.h"
+#include "core/export/bake_clip.h"
+
+#include <stdexcept>
+
 namespace rs {
 
 namespace {
@@ -14,25 +19,58 @@ json export_project(const Scene& scene, const Rig& rig, const RigPose& pose, con
     return json::parse(project_to_json(p, path));
 }
 
+// The clips the options name ({"all"}: every one), baked over the pose; a name the project does
+// not have is an InputError naming it.
+std::vector<BakedClip> bake_clips(const Scene& scene, const Rig& rig, const RigPose& pose, const ExportOptions& options,
+                                  const std::string& path) {
+    std::vector<BakedClip> baked;
+    if (options.clips.empty()) return baked;
+    const bool all = options.clips.size() == 1 && options.clips[0] == "all";
+    std::vector<const Clip*> chosen;
+    if (all)
+        for (const Clip& c : scene.project.clips) chosen.push_back(&c);
+    for (size_t i = 0; !all && i < options.clips.size(); ++i) {
+        const Clip* found = nullptr;
+        for (const Clip& c : scene.project.clips)
+            if (c.name == options.clips[i]) found = &c;
+        if (!found) throw InputError(path, "the project has no clip '" + options.clips[i] + "'");
+        chosen.push_back(found);
+    }
+    if (chosen.empty()) return baked;
+    ExportSkeleton skeleton;
+    try {
+        skeleton = export_skeleton(rig.skeleton);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(path, e.what());
+    }
+    for (const Clip* c : chosen) baked.push_back(bake_clip(rig, skeleton, *c, pose));
+    return baked;
+}
+
 ExportInput gather(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
-                   const std::string& path) {
+                   const ExportOptions& options, const std::string& path) {
     // The extras need a pose made for this rig; the export's own check reports a mismatch.
     const bool pose_fits = pose.channels.size() == rig.controls.size() && pose.attributes.size() == rig.attributes.size();
-    return ExportInput{scene.mesh, rig, pose, weights, scene.project.library,
+    return ExportInput{scene.mesh,
+                       rig,
+                       pose,
+                       weights,
+                       scene.project.library,
                        pose_fits && is_export_path(path) ? export_project(scene, rig, pose, path) : json(),
-                       scene.project.widgets.size()};
+                       scene.project.widgets.size(),
+                       pose_fits ? bake_clips(scene, rig, pose, options, path) : std::vector<BakedClip>{}};
 }
 
 }  // namespace
 
 ExportReport plan_export(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
                          const ExportOptions& options, const std::string& path) {
-    return plan_gltf_export(gather(scene, rig, pose, weights, path), options, path);
+    return plan_gltf_export(gather(scene, rig, pose, weights, options, path), options, path);
 }
 
 ExportReport export_scene(const Scene& scene, const Rig& rig, const RigPose& pose, const SkinWeights& weights,
                           const ExportOptions& options, const std::string& path) {
-    return write_gltf_export(gather(scene, rig, pose, weights, path), options, path);
+    return write_gltf_export(gather(scene, rig, pose, weights, options, path), options, path);
 }
 
 }  // namespace rs

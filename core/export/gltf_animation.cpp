@@ -1,0 +1,75 @@
+// Baked clips as glTF animations (see gltf_animation.h).
+#include "core/export/gltf_animation.h"
+
+#include "core/export/gltf_builder.h"
+
+#include <cstdio>
+
+namespace rs {
+
+void add_baked_animations(tinygltf::Model& model, const std::vector<BakedClip>& clips) {
+    GltfBuilder gltf(model);
+    for (const BakedClip& clip : clips) {
+        const size_t frames = clip.frames.size();
+        if (frames == 0) continue;
+        const size_t joints = clip.frames[0].local.size();
+        std::vector<float> time(frames);
+        for (size_t f = 0; f < frames; ++f) time[f] = float(double(f) / clip.fps);
+        const int input = gltf.add_array(time, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, 0);
+        model.accessors[input].minValues = {time.front()};
+        model.accessors[input].maxValues = {time.back()};
+        // Joint-major arrays: each joint's frames are one accessor's run.
+        std::vector<float> t(joints * frames * 3), r(joints * frames * 4);
+        for (size_t e = 0; e < joints; ++e) {
+            glm::dquat previous(1.0, 0.0, 0.0, 0.0);
+            for (size_t f = 0; f < frames; ++f) {
+                const JointTransform& j = clip.frames[f].local[e];
+                glm::dquat q = j.rotation;
+                if (f > 0 && glm::dot(q, previous) < 0.0) q = -q;  // the same rotation, on the previous one's side
+                previous = q;
+                const size_t k = e * frames + f;
+                for (int a = 0; a < 3; ++a) t[k * 3 + a] = float(j.translation[a]);
+                r[k * 4 + 0] = float(q.x), r[k * 4 + 1] = float(q.y), r[k * 4 + 2] = float(q.z), r[k * 4 + 3] = float(q.w);
+            }
+        }
+        const int tview = gltf.add_view(t.data(), t.size() * 4, 0), rview = gltf.add_view(r.data(), r.size() * 4, 0);
+        tinygltf::Animation anim;
+        anim.name = clip.name;
+        for (size_t e = 0; e < joints; ++e) {
+            const int outputs[2] = {
+                gltf.add_accessor(tview, e * frames * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames),
+                gltf.add_accessor(rview, e * frames * 16, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames)};
+            const char* paths[2] = {"translation", "rotation"};
+            for (int k = 0; k < 2; ++k) {
+                tinygltf::AnimationSampler sampler;
+                sampler.input = input;
+                sampler.output = outputs[k];
+                sampler.interpolation = "LINEAR";
+                anim.samplers.push_back(sampler);
+                tinygltf::AnimationChannel channel;
+                channel.sampler = int(anim.samplers.size()) - 1;
+                channel.target_node = int(1 + e);
+                channel.target_path = paths[k];
+                anim.channels.push_back(channel);
+            }
+        }
+        model.animations.push_back(anim);
+    }
+}
+
+void report_baked_clips(const std::vector<BakedClip>& clips, ExportReport& report) {
+    for (const BakedClip& clip : clips) {
+        report.animations.push_back(clip.name);
+        double worst = 0.0;
+        std::string joint;
+        for (const LocalPose& f : clip.frames)
+            if (f.max_scale_error > worst) worst = f.max_scale_error, joint = f.worst_joint;
+        if (worst <= 1e-4) continue;  // as gltf_export's "no scale"
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3g%%", 100.0 * worst);
+        report.flags.push_back("clip '" + clip.name + "': joint " + joint + " carries scale or shear (up to " + buf +
+                               "), which engines mishandle; only its translation and rotation were written");
+    }
+}
+
+}  // namespace rs

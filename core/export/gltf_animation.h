@@ -1,0 +1,22 @@
+// Baked clips (baked_clip.h) as glTF animations: one named animation per clip, a time input of
+// (frame - first) / fps seconds shared by its channels, and per exported joint a LINEAR
+// translation sampler and a LINEAR rotation sampler (quaternions kept on one hemisphere from
+// frame to frame, so the slerp between two frames is the short way, as the rig moved).
+#pragma once
+#include "core/export/baked_clip.h"
+#include "core/export/export_report.h"
+
+#include <tiny_gltf.h>
+
+#include <vector>
+
+namespace rs {
+
+// Appends the animations to `model`, whose node 1 + e is exported joint e (gltf_export.cpp's
+// layout) and whose buffer 0 holds the data (GltfBuilder).
+void add_baked_animations(tinygltf::Model& model, const std::vector<BakedClip>& clips);
+
+// The clips' names in the report, and a flag for a clip whose joints carry scale or shear.
+void report_baked_clips(const std::vector<BakedClip>& clips, ExportReport& report);
+
+}  // namespace rs
