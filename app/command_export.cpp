@@ -9,6 +9,7 @@
 #include "core/project/scene_weights.h"
 #include "core/skin/rig_binding.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace rs {
@@ -26,7 +27,7 @@ ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPos
 }
 
 int command_export(const std::vector<std::string>& argv) {
-    std::set<std::string> valued = {"--pose", "--influences", "--out", "--report", "--weights"};
+    std::set<std::string> valued = {"--pose", "--influences", "--out", "--report", "--weights", "--clips"};
     valued.insert(kOpenOptions.begin(), kOpenOptions.end());
     const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations"});
     if (args.positional.size() != 1) throw UsageError("export needs one FILE (a project or a mesh)");
@@ -38,6 +39,15 @@ int command_export(const std::vector<std::string>& argv) {
     options.rest = args.has("--rest");
     options.poses_as_animations = args.has("--poses-as-animations");
     options.influences = std::stoi(influences);
+    if (args.has("--clips")) {  // all, or NAME,NAME,...
+        const std::string list = args.get("--clips");
+        for (size_t start = 0; start <= list.size();) {
+            const size_t comma = std::min(list.find(',', start), list.size());
+            if (comma == start) throw UsageError("--clips needs 'all' or clip names separated by commas, got '" + list + "'");
+            options.clips.push_back(list.substr(start, comma - start));
+            start = comma + 1;
+        }
+    }
     const std::string& input = args.positional[0];
     return run_reporting_errors(input, [&] {
         Scene scene = open_scene(input, open_options_from(args));

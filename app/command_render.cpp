@@ -1,6 +1,7 @@
 #include "app/command_render.h"
 
 #include "app/command_common.h"
+#include "app/command_render_clip.h"
 #include "core/base/input_error.h"
 #include "core/pose/pose_file.h"
 #include "core/project/scene.h"
@@ -19,9 +20,11 @@
 namespace rs {
 
 int command_render(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose"}), {"--no-xray", "--rig", "--no-fit"});
+    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose", "--clip", "--frame", "--frames"}),
+                                 {"--no-xray", "--rig", "--no-fit"});
     if (args.positional.size() != 1) throw UsageError("render needs one FILE");
     if (!args.has("--out")) throw UsageError("render needs --out IMAGE.png");
+    if (args.has("--clip")) return render_clip_frames(args);  // animation frames (command_render_clip.h)
     int width = 1280, height = 720;
     if (args.has("--size")) parse_size(args.get("--size"), width, height);
     View view = View::Persp;

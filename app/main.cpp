@@ -3,6 +3,7 @@
 #include "app/command_build.h"
 #include "app/command_export.h"
 #include "app/command_gui.h"
+#include "app/command_key.h"
 #include "app/command_make_samples.h"
 #include "app/command_pose.h"
 #include "app/command_render.h"
@@ -25,10 +26,11 @@ Usage:
       Opens the app on a mesh (.glb .gltf .obj .ply .off .stl .fbx .dae .3ds .x .blend) or a
       project (.rig.json); with no FILE, on the bundled quadruped sample.
   rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
-                   [--heat JOINT] [--pose POSE.json]
+                   [--heat JOINT] [--pose POSE.json] [--clip NAME --frame N | --frames A:B --out DIR]
       Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built
       rig's bones and controls instead of the widgets; --heat shows one joint's skin weights;
-      --pose skins the mesh on the GPU into a pose file's pose.
+      --pose skins the mesh on the GPU into a pose file's pose; --clip with --frame draws
+      that frame of an animation clip, with --frames A:B every frame into DIR/frame_NNNN.png.
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
   rigstudio build FILE [--weights WEIGHTS.json] [--save PROJECT.rig.json] [--report REPORT.json]
@@ -38,10 +40,11 @@ Usage:
       the skin weights from a file (the layout `rigstudio weights --out` writes, bones named
       as the rig's joints) as the project's painted weights.
   rigstudio export FILE --out OUT.glb|OUT.gltf [--weights WEIGHTS.json] [--pose POSE.json] [--rest]
-                   [--poses-as-animations] [--influences 4|8] [--report REPORT.json]
+                   [--poses-as-animations] [--clips all|NAME,...] [--influences 4|8] [--report REPORT.json]
       Builds the rig and the skin weights and writes a skinned glTF 2.0: the mesh, the deform
       skeleton in the project's pose (or --pose, or --rest), with the project's painted
       weights (or --weights) over the automatic ones, saved poses as one-key animations,
+      the project's animation clips (--clips) baked at their fps as named animations,
       and the project in the file's extras (rigstudio FILE.glb reopens it). Prints what travels,
       what stays in RigStudio, and anything an engine would mishandle.
   rigstudio pose FILE --pose POSE.json [--mirror] [--blend PERCENT] [--add-to-library NAME]
@@ -50,6 +53,10 @@ Usage:
       --mirror puts it on the other side, --blend goes PERCENT of the way from the current
       pose, --add-to-library also keeps it in the pose library (with a thumbnail when there is
       a display).
+  rigstudio key FILE --clip NAME [--fps 24|30|60] --frame N --pose POSE.json [--frame M --pose P2.json ...]
+                [--interpolation smooth|linear|stepped] --out OUT.rig.json
+      Sets animation keys from pose files: each pose file's controls are keyed on its frame of
+      the clip (made when the project lacks it); the other controls keep their keys or rest.
   rigstudio weights MESH --skeleton SKELETON.json --out WEIGHTS.json [--influences 4|8] [--report R.json]
       Automatic skin weights (bone heat) for a skeleton made anywhere (progress on stderr).
   rigstudio make-samples --out DIR
@@ -86,6 +93,7 @@ int main(int argc, char** argv) {
         if (command == "build") return rs::command_build(rest);
         if (command == "export") return rs::command_export(rest);
         if (command == "pose") return rs::command_pose(rest);
+        if (command == "key") return rs::command_key(rest);
         if (command == "weights") return rs::command_weights(rest);
         if (command == "make-samples") return rs::command_make_samples_cli(rest);
         return rs::command_gui(args);
