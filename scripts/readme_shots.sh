@@ -161,6 +161,28 @@ app_export() {  # the left foot up 0.1, that pose saved to the library, File > E
   hook button:Export >/dev/null
   shot app_export
 }
+app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the ruler clicked at frame 12
+  start_app assets/samples/biped.glb
+  build_rig
+  click_hook picker:L_legIk_ctrl
+  wait_for "rigstudio: selected L_legIk_ctrl"
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+  local x0 y x1
+  read -r x0 y x1 <<<"$(hook timeline)"
+  click "$x1" "$y"
+  click_hook field:TranslateY ctrl
+  type_text 0.15
+  press Return
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 24"
+  click $((x0 + (x1 - x0) * 11 / 23)) "$y"
+  move 640 40
+  press w
+  shot app_anim
+}
 app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both arms turned in the channel box
   [ -f ../shared/assets/CesiumMan.glb ] || { echo "readme_shots: app_textured needs ../shared/assets (kept as it is)"; return 0; }
   start_app ../shared/assets/CesiumMan.glb
@@ -196,7 +218,7 @@ EOF
   render assets/samples/biped.glb --pose "$TMP/pose.json" --size 700x700 --view persp --out "$OUT/biped_posed.png"
 }
 
-ALL=(app app_fit app_rig app_pose app_export app_textured quadruped quadruped_rig biped_posed)
+ALL=(app app_fit app_rig app_pose app_export app_anim app_textured quadruped quadruped_rig biped_posed)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"
   "$name"

@@ -14,6 +14,7 @@
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
+#include "ui/timeline_panel.h"
 #include "ui/viewport_input.h"
 #include "ui/widget_selection.h"
 #include "ui/window_screenshot.h"
@@ -103,6 +104,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
     std::vector<OverlayLine> overlay;
     ViewportInput input;
     ViewState view;
+    TimelineView timeline;  // ui/timeline_panel.h
     const bool test_hooks = std::getenv("RIGSTUDIO_TEST_HOOKS") != nullptr;
     std::string title;
     double last_autosave = glfwGetTime();
@@ -112,7 +114,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
     bool quit = false;
     while (!quit) {
         // Redraw on input and a few times a second, or at 60 Hz while a progress bar runs.
-        glfwWaitEventsTimeout(doc.weights_job() ? 1.0 / 60.0 : 0.25);
+        glfwWaitEventsTimeout(doc.weights_job() || doc.playing() ? 1.0 / 60.0 : 0.25);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -134,10 +136,12 @@ void run_loop(GLFWwindow* window, Document& doc) {
         }
         doc.update_checks();
         doc.poll_weights();
+        advance_playback(doc, timeline, glfwGetTime());
         draw_main_menu(doc, view);
         draw_widget_panel(doc, view);
         draw_rig_side_panel(doc, view, thumbnails);
         draw_status_bar(doc);
+        draw_timeline(doc, timeline);
         draw_file_dialogs(doc, view);
         draw_export_window(doc, view.export_window);
         save_requested_pose(doc, view);

@@ -1,6 +1,7 @@
 #include "ui/rig_panels.h"
 
 #include "ui/channel_field.h"
+#include "ui/timeline_panel.h"
 #include "ui/test_hooks.h"
 
 #include <imgui.h>
@@ -60,6 +61,7 @@ void draw_vector(Document& doc, const char* name, bool translate, float speed, f
                 }
                 return next;
             });
+        channel_key_menu(doc, (translate ? 0 : 3) + k);  // right click: key it (ui/timeline_panel.h)
         test_hook_item("field:" + label);
     }
 }
@@ -95,6 +97,7 @@ void draw_attribute(Document& doc, int a) {
                    (at.max - at.min) / 72.0f, format,
                    [&](float x) { return with_attribute(doc, at.name, x); });  // typed values stay within the range
     }
+    attribute_key_menu(doc, a);
     test_hook_item("field:" + at.name);
 }
 

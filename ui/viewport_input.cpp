@@ -175,7 +175,7 @@ void ViewportInput::set_mode(Document& doc, ManipulatorMode mode) {
 
 // Rig mode: W translate, E rotate, Q select (the key again switches local and world axes);
 // arrows pick-walk; K switches IK/FK matched; R resets the selection (Shift: every control);
-// M mirrors the pose; Escape clears the selection.
+// M mirrors the pose; S sets a key on the selection; Escape clears the selection.
 void ViewportInput::handle_rig_keys(Document& doc) {
     const ImGuiIO& io = ImGui::GetIO();
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
@@ -191,6 +191,7 @@ void ViewportInput::handle_rig_keys(Document& doc) {
     if (pressed(GLFW_KEY_K)) doc.switch_ikfk();
     if (pressed(GLFW_KEY_R)) io.KeyShift ? doc.reset_all_controls() : doc.reset_selected_controls();
     if (pressed(GLFW_KEY_M)) doc.mirror_current_pose();
+    if (pressed(GLFW_KEY_S) && !doc.paint_mode()) doc.key_selected();  // set key, as in Maya (ui/timeline_panel.h)
     if (pressed(GLFW_KEY_ESCAPE)) doc.select_control(-1);
 }
 
