@@ -18,15 +18,16 @@ ExportChoices choices_of(const ExportWindow& w) {
     c.path = w.path;
     c.options.rest = w.rest;
     c.options.poses_as_animations = w.clips;
+    if (w.animation_clips) c.options.clips = {"all"};
     c.options.influences = w.influences;
     return c;
 }
 
 // Replans only when something it depends on changed (not every frame).
 void refresh_plan(const Document& doc, ExportWindow& w) {
-    const std::string key = std::string(w.path) + "|" + std::to_string(w.rest) + std::to_string(w.clips) + std::to_string(w.influences) +
+    const std::string key = std::string(w.path) + "|" + std::to_string(w.rest) + std::to_string(w.clips) + std::to_string(w.animation_clips) + std::to_string(w.influences) +
                             "|" + std::to_string(doc.revisions().rig) + "|" + std::to_string(doc.rig().has_value()) + "|" +
-                            std::to_string(doc.weights().has_value()) + "|" + std::to_string(doc.scene().project.library.size()) +
+                            std::to_string(doc.weights().has_value()) + "|" + std::to_string(doc.scene().project.library.size()) + std::to_string(doc.scene().project.clips.size()) +
                             "|" + std::to_string(doc.rig_mode());
     if (key == w.key) return;
     w.key = key;
@@ -76,6 +77,9 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     w.rest = pose == 1;
     ImGui::Checkbox("Saved poses as animations", &w.clips);
     test_hook_item("check:PosesAsAnimations");
+    ImGui::SameLine();
+    ImGui::Checkbox("Animation clips", &w.animation_clips);  // each clip baked at its fps
+    test_hook_item("check:AnimationClips");
     ImGui::TextUnformatted("Influences per vertex:");
     ImGui::SameLine();
     ImGui::RadioButton("4", &w.influences, 4);

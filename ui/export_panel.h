@@ -15,6 +15,7 @@ struct ExportWindow {
     bool open = false;
     char path[1024] = "";
     bool rest = false, clips = false;
+    bool animation_clips = true;  // the project's animation clips, baked (core/export/bake_clip.h)
     int influences = 4;
     std::optional<ExportReport> report, written;  // the plan; the last export's report
     std::string why;

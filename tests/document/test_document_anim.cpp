@@ -4,6 +4,7 @@
 // keys (by control name, after moving widgets).
 #include "core/anim/sample_clip.h"
 #include "core/document/document.h"
+#include "core/document/document_export.h"
 #include "core/project/project.h"
 #include "support/test_support.h"
 
@@ -190,4 +191,25 @@ TEST(DocumentAnim, ClipsSaveReopenAndRebuildWithTheSameKeys) {
     Document bad;
     EXPECT_FALSE(bad.open(dir + "/bad.rig.json"));
     EXPECT_NE(bad.status().find("bad.rig.json: clip 0: \"fps\" must be 24, 30 or 60"), std::string::npos) << bad.status();
+}
+
+TEST(DocumentAnim, FileExportWithTheClipsBakesEachClip) {
+    const std::string dir = test::temp_dir();
+    auto d = rigged_biped();
+    const int foot = control(*d, "L_legIk_ctrl");
+    d->select_control(foot);
+    d->set_frame(1.0f);
+    d->key_selected();
+    d->set_frame(24.0f);
+    drag_translate(*d, foot, {0.0f, 0.2f, 0.0f});
+    d->key_selected();
+    ASSERT_TRUE(d->add_clip("idle", 30, 1, 10));
+    ExportChoices choices;  // as File > Export glTF with "Animation clips" ticked
+    choices.path = dir + "/anim.glb";
+    choices.options.clips = {"all"};
+    const auto report = export_document(*d, choices);
+    ASSERT_TRUE(report.has_value()) << d->status();
+    EXPECT_EQ(report->animations, (std::vector<std::string>{"clip", "idle"}));
+    choices.options.clips.clear();  // unticked: no animation
+    EXPECT_TRUE(export_document(*d, choices)->animations.empty());
 }

@@ -144,7 +144,7 @@ TEST(GuiPose, ClickingACurveInTheViewportSelectsIt) {
     s.press("Up");
     const std::string up = "rigstudio: selected " + rig.controls[rig.controls[rig.find_control("R_armIk_ctrl")].pick_parent].name;
     EXPECT_TRUE(s.app.seen_or_wait(up).has_value()) << up;
-    s.click({kW - 320.0f, kH - 60.0f});  // empty space near the bottom right of the viewport
+    s.click({kW - 320.0f, kH - 160.0f});  // empty space near the bottom right of the viewport, above the timeline
     EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selection cleared").has_value());
     s.quit();
 }
