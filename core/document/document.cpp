@@ -256,7 +256,7 @@ void Document::undo() {
         const bool key = anim_.undo_is_key.back();
         KeyState state{scene_.project.clips, pose_};
         if (key ? anim_.history.undo(state) : pose_history_.undo(pose_)) {
-            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true;
+            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true, autosaved_ = false;
             anim_.undo_is_key.pop_back();
             anim_.redo_is_key.push_back(key);
             pose_changed();
@@ -290,7 +290,7 @@ void Document::redo() {
         const bool key = anim_.redo_is_key.back();
         KeyState state{scene_.project.clips, pose_};
         if (key ? anim_.history.redo(state) : pose_history_.redo(pose_)) {
-            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true;
+            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true, autosaved_ = false;
             anim_.redo_is_key.pop_back();
             anim_.undo_is_key.push_back(key);
             pose_changed();
