@@ -95,6 +95,14 @@ void draw_transport_row(Document& doc, TimelineView& view) {
     ImGui::SameLine();
     if (ImGui::Button("Delete key")) doc.delete_keys_here();
     ImGui::SameLine();
+    // The selected controls' keys on this frame, pasted on another frame (mirrored: onto the
+    // other side's controls).
+    if (ImGui::Button("Copy")) doc.copy_keys();
+    ImGui::SameLine();
+    if (ImGui::Button("Paste")) doc.paste_keys(false);
+    ImGui::SameLine();
+    if (ImGui::Button("Paste mirrored")) doc.paste_keys(true);
+    ImGui::SameLine();
     ImGui::Text("frame %g", std::round(doc.current_frame() * 10.0f) / 10.0f);
 }
 
