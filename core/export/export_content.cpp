@@ -94,6 +94,22 @@ void flag_weights(const ExportContent& c, const ExportOptions& options, std::vec
         flags.push_back(std::to_string(c.skeleton.joints.size()) + " joints: more than 256, beyond what some engines skin in one mesh");
 }
 
+// The baked clips' names in the report, and a flag for a clip whose joints carry scale or shear.
+void report_baked_clips(const std::vector<BakedClip>& clips, ExportReport& report) {
+    for (const BakedClip& clip : clips) {
+        report.animations.push_back(clip.name);
+        double worst = 0.0;
+        std::string joint;
+        for (const LocalPose& f : clip.frames)
+            if (f.max_scale_error > worst) worst = f.max_scale_error, joint = f.worst_joint;
+        if (worst <= 1e-4) continue;  // as the pose's "no scale"
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3g%%", 100.0 * worst);
+        report.flags.push_back("clip '" + clip.name + "': joint " + joint + " carries scale or shear (up to " + buf +
+                               "), which engines mishandle; only its translation and rotation were written");
+    }
+}
+
 }  // namespace
 
 ExportContent prepare_export(const ExportInput& in, const ExportOptions& options, const std::string& path) {
@@ -124,6 +140,7 @@ ExportContent prepare_export(const ExportInput& in, const ExportOptions& options
             }
         }
     }
+    report_baked_clips(in.baked, r);
     r.path = path;
     const Mesh& mesh = in.mesh;
     r.vertices = mesh.vertex_count();

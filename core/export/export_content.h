@@ -3,6 +3,7 @@
 // (or rest) pose as each joint's local translation and rotation, the inverse binds, the weights
 // in the export's joint indices, the saved poses as clips, and the report.
 #pragma once
+#include "core/export/baked_clip.h"
 #include "core/export/export_report.h"
 #include "core/export/export_skeleton.h"
 #include "core/export/export_weights.h"
@@ -20,6 +21,7 @@ struct ExportOptions {
     bool rest = false;                 // the rest pose on the nodes instead of `pose`
     bool poses_as_animations = false;  // each library pose as a one-key animation
     int influences = 4;                // 4 or 8 slots per vertex
+    std::vector<std::string> clips;    // the project's animation clips to bake, by name; {"all"}: every one
 };
 
 // Everything an export writes, gathered by the caller (core/project/scene_export.h gathers it
@@ -33,6 +35,7 @@ struct ExportInput {
     const std::vector<LibraryPose>& library;  // saved poses: clips with poses_as_animations
     json extras;                              // asset.extras.rigstudio: the project to reopen
     size_t widgets = 0;                       // widgets riding in the extras (for the report)
+    std::vector<BakedClip> baked;             // animation clips, each a named animation (bake_clip.h)
 };
 
 // An animation clip in export terms: `frames` at `fps`, each frame a local pose per exported

@@ -2,6 +2,7 @@
 
 #include "core/base/atomic_write.h"
 #include "core/base/input_error.h"
+#include "core/export/gltf_animation.h"
 #include "core/export/gltf_builder.h"
 #include "core/export/gltf_mesh.h"
 
@@ -149,7 +150,8 @@ ExportReport plan_gltf_export(const ExportInput& input, const ExportOptions& opt
 
 ExportReport write_gltf_export(const ExportInput& input, const ExportOptions& options, const std::string& path) {
     ExportContent c = prepare_export(input, options, path);
-    const tinygltf::Model model = build_model(input.mesh, c);
+    tinygltf::Model model = build_model(input.mesh, c);
+    add_baked_animations(model, input.baked);
     const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
     std::ostringstream stream;
     tinygltf::TinyGLTF writer;
