@@ -1,8 +1,6 @@
 // Rig evaluation: one pass over the precomputed steps, each reading and writing world matrices
 // in RigState. No allocation and no look-ups by name happen here.
 #include "core/rig/evaluate.h"
-#include "core/rig/spline_ik.h"
-#include "core/rig/two_bone_ik.h"
 
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
@@ -95,10 +93,15 @@ glm::mat4 rigid_inverse(const glm::mat4& m) {
 
 float attribute(const RigPose& pose, int index, float fallback) { return index >= 0 ? pose.attributes[index] : fallback; }
 
+bool muted(const EvaluateOptions& o, int attribute) {
+    return attribute >= 0 && size_t(attribute) < o.muted_attributes.size() && o.muted_attributes[size_t(attribute)] != 0;
+}
+
 struct StepRunner {
     const Rig& rig;
     const RigPose& pose;
     RigState& s;
+    const EvaluateOptions& options;
 
     void operator()(const FkStep& st) const {
         const RigNode& node = rig.nodes[st.node];
@@ -116,22 +119,13 @@ struct StepRunner {
         s.world[st.node] = affine_mul(affine_mul(parent_world(rig, s, st.node), rig.nodes[st.node].offset), motion);
     }
 
-    void operator()(const DrivenStep& st) const { s.driven[st.node][st.axis] += evaluate(st.curve, pose.attributes[st.attribute]); }
+    void operator()(const DrivenStep& st) const {
+        if (!options.muted_attributes.empty() && muted(options, st.attribute)) return;
+        s.driven[st.node][st.axis] += evaluate(st.curve, pose.attributes[st.attribute]);
+    }
 
     void operator()(const TwoBoneIkStep& st) const {
-        const glm::mat4 upper_rest_world = parent_world(rig, s, st.upper) * rig.nodes[st.upper].offset;
-        TwoBoneIkInput in;
-        in.root = origin_of(upper_rest_world);
-        // Bone lengths at rest, carried by the chain's offsets.
-        const glm::vec3 a = origin_of(rig.nodes[st.lower].rest) - origin_of(rig.nodes[st.upper].rest);
-        const glm::vec3 b = origin_of(rig.nodes[st.end].rest) - origin_of(rig.nodes[st.lower].rest);
-        in.mid = in.root + a;
-        in.end = in.mid + b;
-        in.target = origin_of(s.world[st.target]);
-        in.pole = origin_of(s.world[st.pole]);
-        in.stretch = attribute(pose, st.stretch, 0.0f) > 0.5f;
-        in.lock = std::clamp(attribute(pose, st.lock, 0.0f) / 100.0f, 0.0f, 1.0f);
-        in.bend_hint = glm::normalize(in.pole - in.root + glm::vec3(1e-9f));
+        const TwoBoneIkInput in = two_bone_ik_input(rig, pose, s, st, options);
         const TwoBoneIkOutput out = solve_two_bone_ik(in);
         // Frames: X along each bone, Y towards the fold (away from the pole side).
         const glm::vec3 line = out.end - in.root;
@@ -157,6 +151,12 @@ struct StepRunner {
     void operator()(const FollowStep& st) const { s.world[st.node] = affine_mul(s.world[st.source], st.delta); }
 
     void operator()(const TwistStep& st) const {
+        if (!options.twist) {  // switched off for teaching: the bone above's frame, at the twist joint's place
+            glm::mat4 m = s.world[st.from];
+            m[3] = glm::vec4(glm::mix(origin_of(s.world[st.from]), origin_of(s.world[st.to]), st.fraction), 1.0f);
+            s.world[st.node] = m;
+            return;
+        }
         // The part of `to`'s rotation about the bone axis (X), relative to `from`, spread by fraction.
         const glm::mat4& from = s.world[st.from];
         const glm::quat rel = glm::quat_cast(glm::mat3(rigid_inverse(st.rest_relation) * rigid_inverse(from) * s.world[st.to]));
@@ -191,15 +191,12 @@ struct StepRunner {
 void StepRunner::evaluate_spline(const SplineIkStep& st) const {
     const glm::mat4& a = s.world[st.start];
     const glm::mat4& b = s.world[st.end];
-    const glm::vec3 p0 = origin_of(a), p3 = origin_of(b);
-    const float chord = glm::length(p3 - p0);
-    // Handles along each control's X axis (the chain direction at rest).
-    SplineIkInput in;
-    in.curve = {p0, p0 + glm::normalize(glm::vec3(a[0])) * (st.tangent * chord),
-                p3 - glm::normalize(glm::vec3(b[0])) * (st.tangent * chord), p3};
-    in.rest_lengths = std::span<const float>(st.lengths.data(), size_t(std::max(st.count - 1, 0)));
-    in.rest_curve_length = st.rest_length;
-    in.stretch = attribute(pose, st.stretch, 1.0f) > 0.5f;
+    if (!options.spline) {  // switched off for teaching: the chain rides the start control rigidly
+        const glm::mat4 carry = a * rigid_inverse(rig.nodes[st.start].rest);
+        for (int i = 0; i < st.count; ++i) s.world[st.joints[i]] = carry * rig.nodes[st.joints[i]].rest;
+        return;
+    }
+    const SplineIkInput in = spline_ik_input(rig, pose, s, st, options);
     std::array<glm::vec3, 16> positions;
     std::array<float, 16> params;
     solve_spline_ik(in, std::span<glm::vec3>(positions.data(), size_t(st.count)), std::span<float>(params.data(), size_t(st.count)));
@@ -228,10 +225,67 @@ void StepRunner::evaluate_spline(const SplineIkStep& st) const {
 
 }  // namespace
 
-void evaluate(const Rig& rig, const RigPose& pose, RigState& state) {
+void evaluate(const Rig& rig, const RigPose& pose, RigState& state) { evaluate(rig, pose, state, EvaluateOptions{}); }
+
+void evaluate(const Rig& rig, const RigPose& pose, RigState& state, const EvaluateOptions& options) {
     std::fill(state.driven.begin(), state.driven.end(), glm::vec3(0.0f));
-    const StepRunner runner{rig, pose, state};
+    const StepRunner runner{rig, pose, state, options};
     for (const RigStep& step : rig.steps) std::visit(runner, step);
+}
+
+void evaluate_steps(const Rig& rig, const RigPose& pose, RigState& state, size_t first, size_t last,
+                    const EvaluateOptions& options) {
+    const StepRunner runner{rig, pose, state, options};
+    for (size_t i = first; i < std::min(last, rig.steps.size()); ++i) std::visit(runner, rig.steps[i]);
+}
+
+glm::vec3 default_pole(const Rig& rig, const RigState& state, const TwoBoneIkStep& st) {
+    const glm::vec3 root = origin_of(rig.nodes[st.upper].rest), mid = origin_of(rig.nodes[st.lower].rest);
+    const glm::vec3 line = origin_of(rig.nodes[st.end].rest) - root;
+    const float len2 = std::max(glm::dot(line, line), 1e-20f);
+    glm::vec3 bend = (mid - root) - line * (glm::dot(mid - root, line) / len2);  // rest mid off the root-end line
+    const float chain = glm::length(mid - root) + glm::length(origin_of(rig.nodes[st.end].rest) - mid);
+    // A straight rest chain has no plane: the rest pole's side is the one the build chose.
+    if (glm::dot(bend, bend) < 1e-12f * len2) bend = origin_of(rig.nodes[st.pole].rest) - root;
+    bend = glm::normalize(bend + glm::vec3(1e-12f)) * chain;
+    // Carried by the limb's parent: the turn from the upper joint's rest frame to its unposed frame now.
+    const glm::mat4 upper_now = parent_world(rig, state, st.upper) * rig.nodes[st.upper].offset;
+    const glm::mat3 turn = glm::mat3(upper_now) * glm::transpose(glm::mat3(rig.nodes[st.upper].rest));
+    return origin_of(upper_now) + turn * bend;
+}
+
+TwoBoneIkInput two_bone_ik_input(const Rig& rig, const RigPose& pose, const RigState& s, const TwoBoneIkStep& st,
+                                 const EvaluateOptions& options) {
+    const glm::mat4 upper_rest_world = parent_world(rig, s, st.upper) * rig.nodes[st.upper].offset;
+    TwoBoneIkInput in;
+    in.root = origin_of(upper_rest_world);
+    // Bone lengths at rest, carried by the chain's offsets.
+    const glm::vec3 a = origin_of(rig.nodes[st.lower].rest) - origin_of(rig.nodes[st.upper].rest);
+    const glm::vec3 b = origin_of(rig.nodes[st.end].rest) - origin_of(rig.nodes[st.lower].rest);
+    in.mid = in.root + a;
+    in.end = in.mid + b;
+    in.target = origin_of(s.world[st.target]);
+    in.pole = options.pole ? origin_of(s.world[st.pole]) : default_pole(rig, s, st);
+    in.stretch = options.stretch && attribute(pose, st.stretch, 0.0f) > 0.5f;
+    in.lock = std::clamp(attribute(pose, st.lock, 0.0f) / 100.0f, 0.0f, 1.0f);
+    in.bend_hint = glm::normalize(in.pole - in.root + glm::vec3(1e-9f));
+    return in;
+}
+
+SplineIkInput spline_ik_input(const Rig& rig, const RigPose& pose, const RigState& s, const SplineIkStep& st,
+                              const EvaluateOptions& options) {
+    const glm::mat4& a = s.world[st.start];
+    const glm::mat4& b = s.world[st.end];
+    const glm::vec3 p0 = origin_of(a), p3 = origin_of(b);
+    const float chord = glm::length(p3 - p0);
+    // Handles along each control's X axis (the chain direction at rest).
+    SplineIkInput in;
+    in.curve = {p0, p0 + glm::normalize(glm::vec3(a[0])) * (st.tangent * chord),
+                p3 - glm::normalize(glm::vec3(b[0])) * (st.tangent * chord), p3};
+    in.rest_lengths = std::span<const float>(st.lengths.data(), size_t(std::max(st.count - 1, 0)));
+    in.rest_curve_length = st.rest_length;
+    in.stretch = options.stretch && attribute(pose, st.stretch, 1.0f) > 0.5f;
+    return in;
 }
 
 }  // namespace rs
