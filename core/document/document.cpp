@@ -356,9 +356,17 @@ void Document::show_rest_mesh() {
     ++revisions_.skinned;
 }
 
+void Document::set_teach_switches(const TeachSwitches& switches) {
+    teach_switches_ = switches;
+    pose_changed();
+}
+
+EvaluateOptions Document::teach_options() const { return teach_.options(); }
+
 void Document::pose_changed() {
     if (!rig_) return;
-    evaluate(*rig_, pose_, rig_state_);
+    teach_ = TeachEvaluation(*rig_, teach_switches_);  // the rig may be new: its attributes' mask again
+    evaluate(*rig_, pose_, rig_state_, teach_.options());
     skin_matrices_.resize(rig_->skeleton.joints.size());
     rig_skinning_matrices(*rig_, rig_state_, inverse_bind_, skin_matrices_);
     ++revisions_.pose;

@@ -14,6 +14,7 @@
 #include "core/rig/guide_checks.h"
 #include "core/rig/rig.h"
 #include "core/skin/weights_job.h"
+#include "core/teach/teach_switches.h"
 
 #include <cstdint>
 #include <memory>
@@ -107,6 +108,13 @@ public:
     int heat_joint() const { return heat_joint_; }
     std::vector<float> heat() const;    // per vertex, the heat map to draw (empty: none)
     const std::vector<glm::mat4>& skin_matrices() const { return skin_matrices_; }  // per joint
+
+    // ---- the teaching view (issue #14) ----
+    // Mechanisms switched off for teaching: rig_state() and the skin are evaluated without them.
+    // A view setting: never saved, never exported, no undo step, nothing marked unsaved.
+    void set_teach_switches(const TeachSwitches& switches);
+    const TeachSwitches& teach_switches() const { return teach_switches_; }
+    EvaluateOptions teach_options() const;  // valid until the switches or the rig change
     const std::vector<glm::vec3>& skinned_positions() const { return skinned_positions_; }
     const std::vector<glm::vec3>& skinned_normals() const { return skinned_normals_; }
     const Revisions& revisions() const { return revisions_; }
@@ -211,6 +219,8 @@ private:
     std::optional<SkinWeights> weights_;
     bool dual_quaternion_ = false;
     int heat_joint_ = -1;
+    TeachSwitches teach_switches_;
+    TeachEvaluation teach_;
     std::vector<glm::mat4> inverse_bind_, skin_matrices_;  // per joint; inverse binds per build
     std::vector<glm::vec3> skinned_positions_, skinned_normals_;
     Revisions revisions_;
