@@ -1,7 +1,9 @@
 #include "app/command_render.h"
 
 #include "app/command_common.h"
+#include "app/render_explain.h"
 #include "core/base/input_error.h"
+#include "core/pose/named_pose.h"
 #include "core/pose/pose_file.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
@@ -19,7 +21,7 @@
 namespace rs {
 
 int command_render(const std::vector<std::string>& argv) {
-    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose"}), {"--no-xray", "--rig", "--no-fit"});
+    const Args args = parse_args(argv, with_open_options({"--out", "--size", "--view", "--heat", "--pose", "--explain", "--teach-off"}), {"--no-xray", "--rig", "--no-fit"});
     if (args.positional.size() != 1) throw UsageError("render needs one FILE");
     if (!args.has("--out")) throw UsageError("render needs --out IMAGE.png");
     int width = 1280, height = 720;
@@ -41,10 +43,20 @@ int command_render(const std::vector<std::string>& argv) {
             std::optional<Rig> rig;
             RigState state;
             std::vector<glm::mat4> skin;
-            if (args.has("--rig") || args.has("--heat") || args.has("--pose")) {  // the built rig instead of the widgets
+            std::vector<OverlayLine> overlay;
+            const bool explain = args.has("--explain");
+            if (args.has("--rig") || args.has("--heat") || args.has("--pose") || explain) {  // the built rig instead of the widgets
                 rig = build_scene_rig(scene).result.rig;
                 state.resize(*rig);
-                evaluate(*rig, args.has("--pose") ? load_pose(*rig, args.get("--pose")) : rest_pose(*rig), state);
+                RigPose pose = args.has("--pose") ? load_pose(*rig, args.get("--pose")) : rest_pose(*rig);
+                if (explain && !args.has("--pose")) pose = resolve_pose(*rig, scene.project.pose, args.positional[0]);
+                evaluate(*rig, pose, state);
+                if (explain) {  // the teaching overlay (issue #14), with any mechanisms switched off
+                    const TeachSwitches off = parse_teach_off(args.has("--teach-off") ? args.get("--teach-off") : "");
+                    explain_for_render(*rig, pose, state, args.get("--explain"), off, camera, height, args.positional[0],
+                                       overlay);
+                    draw.overlay = &overlay;
+                }
                 draw.rig = &*rig;
                 draw.rig_state = &state;
             }

@@ -25,10 +25,12 @@ Usage:
       Opens the app on a mesh (.glb .gltf .obj .ply .off .stl .fbx .dae .3ds .x .blend) or a
       project (.rig.json); with no FILE, on the bundled quadruped sample.
   rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
-                   [--heat JOINT] [--pose POSE.json]
+                   [--heat JOINT] [--pose POSE.json] [--explain CONTROL [--teach-off LIST]]
       Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built
       rig's bones and controls instead of the widgets; --heat shows one joint's skin weights;
-      --pose skins the mesh on the GPU into a pose file's pose.
+      --pose skins the mesh on the GPU into a pose file's pose; --explain draws the teaching
+      overlay of one control in the project's pose (or --pose) and prints its explanation and
+      numbers, --teach-off switching mechanisms off first (pole,stretch,twist,footroll,spline).
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
   rigstudio build FILE [--weights WEIGHTS.json] [--save PROJECT.rig.json] [--report REPORT.json]

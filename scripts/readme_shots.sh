@@ -178,6 +178,32 @@ app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both a
   press Return
   shot app_textured
 }
+app_teach() {  # the left foot's IK control raised 60 px with the W manipulator, T: Explain and its overlay
+  start_app assets/samples/biped.glb
+  build_rig
+  click_hook picker:L_legIk_ctrl
+  wait_for "rigstudio: selected L_legIk_ctrl"
+  move 640 40
+  press t
+  press w
+  local at
+  at=$(hook "manipulator translate" | awk '{ print $3, $4 }')
+  [ -n "$at" ] || fail "no translate manipulator"
+  # shellcheck disable=SC2086
+  drag $at 0 -60
+  shot app_teach
+}
+app_teach_graph() {  # the same, with the rig graph (G) showing the foot's path
+  start_app assets/samples/biped.glb
+  build_rig
+  click_hook picker:L_legIk_ctrl
+  wait_for "rigstudio: selected L_legIk_ctrl"
+  move 640 40
+  press t
+  press g
+  hook graph:L_knee_jnt >/dev/null
+  shot app_teach_graph
+}
 
 # ---- the command line's pictures ---------------------------------------------------------------
 render() { "$BIN" render "$@"; }
@@ -196,7 +222,26 @@ EOF
   render assets/samples/biped.glb --pose "$TMP/pose.json" --size 700x700 --view persp --out "$OUT/biped_posed.png"
 }
 
-ALL=(app app_fit app_rig app_pose app_export app_textured quadruped quadruped_rig biped_posed)
+teach_arm() {  # the left arm in IK, stretch on, its IK control pulled past its reach
+  cat >"$TMP/arm.json" <<'EOF'
+{"controls": {
+  "L_armSettings_ctrl": {"attributes": {"ikFk": 100, "stretch": 1}},
+  "L_armIk_ctrl": {"translate": [0.5, -0.15, 0.1]}
+}}
+EOF
+  render assets/samples/biped.glb --pose "$TMP/arm.json" --explain L_armIk_ctrl --view front --size 960x600 \
+    --out "$OUT/teach_arm.png"
+}
+teach_hand() {  # the left hand's curl at 60 and spread at 25: their driven curves plotted, the fingers ringed
+  cat >"$TMP/hand.json" <<'EOF'
+{"controls": {"L_hand_ctrl": {"attributes": {"curl": 60, "spread": 25}}}}
+EOF
+  render assets/samples/biped.glb --pose "$TMP/hand.json" --explain L_hand_ctrl --view front --size 960x600 \
+    --out "$OUT/teach_hand.png"
+}
+
+ALL=(app app_fit app_rig app_pose app_export app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
+  teach_arm teach_hand)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"
   "$name"

@@ -10,7 +10,9 @@
 #include "ui/fit_panel.h"
 #include "ui/panels.h"
 #include "ui/quit_prompt.h"
+#include "ui/rig_graph_panel.h"
 #include "ui/rig_panels.h"
+#include "ui/teach_panel.h"
 #include "ui/test_hooks.h"
 #include "ui/thumbnail_textures.h"
 #include "ui/view_state.h"
@@ -124,6 +126,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         }
         view.follow(doc);
         input.update(doc, view, width, height);
+        if (!ImGui::GetIO().WantTextInput) teach_keys(doc, view.teach);
         if (test_hooks) {  // the camera's turn in degrees (orbit speed), the widget selection's indices
             char turn[64];
             std::snprintf(turn, sizeof turn, "%.2f %.2f", glm::degrees(view.camera.yaw), glm::degrees(view.camera.pitch));
@@ -140,6 +143,8 @@ void run_loop(GLFWwindow* window, Document& doc) {
         draw_status_bar(doc);
         draw_file_dialogs(doc, view);
         draw_export_window(doc, view.export_window);
+        draw_teach_panel(doc, view.teach);
+        draw_rig_graph_panel(doc, view.teach);
         save_requested_pose(doc, view);
         quit = quit_prompt(doc, view, glfwWindowShouldClose(window));
         glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
@@ -155,13 +160,15 @@ void run_loop(GLFWwindow* window, Document& doc) {
         draw.selected_widget = view.selected_widget;
         const std::vector<int> widget_selection = selected_widgets(view, doc.widgets());
         draw.selected_widgets = &widget_selection;
-        const std::vector<ControlLook> looks = control_looks(doc, view);
+        std::vector<ControlLook> looks = control_looks(doc, view);
+        apply_build_playback(doc, view.teach, looks);  // the teaching view's build playback hides later stages
         draw.control_looks = &looks;
         if (doc.rig_mode()) {
             draw.rig = &*doc.rig();
             draw.rig_state = &doc.rig_state();
             draw.selected_controls = &doc.control_selection();
             input.manipulator.overlay(doc, view.camera, height, overlay);
+            teach_overlay(doc, view.teach, view.camera, height, overlay);
             draw.overlay = &overlay;
             hook_manipulator(doc, view.camera, input.manipulator, width, height);
             const bool rest_view = doc.paint_mode() && view.paint.show_rest;  // V in Paint Weights

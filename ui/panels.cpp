@@ -78,6 +78,8 @@ void draw_main_menu(Document& doc, ViewState& view) {
         if (ImGui::MenuItem("X-ray", "X", view.xray(doc))) view.toggle_xray(doc);  // each mode its own
         ImGui::MenuItem("Materials", nullptr, &view.show_materials);
         test_hook_item("menu:Materials");
+        ImGui::MenuItem("Teaching view: Explain", "T", &view.teach.open, doc.rig_mode());
+        ImGui::MenuItem("Teaching view: Rig graph", "G", &view.teach.graph_open, doc.rig_mode());
         if (ImGui::MenuItem("Front", "1")) view.set_view(View::Front, doc);
         if (ImGui::MenuItem("Side", "3")) view.set_view(View::Side, doc);
         if (ImGui::MenuItem("Top", "7")) view.set_view(View::Top, doc);

@@ -8,6 +8,7 @@
 #include "ui/marker_mode.h"
 #include "ui/paint_mode.h"
 #include "ui/picker_layout.h"
+#include "ui/teach_panel.h"
 
 #include <optional>
 #include <string>
@@ -41,6 +42,7 @@ struct ViewState {
     float pose_blend = 50.0f;     // percent
     bool pose_selected_only = false;
     ExportWindow export_window;
+    TeachView teach;  // the teaching view: Explain (T), the rig graph (G), the overlays (ui/teach_panel.h)
 
     uint64_t picker_rig = 0;  // the rig revision the picker layout was made for
     PickerLayout picker_layout;

@@ -125,27 +125,46 @@ std::vector<std::string> explanation_lines(const Rig& rig, const Explanation& e)
     for (const TwoBoneIkReadout& r : e.two_bone) {
         lines.push_back(format("two-bone IK: A %.3f m, B %.3f m, C = A + B %.3f m", r.a, r.b, r.c));
         lines.push_back(format(r.x <= r.c ? "X %.3f m <= C: stretch %.3f" : "X %.3f m > C: stretch %.3f", r.x, r.stretch) +
-                        (r.stretch_on ? "" : " (stretch off)"));
+                        (r.stretch_on ? "" : " (no stretch)"));
         lines.push_back(format("pole vector %.3f m", glm::length(r.pole_vector)) + (r.pole_on ? "" : " (default plane)"));
         if (r.lock > 0.0f) lines.push_back(format("lock %.0f%%: pull %.3f m", 100.0 * r.lock, glm::length(r.lock_pull)));
     }
     for (const SplineIkReadout& r : e.splines) {
         lines.push_back(format("spline IK: arc C %.3f m, rest C0 %.3f m", r.arc_length, r.rest_length));
-        lines.push_back(format("scale S = C / C0 %.3f", r.scale) + (r.stretch_on ? "" : " (stretch off: 1)"));
+        lines.push_back(format("scale S = C / C0 %.3f", r.scale) + (r.stretch_on ? "" : " (no stretch)"));
         std::string t = "t:";
         for (float p : r.params) t += format(" %.2f", p);
         lines.push_back(t);
     }
+    // Driven curves: each one of an attribute moved off its rest value; the ones at rest in one line.
+    std::string at_rest;
+    int resting = 0;
+    for (const DrivenReadout& r : e.driven) {
+        const RigAttribute& a = rig.attributes[size_t(r.attribute)];
+        if (r.input != a.default_value) continue;
+        if (at_rest.find(" " + a.name + ",") == std::string::npos) at_rest += " " + a.name + ",";
+        ++resting;
+    }
     for (const DrivenReadout& r : e.driven) {
         const std::string& attr = rig.attributes[size_t(r.attribute)].name;
+        if (r.input == rig.attributes[size_t(r.attribute)].default_value) continue;
         const char* axis = r.axis == 0 ? "X" : r.axis == 1 ? "Y" : "Z";
         lines.push_back(attr + format(" %.1f -> ", r.input) + rig.nodes[size_t(r.node)].name + " " + axis +
                         format(" %.1f deg", r.output) + (r.muted ? " (off)" : ""));
     }
+    if (resting > 0) {
+        at_rest.pop_back();
+        lines.push_back("driven keys at rest (" + std::to_string(resting) + " curves):" + at_rest);
+    }
+    bool blend_title = false;
     for (const BlendReadout& r : e.blends) {
         const std::string& node = rig.nodes[size_t(r.node)].name;
+        if (r.ik_fk && !blend_title) {
+            lines.push_back("IK/FK blend (" + rig.attributes[size_t(r.attribute)].name + "):");
+            blend_title = true;
+        }
         if (r.ik_fk)
-            lines.push_back(node + format(": IK/FK blend %.0f%% ", 100.0 * r.weight) + rig.nodes[size_t(r.candidates[1])].name +
+            lines.push_back(node + format(": %.0f%% ", 100.0 * r.weight) + rig.nodes[size_t(r.candidates[1])].name +
                             format(", %.0f%% ", 100.0 * (1.0 - r.weight)) + rig.nodes[size_t(r.candidates[0])].name);
         else if (r.choice) lines.push_back(node + ": space " + rig.nodes[size_t(r.candidates[size_t(r.weight)])].name);
         else lines.push_back(node + format(": space blend %.0f%%", 100.0 * r.weight));

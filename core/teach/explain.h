@@ -27,7 +27,8 @@ struct Explanation {
 Explanation explain_control(const Rig& rig, const RigPose& pose, const RigState& state, int control,
                             const EvaluateOptions& options = {});
 
-// The numbers as short lines ("X 0.612 m > C 0.598 m: stretch 1.023"), for a panel or an overlay.
+// The numbers as short lines ("X 1.063 m > C: stretch 1.900"), for a panel or the command line;
+// driven curves of attributes still at rest are summed up in one line.
 std::vector<std::string> explanation_lines(const Rig& rig, const Explanation& e);
 
 }  // namespace rs
