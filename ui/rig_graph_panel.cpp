@@ -1,5 +1,6 @@
 #include "ui/rig_graph_panel.h"
 
+#include "core/teach/graph_svg.h"
 #include "ui/test_hooks.h"
 
 #include <imgui.h>
@@ -40,6 +41,19 @@ void draw_rig_graph_panel(Document& doc, TeachView& teach) {
     }
     ImGui::Text("%zu nodes, %zu steps; the active control moves %zu nodes and %zu deform joints", rig.nodes.size(),
                 rig.steps.size(), teach.path.nodes.size(), teach.path.deform_joints.size());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Export SVG")) {  // beside the project: MESH_STEM_rig_graph.svg
+        std::string file = doc.suggested_save_path();
+        const size_t ext = file.rfind(".rig.json");
+        file = (ext == std::string::npos ? file : file.substr(0, ext)) + "_rig_graph.svg";
+        try {
+            save_rig_graph_svg(rig, teach.graph, &teach.path, file);
+            doc.report("Saved the rig graph to " + file);
+        } catch (const std::exception& e) {
+            doc.report(e.what(), true);
+        }
+    }
+    test_hook_item("button:ExportSVG");
     const auto on_path = [&](int node) { return std::find(teach.path.nodes.begin(), teach.path.nodes.end(), node) != teach.path.nodes.end(); };
     static const char* kTitles[4] = {"ORG (guides)", "MCH (mechanism)", "DEF (deform)", "CTRL (controls)"};
     int hovered = -1;

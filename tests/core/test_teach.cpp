@@ -9,6 +9,7 @@
 #include "core/rig/evaluate.h"
 #include "core/teach/build_stages.h"
 #include "core/teach/explain.h"
+#include "core/teach/graph_svg.h"
 #include "core/teach/rig_graph.h"
 #include "core/teach/teach_switches.h"
 
@@ -521,4 +522,38 @@ TEST(TeachBuildStages, EveryControlInOneStageInBuildOrderEachWithASentence) {
                         << b.rig.skeleton.joints[size_t(j)].name << " in " << s.name;
                 }
     }
+}
+
+// ---- the graph as SVG -----------------------------------------------------------------------
+
+TEST(TeachGraph, SvgHasEveryNodeOnceInItsColumnAndThePathInGold) {
+    Built b = build("biped");
+    evaluate(b.rig, b.pose, b.state);
+    const RigGraph g = build_rig_graph(b.rig);
+    const ControlPath path = control_path(b.rig, b.pose, b.state, control(b, "L_legIk_ctrl"));
+    const std::string svg = rig_graph_svg(b.rig, g, &path);
+    const auto count = [&](const std::string& what) {
+        size_t n = 0;
+        for (size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
+    EXPECT_EQ(count("<g class=\"node"), b.rig.nodes.size());
+    EXPECT_EQ(count("<g class=\"node path\""), path.nodes.size());
+    for (const RigNode& n : b.rig.nodes) EXPECT_EQ(count(">" + n.name + "</text>"), 1u) << n.name;
+    size_t edges = 0;
+    for (const auto& in : g.inputs) edges += in.size();
+    EXPECT_EQ(count("<line "), edges);
+    EXPECT_GT(count("<line class=\"path\""), 10u);
+    // The knee's box is in the DEF column (the third), below the hip's.
+    const size_t knee = svg.find(">L_knee_jnt</text>"), hip = svg.find(">L_hip_jnt</text>");
+    ASSERT_NE(knee, std::string::npos);
+    const size_t rect = svg.rfind("<rect x=\"", knee);
+    EXPECT_EQ(svg.substr(rect + 9, 5), "520.0");
+    EXPECT_LT(hip, knee);
+    // Saved atomically, and a folder that is not there is one error naming the file.
+    const std::string file = test::temp_dir() + "/graph.svg";
+    save_rig_graph_svg(b.rig, g, &path, file);
+    EXPECT_EQ(test::read_file(file), svg);
+    EXPECT_THROW(save_rig_graph_svg(b.rig, g, &path, "/nonexistent/dir/graph.svg"), std::exception);
 }

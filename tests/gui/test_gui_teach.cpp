@@ -139,6 +139,9 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     EXPECT_TRUE(described) << "hovering the knee does not say it is the IK/FK blend";
     ASSERT_TRUE(s.click_hook("graph:L_legPole_ctrl"));
     EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legPole_ctrl").has_value());
+    ASSERT_TRUE(s.click_hook("button:ExportSVG"));
+    EXPECT_TRUE(s.app.seen_or_wait("rigstudio: Saved the rig graph to " + dir + "/hero_rig_graph.svg").has_value());
+    EXPECT_NE(test::read_file(dir + "/hero_rig_graph.svg").find(">L_legPole_ctrl</text>"), std::string::npos);
     s.quit();
 
     // The numbers shown after the drag are the saved pose's own.
