@@ -123,11 +123,11 @@ void draw_teach_panel(Document& doc, TeachView& teach) {
 
 void teach_overlay(const Document& doc, const TeachView& teach, const Camera& camera, int height,
                    std::vector<OverlayLine>& out) {
-    if (!teach.open || !doc.rig_mode()) return;
+    if (!(teach.open || teach.graph_open) || !doc.rig_mode()) return;
     const Rig& rig = *doc.rig();
     const float size = 0.2f * rig.height;  // the driven curves' plots, readable with the whole character in view
     std::vector<OverlayLine> lines;  // drawn first, so the manipulator's handles stay on top
-    if (doc.active_control() >= 0) {
+    if (teach.open && doc.active_control() >= 0) {
         const Explanation e = explain_control(rig, doc.pose(), doc.rig_state(), doc.active_control(), doc.teach_options());
         teach_overlay_lines(rig, doc.rig_state(), e, camera, height, size, lines);
     }

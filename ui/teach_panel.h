@@ -30,7 +30,8 @@ struct TeachView {
 // The Explain window; the switches go to the document (Document::set_teach_switches).
 void draw_teach_panel(Document& doc, TeachView& teach);
 
-// Appends the active control's overlay (and the highlighted node's ring) while the view is open.
+// Appends the active control's overlay while Explain is open, and the highlighted graph node's
+// ring while Explain or the graph is.
 void teach_overlay(const Document& doc, const TeachView& teach, const Camera& camera, int height,
                    std::vector<OverlayLine>& out);
 
