@@ -27,10 +27,14 @@ Usage:
       project (.rig.json); with no FILE, on the bundled quadruped sample.
   rigstudio render FILE --out IMAGE.png [--size WxH] [--view front|side|top|persp] [--no-xray] [--rig]
                    [--heat JOINT] [--pose POSE.json] [--clip NAME --frame N | --frames A:B --out DIR]
+                   [--explain CONTROL [--teach-off LIST]]
       Draws the scene off-screen (works under Xvfb) and writes a PNG; --rig draws the built
       rig's bones and controls instead of the widgets; --heat shows one joint's skin weights;
       --pose skins the mesh on the GPU into a pose file's pose; --clip with --frame draws
-      that frame of an animation clip, with --frames A:B every frame into DIR/frame_NNNN.png.
+      that frame of an animation clip, with --frames A:B every frame into DIR/frame_NNNN.png;
+      --explain draws the teaching overlay of one control in the project's pose (or --pose)
+      and prints its explanation and numbers, --teach-off switching mechanisms off first
+      (pole,stretch,twist,footroll,spline).
   rigstudio widgets FILE [--template biped|quadruped] --out WIDGETS.json
       Writes the placed widgets as JSON.
   rigstudio build FILE [--weights WEIGHTS.json] [--save PROJECT.rig.json] [--report REPORT.json]
