@@ -201,7 +201,8 @@ std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh
 namespace {
 
 bool descends_from(const std::vector<Bone>& bones, size_t j, size_t c) {
-    for (int k = int(j); k >= 0; k = bones[size_t(k)].parent)
+    size_t steps = 0;  // bounded, should a parent list loop
+    for (int k = int(j); k >= 0 && size_t(k) < bones.size() && steps <= bones.size(); k = bones[size_t(k)].parent, ++steps)
         if (size_t(k) == c) return true;
     return false;
 }
@@ -229,7 +230,7 @@ bool twin_of_aimed_child(const std::vector<Bone>& bones, size_t c, float tol) {
 
 }  // namespace
 
-SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches) {
+SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches, std::vector<BoneTreatment>* treated) {
     SourceSegments s;
     s.segments = sources;
     s.owner.resize(sources.size());
@@ -249,6 +250,7 @@ SourceSegments source_segments(const std::vector<Bone>& sources, Branches branch
         branch.tail = sources[c].head;
         s.segments.push_back(branch);
         s.owner.push_back(uint16_t(p));
+        if (treated) treated->push_back({parent.name, "heats also through a branch to " + sources[c].name + "'s head"});
     }
     return s;
 }

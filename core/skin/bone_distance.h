@@ -54,7 +54,8 @@ struct SourceSegments {
     std::vector<Bone> segments;
     std::vector<uint16_t> owner;
 };
-SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches);
+// Each branch goes to `treated`, for the report.
+SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches, std::vector<BoneTreatment>* treated = nullptr);
 
 // What one vertex gets from its bones: the bones heating it (Baran's p_j = 1/count for each,
 // so on a mirror plane the left and right bones share it) and the distance for H = c / d^2.

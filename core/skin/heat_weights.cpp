@@ -509,7 +509,7 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     so.start_offset = 1e-3f * mean_edge_length(w);
     so.min_distance = 1e-4f * w.diagonal;
     so.normal_bias = options.params.normal_bias;
-    const SourceSegments segments = source_segments(sources, options.params.branches);
+    const SourceSegments segments = source_segments(sources, options.params.branches, &r.bones);
     std::vector<VertexSources> src = heat_sources(w, normals, bvh, pieces, segments.segments, so, options);
     segments_to_bones(src, segments.owner);
     stage("visibility");

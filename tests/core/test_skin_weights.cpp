@@ -4,9 +4,9 @@
 // non-manifold fin, unwelded duplicates, degenerate triangles, loose vertices, huge and tiny
 // scales), the bundled samples with the bones of their own rig (invariants and left-right
 // symmetry), and the 14 shared characters with the artist's weights: mean L1 (4 influences) is
-// asserted below Blender 3.4's exact figure on the same bones (NAME.skel.json) on the 11 where
-// RigStudio beats it today, and no worse than today's figure + 0.01 on the other 3 (ShibaInu,
-// Stegosaurus, platformer Character: issue #12). The figures are printed. Timings are in
+// asserted below Blender 3.4's exact figure on the same bones (NAME.skel.json) on the 12 where
+// RigStudio beats it today, and no worse than today's figure + 0.01 on the other 2 (ShibaInu,
+// Stegosaurus: issue #12). The figures are printed. Timings are in
 // tests/bench/weights_bench.cpp; the leave-one-out choice of the constants, the symmetry and
 // the bone treatments in test_weights_loo.cpp and test_weight_treatments.cpp.
 #include "core/geom/bvh.h"
@@ -325,8 +325,12 @@ TEST(SkinWeights, ABoneAimedAtOneOfTwinChildrenAlsoReachesTheOther) {
     bones[1].parent = 0, bones[2].parent = 1, bones[3].parent = 1, bones[4].parent = 1, bones[5].parent = 1;
     const SourceSegments off = source_segments(bones, Branches::Off);
     EXPECT_EQ(off.segments.size(), bones.size());
-    const SourceSegments twin = source_segments(bones, Branches::AimedTwin);
+    std::vector<BoneTreatment> treated;
+    const SourceSegments twin = source_segments(bones, Branches::AimedTwin, &treated);
     ASSERT_EQ(twin.segments.size(), bones.size() + 1);
+    ASSERT_EQ(treated.size(), 1u);  // the report names the bone and its branch
+    EXPECT_EQ(treated[0].bone, "head");
+    EXPECT_EQ(treated[0].treatment, "heats also through a branch to ear.L's head");
     EXPECT_EQ(twin.owner.back(), 1);
     EXPECT_EQ(twin.segments.back().head, bones[1].head);
     EXPECT_EQ(twin.segments.back().tail, bones[3].head);
