@@ -2,8 +2,9 @@
 // headless) reads `rigstudio export ... --out OUT.fbx` and must see one armature with every
 // exported joint, every vertex weighted, and the skinned positions of the pose equal to
 // RigStudio's own skinning within 1e-4 of the character's height: on both bundled samples
-// posed, on a project's saved poses as takes, and on every shared character (one Blender run
-// over all of them). Also: bad output paths give one line naming the file and leave nothing.
+// posed, on a project's saved poses as takes, on a keyed clip played frame by frame, and on
+// every shared character (one Blender run over all of them). Also: bad output paths give one line naming the file and leave nothing.
+#include "core/anim/sample_clip.h"
 #include "core/pose/named_pose.h"
 #include "core/pose/pose_file.h"
 #include "core/project/project.h"
@@ -157,6 +158,64 @@ TEST(CliFbx, SavedPosesTravelAsTakesBlenderPlays) {
     ASSERT_TRUE(blender.ran) << blender.problem;
     // Blender puts the first take on the armature, so what it shows is "wave", the current pose.
     expect_blender_sees(e, blender.files[0]);
+}
+
+TEST(CliFbx, AKeyedClipIsATakeBlenderPlaysFrameByFrame) {
+    const std::string dir = test::temp_dir();
+    const std::string built = dir + "/b.rig.json", project = dir + "/k.rig.json", out = dir + "/k.fbx";
+    auto r = test::run_rigstudio("build " + q(bundled_sample("biped")) + " --save " + q(built));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // A step of the left foot that lands again, under an arm raised over the whole clip.
+    test::write_file(dir + "/rest.json", R"({"controls": {"L_legIk_ctrl": {}, "R_shoulderFk_ctrl": {}}})");
+    test::write_file(dir + "/step.json", R"({"controls": {"L_legIk_ctrl": {"translate": [0, 0.2, 0.15], "attributes": {"footRoll": 20}}}})");
+    test::write_file(dir + "/raise.json", R"({"controls": {"L_legIk_ctrl": {}, "R_shoulderFk_ctrl": {"rotate": [0, 0, -70]}}})");
+    r = test::run_rigstudio("key " + q(built) + " --clip step --frame 1 --pose " + q(dir + "/rest.json") + " --frame 12 --pose " +
+                            q(dir + "/step.json") + " --frame 24 --pose " + q(dir + "/raise.json") + " --interpolation smooth --out " +
+                            q(project));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = test::run_rigstudio("export " + q(project) + " --clips all --out " + q(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 clip baked as animations"), std::string::npos) << r.out;
+
+    // RigStudio's own positions: the clip sampled over the project's pose, evaluated, skinned.
+    const Scene scene = open_scene(project);
+    const Rig rig = build_scene_rig(scene).result.rig;
+    ASSERT_EQ(scene.project.clips.size(), 1u);
+    const Clip& clip = scene.project.clips[0];
+    ASSERT_EQ(clip.start, 1);
+    ASSERT_EQ(clip.end, 24);
+    const SkinWeights weights = scene_weights(scene, rig, 4, nullptr);  // what the command binds
+    const RigPose base = resolve_pose(rig, scene.project.pose, project);
+    const std::vector<glm::vec3>& rest = scene.mesh.positions;
+    const float height = rig.height;
+
+    const test::BlenderResult blender = test::import_with_blender({out});
+    ASSERT_TRUE(blender.ran) << blender.problem;
+    const test::BlenderImport& b = blender.files[0];
+    EXPECT_EQ(b.armatures, 1);
+    EXPECT_EQ(b.skinned_meshes, 1);
+    ASSERT_EQ(b.takes.size(), 1u);
+    ASSERT_TRUE(b.takes.count("step"));
+    const test::BlenderTake& take = b.takes.at("step");
+    // Blender's timeline shows the take on RigStudio's frames, at the clip's rate.
+    EXPECT_EQ(take.first, 1);
+    EXPECT_EQ(take.last, 24);
+    EXPECT_DOUBLE_EQ(take.fps, 24.0);
+    ASSERT_EQ(take.frames.size(), 24u);
+    float worst = 0.0f, moved = 0.0f;
+    const std::vector<glm::vec3> first = skinned(rig, sample_clip(rig, clip, 1.0f, base), weights, rest);
+    for (int f : {1, 6, 12, 18, 24}) {
+        SCOPED_TRACE("frame " + std::to_string(f));
+        const std::vector<glm::vec3> ours = skinned(rig, sample_clip(rig, clip, float(f), base), weights, rest);
+        const std::vector<glm::vec3>& theirs = take.frames[size_t(f - take.first)];
+        ASSERT_EQ(theirs.size(), ours.size());
+        worst = std::max(worst, max_distance(theirs, ours) / height);
+        moved = std::max(moved, max_distance(ours, first) / height);
+    }
+    EXPECT_GT(moved, 0.05f);  // the clip moves the body, so a take played wrong shows
+    EXPECT_LT(worst, 1e-4f);
+    std::printf("fbx take in blender: 24 frames at 24 fps, vertices move %.2g of the height, frames 1 6 12 18 24 within %.2g\n",
+                double(moved), double(worst));
 }
 
 TEST(CliFbx, EverySharedCharacterImportsInBlenderAsInRigStudio) {

@@ -1,8 +1,8 @@
 // Runs Blender's own FBX importer on exported files (tools/blender/fbx_check.py, headless:
 // `blender -b --factory-startup`) and returns what Blender made of each: armatures, bones,
 // vertex groups per vertex, the skinned mesh's evaluated world positions (brought back from
-// Blender's Z-up frame to the file's Y-up one), materials, images and takes. A missing Blender is
-// a failure, not a skip: scripts/setup.sh installs it.
+// Blender's Z-up frame to the file's Y-up one), materials, images and takes, each played frame
+// by frame. A missing Blender is a failure, not a skip: scripts/setup.sh installs it.
 #pragma once
 #include "support/test_support.h"
 
@@ -17,6 +17,13 @@
 
 namespace rs::test {
 
+// One take as Blender's timeline plays it.
+struct BlenderTake {
+    int first = 0, last = 0;  // the first and last keyed frame
+    double fps = 0.0;         // the scene's frame rate after the import
+    std::vector<std::vector<glm::vec3>> frames;  // positions per whole frame, first to last
+};
+
 struct BlenderImport {
     int armatures = 0, meshes = 0, skinned_meshes = 0, images = 0;
     std::vector<std::string> bones;
@@ -26,6 +33,7 @@ struct BlenderImport {
     std::vector<glm::vec4> material_colors;
     std::vector<bool> material_textured;  // an image embedded in the file feeds its base colour
     std::map<std::string, std::vector<glm::vec3>> clips;  // per take: positions at its first key
+    std::map<std::string, BlenderTake> takes;
 };
 
 struct BlenderResult {
@@ -82,6 +90,14 @@ inline BlenderResult import_with_blender(const std::vector<std::string>& fbx_fil
         }
         if (j.contains("clips"))
             for (const auto& [name, positions] : j["clips"].items()) b.clips[name] = detail::from_blender(positions);
+        if (j.contains("takes"))
+            for (const auto& [name, t] : j["takes"].items()) {
+                BlenderTake& take = b.takes[name];
+                take.first = t.value("first", 0);
+                take.last = t.value("last", 0);
+                take.fps = t.value("fps", 0.0);
+                for (const auto& positions : t.value("frames", nlohmann::json::array())) take.frames.push_back(detail::from_blender(positions));
+            }
         r.files.push_back(std::move(b));
     }
     r.ran = true;

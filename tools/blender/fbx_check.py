@@ -6,8 +6,10 @@
 # (per vertex, its world position after the modifiers, the armature's among them, in the current
 # frame, flattened x y z in Blender's frame: Z up), "materials" (name, base colour RGBA, and whether an
 # embedded image feeds the base colour),
-# "images" (how many carry pixels) and "clips": per action on the armature (an FBX take,
-# "ARMATURE|TAKE"), the positions with that action applied at its first frame.
+# "images" (how many carry pixels), "clips": per action on the armature (an FBX take,
+# "ARMATURE|TAKE"), the positions with that action applied at its first frame, "takes": per
+# take, its first and last keyed frame, the scene's frame rate and the positions at every whole
+# frame from first to last (scene.frame_set, as the timeline plays it).
 # Several files in one run, because starting Blender takes most of the time.
 import json
 import sys
@@ -26,6 +28,13 @@ def evaluated_positions(obj):
         out += [p.x, p.y, p.z]
     evaluated.to_mesh_clear()
     return out
+
+
+# The first and last frame any of the action's curves has a key on (action.frame_range pads a
+# single key to two frames).
+def keyed_range(action):
+    frames = [k.co[0] for c in action.fcurves for k in c.keyframe_points]
+    return (round(min(frames)), round(max(frames))) if frames else (1, 1)
 
 
 def check(path):
@@ -62,14 +71,21 @@ def check(path):
         result["materials"].append({"name": material.name if material else "", "color": color, "textured": textured})
     result["images"] = sum(1 for i in bpy.data.images if i.has_data or i.packed_file)
     result["clips"] = {}
+    result["takes"] = {}
     arm = armatures[0]
     if arm.animation_data:
         for action in bpy.data.actions:
             if not action.name.startswith(arm.name + "|"):
                 continue
             arm.animation_data.action = action
-            scene.frame_set(int(action.frame_range[0]))
-            result["clips"][action.name.split("|")[1]] = evaluated_positions(body)
+            first, last = keyed_range(action)
+            frames = []
+            for f in range(first, last + 1):
+                scene.frame_set(f)
+                frames.append(evaluated_positions(body))
+            take = action.name.split("|")[1]
+            result["clips"][take] = frames[0]
+            result["takes"][take] = {"first": first, "last": last, "fps": scene.render.fps / scene.render.fps_base, "frames": frames}
     return result
 
 
