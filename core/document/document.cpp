@@ -381,8 +381,9 @@ void Document::set_teach_switches(const TeachSwitches& switches) {
 
 EvaluateOptions Document::teach_options() const { return teach_.options(); }
 
-void Document::pose_changed() {
+void Document::pose_changed(bool frame_change) {
     if (!rig_) return;
+    if (!frame_change) ++revisions_.animation;  // a frame change only resamples the same keys
     teach_ = TeachEvaluation(*rig_, teach_switches_);  // the rig may be new: its attributes' mask again
     evaluate(*rig_, pose_, rig_state_, teach_.options());
     skin_matrices_.resize(rig_->skeleton.joints.size());

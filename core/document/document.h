@@ -35,6 +35,7 @@ struct Revisions {
     uint64_t skinned = 0;  // the CPU-skinned vertices (dual quaternions, or the rest mesh)
     uint64_t heat = 0;     // the heat map shown (its joint, the mode, the weights)
     uint64_t rig = 0;      // the built rig (each build)
+    uint64_t animation = 0;  // how other frames look: keys, the clip, the rig, the pose under the keys (not a frame change)
 };
 
 class Document {
@@ -206,6 +207,9 @@ public:
     void advance(double seconds);  // playback: the frame moves by seconds x fps, looping or stopping at the end
     void step_frame(int direction);  // one frame back (-1) or on (+1), wrapping in the range
     void step_key(int direction);    // to the previous or next key of the selected controls (all with none)
+    // The skinning matrices of another frame: the current clip sampled there over the pose and
+    // evaluated (the onion skin's ghosts, core/document/onion_skin.h). Empty without a rig.
+    std::vector<glm::mat4> skin_matrices_at(float frame) const;
     std::vector<float> selected_keyed_frames() const;  // the ticks: frames keyed on the selected controls
 
     // ---- messages: the status bar's last line, and every report since the app printed them ----
@@ -218,7 +222,7 @@ public:
 
 private:
     void widgets_edited();         // checks stale, unsaved
-    void pose_changed();           // evaluates the rig, the skinning matrices and the CPU skin
+    void pose_changed(bool frame_change = false);  // evaluates the rig, the skinning matrices and the CPU skin
     void show_rest_mesh();         // the CPU-skinned vertices back to the rest mesh
     void capture_project_pose();   // the current pose into the project, by name
     RigPose pose_from_names(const NamedPose& named);  // what of it the rig has (skipped names reported)

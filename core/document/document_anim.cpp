@@ -3,6 +3,8 @@
 #include "core/document/document.h"
 
 #include "core/anim/sample_clip.h"
+#include "core/rig/evaluate.h"
+#include "core/skin/rig_skinning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,6 +71,7 @@ KeyState Document::key_start() {
 }
 
 void Document::key_edit(const KeyState& before, const std::string& what) {
+    ++revisions_.animation;  // the ghosts of other frames (core/document/onion_skin.h)
     if (anim_.history.push(before, KeyState{scene_.project.clips, pose_})) {
         note_rig_step(true);
         dirty_ = true;
@@ -122,6 +125,7 @@ bool Document::remove_clip(int index) {
 void Document::set_current_clip(int index) {
     if (index < 0 || index >= int(scene_.project.clips.size())) return;
     anim_.clip = index;
+    ++revisions_.animation;
     set_frame(std::clamp(anim_.frame, float(clip()->start), float(clip()->end)));
 }
 
@@ -147,7 +151,19 @@ void Document::set_frame(float frame) {
     anim_.frame = frame;
     if (!rig_ || !clip()) return;
     sample_bound_clip(bind_clip(*rig_, *clip()), frame, pose_);
-    pose_changed();
+    pose_changed(true);
+}
+
+std::vector<glm::mat4> Document::skin_matrices_at(float frame) const {
+    if (!rig_) return {};
+    RigPose pose = pose_;
+    if (clip()) sample_bound_clip(bind_clip(*rig_, *clip()), frame, pose);
+    RigState state;
+    state.resize(*rig_);
+    evaluate(*rig_, pose, state, teach_.options());
+    std::vector<glm::mat4> out(rig_->skeleton.joints.size());
+    rig_skinning_matrices(*rig_, state, inverse_bind_, out);
+    return out;
 }
 
 void Document::key_selected() {
