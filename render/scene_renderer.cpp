@@ -74,6 +74,29 @@ void SceneRenderer::draw_mesh(bool materials) {
     glUniform1i(s_textured_, 0);
 }
 
+void SceneRenderer::upload_joints(const std::vector<glm::mat4>& matrices) {
+    const size_t n = std::min<size_t>(matrices.size(), 256);
+    // Binding point 0 is context state: another renderer (a thumbnail's) may have taken it.
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), matrices.data());
+}
+
+void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts) {
+    if (!mesh_.has_skin()) return;  // the ghosts are GPU-skinned
+    glDepthMask(GL_FALSE);  // see-through: neither hides the other ghosts nor the mesh drawn after
+    glUniform1i(s_material_, 0);
+    glUniform1i(s_skinned_, 1);
+    for (const GhostDraw& g : ghosts) {
+        if (!g.skin_matrices || g.skin_matrices->empty()) continue;
+        upload_joints(*g.skin_matrices);
+        surface_.set(s_color_, g.color);
+        mesh_.draw();
+    }
+    glUniform1i(s_skinned_, 0);
+    glDepthMask(GL_TRUE);
+}
+
 void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
                          const DrawOptions& o) {
     glViewport(0, 0, width, height);
@@ -91,6 +114,7 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     surface_.set(s_view_proj_, view_proj);
     surface_.set(s_model_, glm::mat4(1.0f));
     surface_.set(s_eye_, camera.eye());
+    if (o.ghosts && !o.ghosts->empty()) draw_ghosts(*o.ghosts);
     glm::vec4 color = o.mesh_color;
     if (o.xray) {
         color.a = 0.35f;
@@ -98,13 +122,7 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     }
     surface_.set(s_color_, color);
     const bool skinned = o.skin_matrices && mesh_.has_skin() && !o.skin_matrices->empty();
-    if (skinned) {
-        const size_t n = std::min<size_t>(o.skin_matrices->size(), 256);
-        // Binding point 0 is context state: another renderer (a thumbnail's) may have taken it.
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
-        glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
-        glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), o.skin_matrices->data());
-    }
+    if (skinned) upload_joints(*o.skin_matrices);
     glUniform1i(s_skinned_, skinned ? 1 : 0);
     draw_mesh(o.materials);
     glUniform1i(s_skinned_, 0);

@@ -20,12 +20,20 @@ struct OverlayLine {
     glm::vec4 color;
 };
 
+// A ghost of the mesh (the onion skin): the mesh GPU-skinned by other matrices, one flat
+// see-through colour, drawn before the mesh so the current pose stays in front.
+struct GhostDraw {
+    const std::vector<glm::mat4>* skin_matrices = nullptr;
+    glm::vec4 color{1.0f};
+};
+
 struct DrawOptions {
     const Rig* rig = nullptr;            // when set: bones and control curves instead of widgets
     const RigState* rig_state = nullptr;
     const std::vector<int>* selected_controls = nullptr;
     const std::vector<OverlayLine>* overlay = nullptr;
     const std::vector<glm::mat4>* skin_matrices = nullptr;  // per joint: GPU-skin the mesh
+    const std::vector<GhostDraw>* ghosts = nullptr;         // needs the mesh's skin uploaded
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
     bool show_grid = true;
@@ -60,6 +68,8 @@ public:
 
 private:
     void draw_mesh(bool materials);  // the surface shader in use, its colour and opacity set
+    void upload_joints(const std::vector<glm::mat4>& matrices);
+    void draw_ghosts(const std::vector<GhostDraw>& ghosts);
     void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
                   const std::vector<ControlLook>* looks);
     void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);

@@ -1,0 +1,118 @@
+// The onion skin drawn (issue #15): the biped's left foot keyed at rest on frame 1 and moved out
+// to the side on frame 21; at frame 11, with one ghost each side every 10 frames, the ghost of
+// frame 21 shows green where the foot will be and the ghost of frame 1 red where it was, while
+// the right foot, which never moves, and the empty floor on the right show no tint at all; with
+// the onion skin off the foot's future place is the plain background.
+#include "core/document/onion_skin.h"
+#include "render/document_buffers.h"
+#include "render/gl_context.h"
+#include "render/offscreen.h"
+#include "render/onion_drawing.h"
+#include "support/test_support.h"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+using namespace rs;
+
+namespace {
+
+constexpr int kSize = 600;
+
+// Pixels within `radius` of `at` that are tinted: green (after) or red (before), not grey.
+int tinted(const Image& img, glm::vec2 at, int radius, bool green) {
+    int n = 0;
+    for (int y = int(at.y) - radius; y <= int(at.y) + radius; ++y)
+        for (int x = int(at.x) - radius; x <= int(at.x) + radius; ++x) {
+            if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+            const unsigned char* p = &img.rgba[(size_t(y) * img.width + size_t(x)) * 4];
+            const int r = p[0], g = p[1], b = p[2];
+            n += green ? (g > r + 30 && g > b + 30) : (r > g + 30 && r > b + 30);
+        }
+    return n;
+}
+
+}  // namespace
+
+TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GL tests run under Xvfb (scripts/test.sh starts it)";
+    Document doc;
+    ASSERT_TRUE(doc.open(bundled_sample("biped"))) << doc.status();
+    ASSERT_TRUE(doc.build_rig());
+    for (int i = 0; i < 6000 && doc.weights_job(); ++i) {
+        doc.poll_weights();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(doc.weights().has_value()) << doc.status();
+    const Rig& rig = *doc.rig();
+    const int foot = rig.find_control("L_legIk_ctrl");
+    ASSERT_GE(foot, 0);
+    doc.set_key_interpolation(Interpolation::Linear);
+    doc.select_control(foot);
+    doc.set_frame(1.0f);
+    doc.key_selected();
+    doc.set_frame(21.0f);
+    RigPose p = doc.pose();
+    p.channels[foot].translate = glm::vec3(0.2f * rig.height, 0.0f, 0.0f);  // out to the left (+x)
+    doc.set_pose(p, "foot out");
+    doc.key_selected();
+
+    Camera camera;
+    camera.set_view(View::Front);
+    camera.frame(doc.scene().bounds);
+    const int l_ankle = rig.skeleton.find("L_ankle_jnt"), r_ankle = rig.skeleton.find("R_ankle_jnt");
+    const auto ankle_at = [&](float frame, int joint) {
+        doc.set_frame(frame);
+        return glm::vec2(camera.project(glm::vec3(joint_world(rig, doc.rig_state(), joint)[3]), kSize, kSize));
+    };
+    const glm::vec2 was = ankle_at(1.0f, l_ankle), will = ankle_at(21.0f, l_ankle), still = ankle_at(11.0f, r_ankle);
+    const glm::vec2 now = ankle_at(11.0f, l_ankle);
+    ASSERT_GT(glm::length(will - now), 25.0f) << "the foot should move well away between frames 11 and 21";
+    ASSERT_GT(glm::length(was - now), 25.0f);
+    // Where nothing is at any frame: the floor mirrored from the foot's future place, on the right.
+    const glm::vec2 empty(2.0f * still.x - will.x, will.y);
+
+    GLFWwindow* window = create_gl_window(kSize, kSize, "onion test", false);
+    {
+        SceneRenderer renderer;
+        DocumentBuffers buffers;
+        OnionSkin onion;
+        OnionSettings settings;
+        settings.on = true;
+        settings.before = settings.after = 1;
+        settings.step = 10;
+        DrawOptions draw;
+        draw.xray = false;
+        draw.show_grid = false;
+        draw.show_widgets = false;
+        draw.skin_matrices = &doc.skin_matrices();
+        buffers.sync(doc, renderer);
+        const std::vector<GhostDraw> ghosts = ghost_draws(onion.ghosts(doc, settings), settings);
+        ASSERT_EQ(ghosts.size(), 2u);
+        draw.ghosts = &ghosts;
+        const Image on = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        draw.ghosts = nullptr;
+        const Image off = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        save_png(on, test::temp_dir() + "/onion.png");
+
+        const int r = 5, area = (2 * r + 1) * (2 * r + 1);
+        const int green_will = tinted(on, will, r, true), red_was = tinted(on, was, r, false);
+        const int tint_still = tinted(on, still, r, true) + tinted(on, still, r, false);
+        const int tint_empty = tinted(on, empty, r, true) + tinted(on, empty, r, false);
+        const int tint_now = tinted(on, now, 2, true) + tinted(on, now, 2, false);
+        const int off_will = tinted(off, will, r, true) + tinted(off, was, r, false);
+        std::printf("onion: green at frame 21's ankle %d/%d, red at frame 1's %d/%d; tinted at the still foot %d, "
+                    "the empty floor %d, the current ankle %d; with it off %d\n",
+                    green_will, area, red_was, area, tint_still, tint_empty, tint_now, off_will);
+        EXPECT_GT(green_will, area / 2) << "no green ghost where the foot will be";
+        EXPECT_GT(red_was, area / 2) << "no red ghost where the foot was";
+        EXPECT_EQ(tint_still, 0) << "the foot that never moves is tinted";
+        EXPECT_EQ(tint_empty, 0);
+        EXPECT_EQ(tint_now, 0) << "a ghost drawn over the current mesh";
+        EXPECT_EQ(off_will, 0) << "ghosts with the onion skin off";
+    }
+    glfwDestroyWindow(window);
+}
