@@ -3,6 +3,7 @@
 #include "render/gl.h"
 #include "render/gl_context.h"
 #include "render/document_buffers.h"
+#include "render/onion_drawing.h"
 #include "render/pose_thumbnail.h"
 #include "render/scene_renderer.h"
 #include "ui/control_looks.h"
@@ -107,6 +108,8 @@ void run_loop(GLFWwindow* window, Document& doc) {
     ViewportInput input;
     ViewState view;
     TimelineView timeline;  // ui/timeline_panel.h
+    OnionSkin onion;        // the ghosts' frames, cached (core/document/onion_skin.h)
+    std::vector<GhostDraw> ghosts;
     const bool test_hooks = std::getenv("RIGSTUDIO_TEST_HOOKS") != nullptr;
     std::string title;
     double last_autosave = glfwGetTime();
@@ -144,7 +147,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
         draw_widget_panel(doc, view);
         draw_rig_side_panel(doc, view, thumbnails);
         draw_status_bar(doc);
-        draw_timeline(doc, timeline);
+        draw_timeline(doc, timeline, view.onion);
         draw_file_dialogs(doc, view);
         draw_export_window(doc, view.export_window);
         draw_teach_panel(doc, view.teach);
@@ -177,6 +180,10 @@ void run_loop(GLFWwindow* window, Document& doc) {
             hook_manipulator(doc, view.camera, input.manipulator, width, height);
             const bool rest_view = doc.paint_mode() && view.paint.show_rest;  // V in Paint Weights
             if (doc.weights() && !doc.dual_quaternion() && !rest_view) draw.skin_matrices = &doc.skin_matrices();  // GPU LBS
+            // The onion skin's ghosts are GPU-skinned too: drawn with the GPU skin, not over DQS.
+            ghosts = draw.skin_matrices ? ghost_draws(onion.ghosts(doc, view.onion), view.onion) : std::vector<GhostDraw>{};
+            draw.ghosts = &ghosts;
+            if (test_hooks) test_hook("onion", std::to_string(ghosts.size()) + " " + std::to_string(onion.evaluated()));
             view.paint.draw_cursor(doc, view.camera, width, height);
         }
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);

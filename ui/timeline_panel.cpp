@@ -69,6 +69,25 @@ void draw_clip_row(Document& doc, TimelineView& view) {
     if (auto_key) ImGui::PopStyleColor();
 }
 
+// Onion skin (O): on/off, ghosts before and after (0..5 each) and the frames between them.
+void draw_onion_row(Document& doc, OnionSettings& onion) {
+    ImGui::SameLine();
+    bool on = onion.on;
+    if (ImGui::Checkbox("Onion (O)", &on)) toggle_onion(doc, onion);
+    test_hook_item("checkbox:Onion");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ghosts of the mesh: before the frame red, after it green");
+    if (!onion.on) return;
+    const auto field = [](const char* id, const char* tip, int& value, int lo, int hi) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(34.0f);
+        ImGui::DragInt(id, &value, 0.1f, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    };
+    field("##onion_before", "Ghosts before the current frame", onion.before, 0, 5);
+    field("##onion_after", "Ghosts after the current frame", onion.after, 0, 5);
+    field("##onion_step", "Frames between ghosts", onion.step, 1, 12);
+}
+
 void draw_transport_row(Document& doc, TimelineView& view) {
     const Clip* clip = doc.clip();
     // Transport: start, key back, frame back, play/pause, frame on, key on, end.
@@ -173,7 +192,14 @@ void draw_ruler(Document& doc, TimelineView& view) {
 
 }  // namespace
 
-void draw_timeline(Document& doc, TimelineView& view) {
+void toggle_onion(Document& doc, OnionSettings& onion) {
+    onion.on = !onion.on;
+    doc.report(onion.on ? "Onion skin on: " + std::to_string(onion.before) + " ghost(s) before, " +
+                                   std::to_string(onion.after) + " after, every " + std::to_string(onion.step) + " frame(s)"
+                             : std::string("Onion skin off"));
+}
+
+void draw_timeline(Document& doc, TimelineView& view, OnionSettings& onion) {
     if (!doc.rig_mode()) return;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float left = kPanelWidth, right = kRigPanelWidth;
@@ -181,6 +207,7 @@ void draw_timeline(Document& doc, TimelineView& view) {
     ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, vp->WorkSize.x - left - right), kTimelineHeight));
     ImGui::Begin("##timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
     draw_clip_row(doc, view);
+    draw_onion_row(doc, onion);
     draw_transport_row(doc, view);
     draw_ruler(doc, view);
     ImGui::End();

@@ -2,10 +2,12 @@
 // its fps and range, the key interpolation, auto-key, playback (play/pause, loop, a frame or a
 // key back and on, to the start and end), Set key (S) and Delete key, and the frame ruler with
 // the current frame and the keys of the selected controls as ticks. A click or drag on the
-// ruler scrubs; dragging a key tick moves those keys (one undo step). Thin over the Document's
+// ruler scrubs; dragging a key tick moves those keys (one undo step). The onion skin (O): a
+// checkbox with the ghosts before and after and the frames between them. Thin over the Document's
 // animation commands; what it keeps is view state (the drag, the playback clock).
 #pragma once
 #include "core/document/document.h"
+#include "core/document/onion_skin.h"
 
 namespace rs {
 
@@ -19,8 +21,12 @@ struct TimelineView {
     char new_clip[64] = "walk";
 };
 
-// Draws the timeline (rig mode only) and issues the Document's commands.
-void draw_timeline(Document& doc, TimelineView& view);
+// Draws the timeline (rig mode only) and issues the Document's commands. The onion skin's
+// settings are the viewport's (O toggles them, ui/viewport_input.cpp); the timeline shows them.
+void draw_timeline(Document& doc, TimelineView& view, OnionSettings& onion);
+
+// O: the onion skin on or off, reported in the status bar.
+void toggle_onion(Document& doc, OnionSettings& onion);
 
 // Once a frame: moves the current frame by the time since the last call while playing.
 void advance_playback(Document& doc, TimelineView& view, double now_seconds);

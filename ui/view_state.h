@@ -3,6 +3,7 @@
 // user edits lives in the Document; panels read it and call its commands.
 #pragma once
 #include "core/document/document.h"
+#include "core/document/onion_skin.h"
 #include "render/camera.h"
 #include "ui/export_panel.h"
 #include "ui/marker_mode.h"
@@ -37,6 +38,7 @@ struct ViewState {
     // controls switches the limb (matched). show_controls off shows the posed mesh alone.
     bool hide_inactive = false, switch_on_grab = true, show_controls = true;
     bool show_materials = true;  // the mesh's base colours and textures; off: one flat grey
+    OnionSettings onion;         // ghosts of other frames (O, the timeline's checkbox)
     char save_path[1024] = "", open_path[1024] = "", pose_in[1024] = "", pose_out[1024] = "";
     char pose_name[64] = "pose";  // the pose library's fields
     float pose_blend = 50.0f;     // percent

@@ -3,6 +3,7 @@
 #include "ui/control_looks.h"
 #include "ui/control_picking.h"
 #include "ui/fit_panel.h"
+#include "ui/timeline_panel.h"
 #include "ui/widget_picking.h"
 #include "ui/widget_selection.h"
 #include "core/widgets/widget_groups.h"
@@ -224,6 +225,7 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
             view.show_controls = !view.show_controls;
             doc.show_status(view.show_controls ? "Controls shown" : "Controls hidden (H shows them)");
         }
+        if (pressed(GLFW_KEY_O)) toggle_onion(doc, view.onion);  // the onion skin (ui/timeline_panel.h)
     } else {
         if (transform_.active()) {
             if (pressed(GLFW_KEY_ENTER) || pressed(GLFW_KEY_KP_ENTER)) transform_.finish(doc, true);
