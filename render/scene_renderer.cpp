@@ -82,9 +82,19 @@ void SceneRenderer::upload_joints(const std::vector<glm::mat4>& matrices) {
     glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), matrices.data());
 }
 
-void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts) {
+// The ghosts show only around the current mesh, never over it nor through an x-ray body: the
+// mesh (its skin state still set) is drawn into depth alone at the nearest depth, 0, so every
+// ghost fragment on its silhouette fails the depth test. Then the depth the mesh left is put back.
+void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts, const DrawOptions& o) {
     if (!mesh_.has_skin()) return;  // the ghosts are GPU-skinned
-    glDepthMask(GL_FALSE);  // see-through: neither hides the other ghosts nor the mesh drawn after
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthFunc(GL_ALWAYS);
+    glDepthRange(0.0, 0.0);
+    mesh_.draw();
+    glDepthRange(0.0, 1.0);
+    glDepthFunc(GL_LESS);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);  // see-through: a ghost does not hide the ghosts drawn after it
     glUniform1i(s_material_, 0);
     glUniform1i(s_skinned_, 1);
     for (const GhostDraw& g : ghosts) {
@@ -93,8 +103,14 @@ void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts) {
         surface_.set(s_color_, g.color);
         mesh_.draw();
     }
-    glUniform1i(s_skinned_, 0);
     glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    if (o.xray) return;  // the x-ray mesh wrote no depth
+    glUniform1i(s_skinned_, o.skin_matrices && !o.skin_matrices->empty() ? 1 : 0);
+    if (o.skin_matrices && !o.skin_matrices->empty()) upload_joints(*o.skin_matrices);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    mesh_.draw();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
@@ -114,7 +130,6 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     surface_.set(s_view_proj_, view_proj);
     surface_.set(s_model_, glm::mat4(1.0f));
     surface_.set(s_eye_, camera.eye());
-    if (o.ghosts && !o.ghosts->empty()) draw_ghosts(*o.ghosts);
     glm::vec4 color = o.mesh_color;
     if (o.xray) {
         color.a = 0.35f;
@@ -125,8 +140,9 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     if (skinned) upload_joints(*o.skin_matrices);
     glUniform1i(s_skinned_, skinned ? 1 : 0);
     draw_mesh(o.materials);
-    glUniform1i(s_skinned_, 0);
     glDepthMask(GL_TRUE);
+    if (o.ghosts && !o.ghosts->empty()) draw_ghosts(*o.ghosts, o);
+    glUniform1i(s_skinned_, 0);
 
     if (o.rig && o.rig_state) {
         glClear(GL_DEPTH_BUFFER_BIT);  // controls and bones always over the body, as in every DCC

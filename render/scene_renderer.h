@@ -21,7 +21,7 @@ struct OverlayLine {
 };
 
 // A ghost of the mesh (the onion skin): the mesh GPU-skinned by other matrices, one flat
-// see-through colour, drawn before the mesh so the current pose stays in front.
+// see-through colour, drawn only where the current mesh is not, so the current pose stays in front.
 struct GhostDraw {
     const std::vector<glm::mat4>* skin_matrices = nullptr;
     glm::vec4 color{1.0f};
@@ -69,7 +69,7 @@ public:
 private:
     void draw_mesh(bool materials);  // the surface shader in use, its colour and opacity set
     void upload_joints(const std::vector<glm::mat4>& matrices);
-    void draw_ghosts(const std::vector<GhostDraw>& ghosts);
+    void draw_ghosts(const std::vector<GhostDraw>& ghosts, const DrawOptions& o);
     void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
                   const std::vector<ControlLook>* looks);
     void draw_overlay(const std::vector<OverlayLine>& lines, const glm::mat4& view_proj);

@@ -1,8 +1,9 @@
 // The onion skin drawn (issue #15): the biped's left foot keyed at rest on frame 1 and moved out
 // to the side on frame 21; at frame 11, with one ghost each side every 10 frames, the ghost of
 // frame 21 shows green where the foot will be and the ghost of frame 1 red where it was, while
-// the right foot, which never moves, and the empty floor on the right show no tint at all; with
-// the onion skin off the foot's future place is the plain background.
+// the right foot, which never moves, the current ankle and the empty floor on the right show no
+// tint at all, with the body opaque or x-ray; with the onion skin off the foot's future place is
+// the plain background.
 #include "core/document/onion_skin.h"
 #include "render/document_buffers.h"
 #include "render/gl_context.h"
@@ -94,6 +95,9 @@ TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
         ASSERT_EQ(ghosts.size(), 2u);
         draw.ghosts = &ghosts;
         const Image on = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        draw.xray = true;  // the body see-through: still no ghost through it
+        const Image xray = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        draw.xray = false;
         draw.ghosts = nullptr;
         const Image off = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
         save_png(on, test::temp_dir() + "/onion.png");
@@ -113,6 +117,13 @@ TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
         EXPECT_EQ(tint_empty, 0);
         EXPECT_EQ(tint_now, 0) << "a ghost drawn over the current mesh";
         EXPECT_EQ(off_will, 0) << "ghosts with the onion skin off";
+        const int xray_will = tinted(xray, will, r, true);
+        const int xray_still = tinted(xray, still, r, true) + tinted(xray, still, r, false) + tinted(xray, now, 2, true) +
+                               tinted(xray, now, 2, false);
+        std::printf("onion, x-ray: green at frame 21's ankle %d, tinted at the still foot and the current ankle %d\n", xray_will,
+                    xray_still);
+        EXPECT_GT(xray_will, area / 2);
+        EXPECT_EQ(xray_still, 0) << "a ghost seen through the x-ray body";
     }
     glfwDestroyWindow(window);
 }
