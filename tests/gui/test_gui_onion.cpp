@@ -34,14 +34,24 @@ Tint tint_of(const test::PngImage& png) {
     return t;
 }
 
+// F12, and the tint of that screenshot (copied to `copy_to`). Screenshots are numbered: the
+// newest "screenshot PATH" line is this one.
 Tint screenshot_tint(test::GuiSession& s, const std::string& copy_to) {
+    const std::string prefix = "rigstudio: screenshot ";
+    const auto shots = [&] {
+        std::vector<std::string> v;
+        for (const std::string& l : s.app.lines())
+            if (l.rfind(prefix, 0) == 0) v.push_back(l.substr(prefix.size()));
+        return v;
+    };
+    const size_t before = shots().size();
     s.press("F12");
-    const auto shot = s.app.seen_or_wait("rigstudio: screenshot ");
-    EXPECT_TRUE(shot.has_value());
-    if (!shot) return {};
-    const std::string path = shot->substr(std::string("rigstudio: screenshot ").size());
-    fs::copy_file(path, copy_to, fs::copy_options::overwrite_existing);
-    fs::remove(path);  // the next screenshot is a new line
+    for (int i = 0; i < 1000 && shots().size() == before; ++i)
+        if (!s.app.next_line(10.0)) break;
+    const std::vector<std::string> now = shots();
+    EXPECT_GT(now.size(), before) << "no screenshot";
+    if (now.size() == before) return {};
+    fs::copy_file(now.back(), copy_to, fs::copy_options::overwrite_existing);
     return tint_of(test::load_png(copy_to));
 }
 
