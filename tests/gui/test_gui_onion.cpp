@@ -78,6 +78,8 @@ TEST(GuiOnion, OShowsTintedGhostsOfTheMovingFootAndHidesThem) {
     s.click({ruler[0] + (ruler[2] - ruler[0]) * 0.5f, ruler[1]});  // frame 11 of 1..21
     ASSERT_NEAR(s.hook("anim")[0], 11.0f, 1e-3f);
     s.move({640.0f, 60.0f});
+    s.press("1");  // front view
+    s.press("h");  // the posed mesh alone: the side-coloured controls would add their own red and green
     s.app.wait_frames();
 
     const Tint before = screenshot_tint(s, dir + "/onion_off.png");
@@ -97,9 +99,11 @@ TEST(GuiOnion, OShowsTintedGhostsOfTheMovingFootAndHidesThem) {
     std::printf("onion: red %d, green %d pixels off; %d, %d on (mean columns %.0f, %.0f); %d, %d off again; see %s\n",
                 before.red, before.green, on.red, on.green, on.red_x, on.green_x, after.red, after.green,
                 (dir + "/onion_on.png").c_str());
-    EXPECT_LT(before.red + before.green, 20);
-    EXPECT_GT(on.red, 150) << "no red ghosts (the frames before)";
-    EXPECT_GT(on.green, 150) << "no green ghosts (the frames after)";
+    EXPECT_GT(on.red - before.red, 150) << "no red ghosts (the frames before)";
+    EXPECT_GT(on.green - before.green, 150) << "no green ghosts (the frames after)";
+    // The foot goes out to the character's left, the screen's right (front view): the ghosts
+    // of later frames are farther right than those of earlier ones.
+    EXPECT_GT(on.green_x, on.red_x);
     EXPECT_EQ(after.red, before.red);
     EXPECT_EQ(after.green, before.green);
     s.quit();
