@@ -7,9 +7,9 @@ namespace rs {
 
 glm::vec4 onion_tint(int offset, int count) {
     const glm::vec3 before(0.95f, 0.30f, 0.25f), after(0.30f, 0.90f, 0.35f);
-    // The nearest ghost at 0.5 opacity, the farthest at 0.2: the eye reads the direction of travel.
+    // The nearest ghost at 0.5 opacity, the farthest at 0.3: the eye reads the direction of travel.
     const float t = count > 1 ? float(std::abs(offset) - 1) / float(count - 1) : 0.0f;
-    return glm::vec4(offset < 0 ? before : after, 0.5f - 0.3f * t);
+    return glm::vec4(offset < 0 ? before : after, 0.5f - 0.2f * t);
 }
 
 std::vector<GhostDraw> ghost_draws(const std::vector<OnionGhost>& ghosts, const OnionSettings& settings) {
