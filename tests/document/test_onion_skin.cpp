@@ -1,6 +1,6 @@
 // The onion skin's ghosts (issue #15): the frames shown around the current one, the skinning
 // matrices of each equal to the document's own at that frame, and the cache: playback one
-// frame on evaluates only the newly shown frame, while a key edit or a pose edit makes every
+// frame on evaluates only the frames not shown as ghosts before, while a key edit or a pose edit makes every
 // ghost again.
 #include "core/document/onion_skin.h"
 #include "support/test_support.h"
@@ -75,13 +75,14 @@ TEST(OnionSkin, GhostsAreTheFramesOwnPoseAndAreCachedUntilTheKeysChange) {
     // The foot moves between the ghosts: the first (frame 9) and the last (13) differ.
     EXPECT_GT(max_difference(at[0], at[2]), 0.01f);
 
-    // Playback one frame on: frames 10..14 around 12, one of them new.
+    // Playback one frame on: ghosts 10, 11, 13, 14 around 12; 10 and 13 were ghosts already, 11
+    // (the frame left) and 14 are new.
     d->set_frame(12.0f);
     ASSERT_EQ(onion.ghosts(*d, s).size(), 4u);
-    EXPECT_EQ(onion.evaluated(), 5);
+    EXPECT_EQ(onion.evaluated(), 6);
     d->set_frame(12.4f);  // the same frames (rounded): nothing evaluated
     onion.ghosts(*d, s);
-    EXPECT_EQ(onion.evaluated(), 5);
+    EXPECT_EQ(onion.evaluated(), 6);
 
     // A key edit: every ghost again.
     d->set_frame(21.0f);
@@ -91,7 +92,7 @@ TEST(OnionSkin, GhostsAreTheFramesOwnPoseAndAreCachedUntilTheKeysChange) {
     d->key_selected();
     d->set_frame(12.0f);
     onion.ghosts(*d, s);
-    EXPECT_EQ(onion.evaluated(), 9);
+    EXPECT_EQ(onion.evaluated(), 10);
     // Off, or at the clip's first frame with nothing before: no or fewer ghosts.
     s.on = false;
     EXPECT_TRUE(onion.ghosts(*d, s).empty());
