@@ -73,13 +73,13 @@ void draw_clip_row(Document& doc, TimelineView& view) {
 void draw_onion_row(Document& doc, OnionSettings& onion) {
     ImGui::SameLine();
     bool on = onion.on;
-    if (ImGui::Checkbox("Onion (O)", &on)) toggle_onion(doc, onion);
+    if (ImGui::Checkbox("Onion", &on)) toggle_onion(doc, onion);
     test_hook_item("checkbox:Onion");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ghosts of the mesh: before the frame red, after it green");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Onion skin (O): ghosts of the mesh, before the frame red, after it green");
     if (!onion.on) return;
     const auto field = [](const char* id, const char* tip, int& value, int lo, int hi) {
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(34.0f);
+        ImGui::SetNextItemWidth(22.0f);  // one digit: the row fits a 1280-pixel window
         ImGui::DragInt(id, &value, 0.1f, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
     };
