@@ -74,6 +74,45 @@ void SceneRenderer::draw_mesh(bool materials) {
     glUniform1i(s_textured_, 0);
 }
 
+void SceneRenderer::upload_joints(const std::vector<glm::mat4>& matrices) {
+    const size_t n = std::min<size_t>(matrices.size(), 256);
+    // Binding point 0 is context state: another renderer (a thumbnail's) may have taken it.
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
+    glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), matrices.data());
+}
+
+// The ghosts show only around the current mesh, never over it nor through an x-ray body: the
+// mesh (its skin state still set) is drawn into depth alone at the nearest depth, 0, so every
+// ghost fragment on its silhouette fails the depth test. Then the depth the mesh left is put back.
+void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts, const DrawOptions& o) {
+    if (!mesh_.has_skin()) return;  // the ghosts are GPU-skinned
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthFunc(GL_ALWAYS);
+    glDepthRange(0.0, 0.0);
+    mesh_.draw();
+    glDepthRange(0.0, 1.0);
+    glDepthFunc(GL_LESS);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);  // see-through: a ghost does not hide the ghosts drawn after it
+    glUniform1i(s_material_, 0);
+    glUniform1i(s_skinned_, 1);
+    for (const GhostDraw& g : ghosts) {
+        if (!g.skin_matrices || g.skin_matrices->empty()) continue;
+        upload_joints(*g.skin_matrices);
+        surface_.set(s_color_, g.color);
+        mesh_.draw();
+    }
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    if (o.xray) return;  // the x-ray mesh wrote no depth
+    glUniform1i(s_skinned_, o.skin_matrices && !o.skin_matrices->empty() ? 1 : 0);
+    if (o.skin_matrices && !o.skin_matrices->empty()) upload_joints(*o.skin_matrices);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    mesh_.draw();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
 void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
                          const DrawOptions& o) {
     glViewport(0, 0, width, height);
@@ -98,17 +137,12 @@ void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const C
     }
     surface_.set(s_color_, color);
     const bool skinned = o.skin_matrices && mesh_.has_skin() && !o.skin_matrices->empty();
-    if (skinned) {
-        const size_t n = std::min<size_t>(o.skin_matrices->size(), 256);
-        // Binding point 0 is context state: another renderer (a thumbnail's) may have taken it.
-        glBindBufferBase(GL_UNIFORM_BUFFER, 0, joints_ubo_);
-        glBindBuffer(GL_UNIFORM_BUFFER, joints_ubo_);
-        glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), o.skin_matrices->data());
-    }
+    if (skinned) upload_joints(*o.skin_matrices);
     glUniform1i(s_skinned_, skinned ? 1 : 0);
     draw_mesh(o.materials);
-    glUniform1i(s_skinned_, 0);
     glDepthMask(GL_TRUE);
+    if (o.ghosts && !o.ghosts->empty()) draw_ghosts(*o.ghosts, o);
+    glUniform1i(s_skinned_, 0);
 
     if (o.rig && o.rig_state) {
         glClear(GL_DEPTH_BUFFER_BIT);  // controls and bones always over the body, as in every DCC
