@@ -23,6 +23,13 @@ using namespace rs;
 
 namespace {
 
+template <class T>
+T unaligned(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
 uint32_t u32(const std::string& s, size_t at) {
     uint32_t v = 0;
     std::memcpy(&v, s.data() + at, 4);
@@ -193,10 +200,11 @@ Props decode(const FbxRecord& r) {
             const uint32_t n = u32(s, at), bytes = u32(s, at + 8);
             for (uint32_t i = 0; i < n; ++i) {
                 const char* v = s.data() + at + 12 + i * (bytes / n);
-                if (type == 'f') p.numbers.push_back(*reinterpret_cast<const float*>(v));
-                if (type == 'd') p.numbers.push_back(*reinterpret_cast<const double*>(v));
-                if (type == 'i') p.numbers.push_back(*reinterpret_cast<const int32_t*>(v));
-                if (type == 'l') p.numbers.push_back(double(*reinterpret_cast<const int64_t*>(v)));
+                // FBX arrays are unaligned in the file: copy each value out.
+                if (type == 'f') p.numbers.push_back(unaligned<float>(v));
+                if (type == 'd') p.numbers.push_back(unaligned<double>(v));
+                if (type == 'i') p.numbers.push_back(unaligned<int32_t>(v));
+                if (type == 'l') p.numbers.push_back(double(unaligned<int64_t>(v)));
             }
             at += 12 + bytes;
         }
