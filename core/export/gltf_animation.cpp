@@ -6,6 +6,19 @@
 
 namespace rs {
 
+void add_channel(tinygltf::Animation& anim, int input, int output, int node, const char* path, const char* interpolation) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = output;
+    sampler.interpolation = interpolation;
+    anim.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = int(anim.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = path;
+    anim.channels.push_back(channel);
+}
+
 void add_baked_animations(tinygltf::Model& model, const std::vector<BakedClip>& clips) {
     GltfBuilder gltf(model);
     for (const BakedClip& clip : clips) {
@@ -39,18 +52,7 @@ void add_baked_animations(tinygltf::Model& model, const std::vector<BakedClip>& 
                 gltf.add_accessor(tview, e * frames * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, frames),
                 gltf.add_accessor(rview, e * frames * 16, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames)};
             const char* paths[2] = {"translation", "rotation"};
-            for (int k = 0; k < 2; ++k) {
-                tinygltf::AnimationSampler sampler;
-                sampler.input = input;
-                sampler.output = outputs[k];
-                sampler.interpolation = "LINEAR";
-                anim.samplers.push_back(sampler);
-                tinygltf::AnimationChannel channel;
-                channel.sampler = int(anim.samplers.size()) - 1;
-                channel.target_node = int(1 + e);
-                channel.target_path = paths[k];
-                anim.channels.push_back(channel);
-            }
+            for (int k = 0; k < 2; ++k) add_channel(anim, input, outputs[k], int(1 + e), paths[k], "LINEAR");
         }
         model.animations.push_back(anim);
     }

@@ -11,6 +11,10 @@
 
 namespace rs {
 
+// One sampler over the `input` times with its channel, moving node `node`'s `path`
+// ("translation", "rotation") by the `output` accessor.
+void add_channel(tinygltf::Animation& anim, int input, int output, int node, const char* path, const char* interpolation);
+
 // Appends the animations to `model`, whose node 1 + e is exported joint e (gltf_export.cpp's
 // layout) and whose buffer 0 holds the data (GltfBuilder).
 void add_baked_animations(tinygltf::Model& model, const std::vector<BakedClip>& clips);

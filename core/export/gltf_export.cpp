@@ -99,18 +99,7 @@ void add_animations(GltfBuilder& gltf, const ExportContent& c) {
             const int outputs[2] = {gltf.add_accessor(tview, e * 12, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 1),
                                     gltf.add_accessor(rview, e * 16, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 1)};
             const char* paths[2] = {"translation", "rotation"};
-            for (int k = 0; k < 2; ++k) {
-                tinygltf::AnimationSampler sampler;
-                sampler.input = input;
-                sampler.output = outputs[k];
-                sampler.interpolation = "STEP";
-                anim.samplers.push_back(sampler);
-                tinygltf::AnimationChannel channel;
-                channel.sampler = int(anim.samplers.size()) - 1;
-                channel.target_node = int(1 + e);
-                channel.target_path = paths[k];
-                anim.channels.push_back(channel);
-            }
+            for (int k = 0; k < 2; ++k) add_channel(anim, input, outputs[k], int(1 + e), paths[k], "STEP");
         }
         model.animations.push_back(anim);
     }
