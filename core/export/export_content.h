@@ -38,21 +38,13 @@ struct ExportInput {
     std::vector<BakedClip> baked;             // animation clips, each a named animation (bake_clip.h)
 };
 
-// An animation clip in export terms: `frames` at `fps`, each frame a local pose per exported
-// joint. Saved library poses are one-frame clips; multi-frame clips use the same shape.
-struct ExportClip {
-    std::string name;
-    double fps = 30.0;
-    std::vector<LocalPose> frames;
-};
-
 // Everything the file will hold, computed before anything is written.
 struct ExportContent {
     ExportSkeleton skeleton;
     LocalPose nodes;  // the pose on the joint nodes
     std::vector<glm::dmat4> inverse_binds;
     ExportWeights weights;
-    std::vector<ExportClip> clips;
+    std::vector<BakedClip> clips;  // saved poses (one frame each) for the glTF; the FBX adds the baked clips
     json project;  // the project to reopen (glTF: asset.extras.rigstudio)
     ExportReport report;
 };

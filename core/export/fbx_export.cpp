@@ -19,7 +19,7 @@ ExportContent prepare_fbx(const ExportInput& input, const ExportOptions& options
         throw InputError(path, "too many vertices for FBX (" + std::to_string(input.mesh.vertex_count()) + ")");
     ExportContent c = prepare_export(input, options, path);
     c.report.project_in_file = false;
-    for (const BakedClip& clip : input.baked) c.clips.push_back({clip.name, double(clip.fps), clip.frames});  // takes too
+    c.clips.insert(c.clips.end(), input.baked.begin(), input.baked.end());  // the baked clips are takes too
     return c;
 }
 

@@ -46,7 +46,7 @@ void add_channel(FbxObjects& objects, int64_t layer, int64_t model, const char* 
 }
 
 // Euler angles per frame, each set moved by whole turns to the one nearest the previous frame's.
-std::vector<glm::dvec3> unwound_rotations(const ExportClip& clip, size_t joint) {
+std::vector<glm::dvec3> unwound_rotations(const BakedClip& clip, size_t joint) {
     std::vector<glm::dvec3> out;
     for (const LocalPose& frame : clip.frames) {
         glm::dvec3 e = fbx_euler_xyz_degrees(frame.local[joint].rotation);
@@ -59,9 +59,9 @@ std::vector<glm::dvec3> unwound_rotations(const ExportClip& clip, size_t joint) 
 
 }  // namespace
 
-int64_t add_fbx_takes(FbxObjects& objects, const std::vector<ExportClip>& clips, const std::vector<int64_t>& joint_models) {
+int64_t add_fbx_takes(FbxObjects& objects, const std::vector<BakedClip>& clips, const std::vector<int64_t>& joint_models) {
     int64_t longest = 0;
-    for (const ExportClip& clip : clips) {
+    for (const BakedClip& clip : clips) {
         if (clip.frames.empty()) continue;
         std::vector<int64_t> times;
         for (size_t f = 0; f < clip.frames.size(); ++f) times.push_back(int64_t(std::llround(double(f) * double(kFbxSecond) / clip.fps)));

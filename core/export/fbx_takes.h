@@ -14,6 +14,6 @@ namespace rs {
 
 // Adds `clips` to `objects`, keyed on the joint Models `joint_models` (one per exported joint,
 // the order of ExportSkeleton). Returns the longest clip's length in KTime (0 without clips).
-int64_t add_fbx_takes(FbxObjects& objects, const std::vector<ExportClip>& clips, const std::vector<int64_t>& joint_models);
+int64_t add_fbx_takes(FbxObjects& objects, const std::vector<BakedClip>& clips, const std::vector<int64_t>& joint_models);
 
 }  // namespace rs

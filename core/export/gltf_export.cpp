@@ -86,7 +86,7 @@ void add_animations(GltfBuilder& gltf, const ExportContent& c) {
     model.accessors[input].minValues = {0.0};
     model.accessors[input].maxValues = {0.0};
     const size_t n = c.skeleton.joints.size();
-    for (const ExportClip& clip : c.clips) {
+    for (const BakedClip& clip : c.clips) {
         std::vector<float> t, r;
         for (const JointTransform& j : clip.frames[0].local) {
             t.insert(t.end(), {float(j.translation.x), float(j.translation.y), float(j.translation.z)});

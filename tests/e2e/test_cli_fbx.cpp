@@ -13,6 +13,7 @@
 #include "core/project/scene_weights.h"
 #include "core/rig/evaluate.h"
 #include "core/skin/rig_binding.h"
+#include "core/skin/rig_skinning.h"
 #include "core/skin/skinning.h"
 #include "support/blender_client.h"
 #include "support/test_support.h"
@@ -41,11 +42,8 @@ std::vector<glm::vec3> skinned(const Rig& rig, const RigPose& pose, const SkinWe
     RigState state;
     state.resize(rig);
     evaluate(rig, pose, state);
-    const std::vector<glm::mat4> ibm = inverse_bind_matrices(rig.skeleton);
-    std::vector<glm::mat4> m(ibm.size());
-    for (size_t j = 0; j < m.size(); ++j) m[j] = joint_world(rig, state, int(j)) * ibm[j];
     std::vector<glm::vec3> out(rest.size());
-    skin_linear(w, m, rest, {}, out, {});
+    skin_linear(w, rig_skinning_matrices(rig, state), rest, {}, out, {});
     return out;
 }
 
