@@ -15,7 +15,7 @@ struct WeightParams {
     double heat = 4.0;
     // Blender's normal bias, softened (core/skin/bone_distance.h): 0 ranks bones by distance
     // alone, 1 is Blender's.
-    float normal_bias = 0.6f;
+    float normal_bias = 0.5f;
     // Weights below this fraction of a vertex's total are dropped before renormalising.
     float prune = 0.02f;
     // A re-aimed leaf ends where it comes nearer another deform bone's head than its own (an

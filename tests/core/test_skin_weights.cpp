@@ -570,12 +570,8 @@ TEST(SkinWeights, CancelStopsWithWeightsCancelled) {
 
 // ---- the shared characters -------------------------------------------------------------------
 
-// Blender 3.4.1's figures are exact (tests/support/weight_references.cpp). Where RigStudio does
-// not beat Blender yet (issue #12), the test holds the line against regressions: no worse
-// than today's figure + 0.01.
-const std::map<std::string, double> kNotBelowBlenderYet = {
-    {"Quaternius_ShibaInu", 0.474}, {"Quaternius_Stegosaurus", 0.264}};
-
+// Blender 3.4.1's figures are exact (tests/support/weight_references.cpp): RigStudio's
+// weights, 4 influences, are closer to the artist's than Blender's on every character.
 TEST(SkinWeights, ArtistWeightsAreCloserThanBlenders) {
     RS_REQUIRE_SHARED_ASSET(probe, "CesiumMan.glb");
     const std::vector<test::WeightCase> cases = test::load_weight_cases();
@@ -590,11 +586,7 @@ TEST(SkinWeights, ArtistWeightsAreCloserThanBlenders) {
             const double l1 = mean_l1_distance(weights_by_name(c.bones, w), c.artist);
             std::cout << c.name << " (" << c.mesh.vertex_count() << " vertices, " << report.pieces.size() << " pieces, " << influences
                       << " influences): L1 to the artist " << l1 << " (Blender " << c.blender_l1 << ")\n";
-            if (influences == 4) {
-                const auto today = kNotBelowBlenderYet.find(c.name);
-                if (today == kNotBelowBlenderYet.end()) EXPECT_LT(l1, c.blender_l1);
-                else EXPECT_LT(l1, today->second + 0.01) << "worse than today's figure";
-            }
+            if (influences == 4) EXPECT_LT(l1, c.blender_l1);
             for (const PieceReport& p : report.pieces) EXPECT_EQ(p.method, "heat") << p.reason;
         }
     }

@@ -2,8 +2,9 @@
 // the leave-one-out choice over the 14 skinned shared characters: the grid of
 // tests/support/weight_references.cpp is scored on all of them, each is held out in turn and
 // scored under the setting chosen on the other 13. The defaults must be the setting chosen on
-// all 14, and the held-out figures are asserted (the targets are below Blender's on at
-// least 12 and never 0.05 above; today 12, and at most 0.035 above on ShibaInu).
+// all 14, below Blender's figure on each of them, and the held-out figures are asserted (the
+// issue's targets are below Blender's on at least 12 and never 0.05 above; today 13, and
+// 0.033 above on ShibaInu).
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
@@ -31,6 +32,7 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     double held = 0.0, all = 0.0;
     int below = 0;
     for (size_t c = 0; c < cases.size(); ++c) {
+        EXPECT_LT(scores[loo.all_in][c], cases[c].blender_l1) << cases[c].name;
         std::cout << cases[c].name << ": all-in " << scores[loo.all_in][c] << ", held out " << loo.held_out[c] << " (Blender "
                   << cases[c].blender_l1 << ")\n";
         held += loo.held_out[c], all += scores[loo.all_in][c];
@@ -38,6 +40,6 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
         EXPECT_LT(loo.held_out[c], cases[c].blender_l1 + 0.05) << cases[c].name;
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
-    EXPECT_GE(below, 12);
-    EXPECT_LT(held / 14.0, 0.39);  // 0.386 today (0.378 all-in); before the treatments and the choice, 0.451 all-in
+    EXPECT_GE(below, 13);
+    EXPECT_LT(held / 14.0, 0.39);  // 0.386 today (0.384 all-in); before the treatments and the choice, 0.451 all-in
 }

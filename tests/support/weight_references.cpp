@@ -64,14 +64,19 @@ std::string describe(const WeightParams& p) {
 }
 
 LeaveOneOut leave_one_out(const std::vector<std::vector<double>>& scores, const std::vector<WeightCase>& cases) {
+    // The aim is to beat Blender on every character, so a setting is first judged by
+    // how many of the characters it scores below Blender's figure, then by its mean ratio to
+    // Blender's figures (the ratio, so a hard character does not outweigh an easy one).
     auto best_without = [&](size_t left_out) {
         size_t best = 0;
+        int best_below = -1;
         double best_cost = 1e300;
         for (size_t s = 0; s < scores.size(); ++s) {
             double cost = 0.0;
+            int below = 0;
             for (size_t c = 0; c < cases.size(); ++c)
-                if (c != left_out) cost += scores[s][c] / cases[c].blender_l1;
-            if (cost < best_cost) best_cost = cost, best = s;
+                if (c != left_out) cost += scores[s][c] / cases[c].blender_l1, below += scores[s][c] < cases[c].blender_l1;
+            if (below > best_below || (below == best_below && cost < best_cost)) best_below = below, best_cost = cost, best = s;
         }
         return best;
     };

@@ -33,9 +33,9 @@ double weight_score(const WeightCase& c, const WeightParams& params, WeightRepor
 std::vector<WeightParams> weight_grid();
 std::string describe(const WeightParams& p);
 
-// scores[s][c]: the score of setting s on case c. The setting chosen on all cases (least mean
-// of score / Blender's figure), and per case the score it gets when the setting is chosen on
-// the other cases only (leave-one-out).
+// scores[s][c]: the score of setting s on case c. The setting chosen on all cases (most cases
+// below Blender's figure, then least mean of score / Blender's figure), and per case the score
+// it gets when the setting is chosen on the other cases only (leave-one-out).
 struct LeaveOneOut {
     size_t all_in = 0;                // the setting chosen on every case
     std::vector<size_t> chosen;       // per case, the setting chosen without it
