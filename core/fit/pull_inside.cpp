@@ -6,6 +6,19 @@
 
 namespace rs {
 
+namespace {
+
+// The first point inside the skin at 5% steps along [a, b] from a, whose x is at least `min_x`.
+bool first_inside(const InsideMesh& inside, const glm::vec3& a, const glm::vec3& b, float min_x, glm::vec3& out) {
+    for (int k = 1; k <= 19; ++k) {
+        const glm::vec3 q = a + (float(k) / 20.0f) * (b - a);
+        if (q.x >= min_x && inside.inside(q)) return out = q, true;
+    }
+    return false;
+}
+
+}  // namespace
+
 int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, float tolerance, float link) {
     int moved = 0;
     for (size_t i = 0; i < t.set.size(); ++i) {
@@ -30,6 +43,15 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
                 if (d < best_d && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
             }
         if (best_d == std::numeric_limits<float>::max()) continue;
+        // A side widget keeps to its side: the body's centre would put it on its mirror image,
+        // a left and right pair on one spot (an ear tip outside a thin ear pulled into the
+        // skull, a scapula outside a narrow chest). It comes back along its bone instead (to the
+        // first point inside), or else stops at the first point inside on the way to that
+        // centre, on its side; only with neither does it take the centre.
+        if (w.def.side == Side::Left && best.x < 0.5f * p.x) {
+            glm::vec3 q;
+            if (first_inside(inside, p, from, 0.5f * p.x, q) || first_inside(inside, p, best, 0.5f * p.x, q)) best = q;
+        }
         const float c = t.report.confidence[w.def.name];
         t.put(w.def.name, best, c * kConfidenceOutside);
         ++moved;

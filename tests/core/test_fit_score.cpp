@@ -29,17 +29,17 @@ struct Character {
 
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
-    {"Fox", "quadruped", 0.0235f},
+    {"Fox", "quadruped", 0.0225f},
     {"Quaternius_Wolf", "quadruped", 0.0212f},
-    {"Quaternius_ShibaInu", "quadruped", 0.0236f},
+    {"Quaternius_ShibaInu", "quadruped", 0.0238f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
     {"Quaternius_ModularMen_Casual", "biped", 0.0106f},
-    {"Quaternius_Bull", "quadruped", 0.0306f},
+    {"Quaternius_Bull", "quadruped", 0.0311f},
     {"Quaternius_Husky", "quadruped", 0.0230f},
-    {"Quaternius_Donkey", "quadruped", 0.0232f},
-    {"Quaternius_Stegosaurus", "quadruped", 0.0285f},
-    {"Quaternius_Rat", "quadruped", 0.0290f},
+    {"Quaternius_Donkey", "quadruped", 0.0236f},
+    {"Quaternius_Stegosaurus", "quadruped", 0.0308f},
+    {"Quaternius_Rat", "quadruped", 0.0285f},
     {"Quaternius_Trex", "biped", 0.0270f},
     {"Quaternius_George", "biped", 0.0213f},
     {"Quaternius_platformer_game_Character", "biped", 0.0241f},
@@ -54,6 +54,7 @@ struct Measured {
     float score = 0.0f;
     int outside = 0;  // outside_mesh guide checks
     bool has_tail = false;
+    float nearest_midline = 1.0f;  // the smallest x of a left joint widget, over the diagonal
 };
 
 Measured measure(const std::string& glb, const std::string& joints_file, const rs::OpenOptions& options) {
@@ -78,6 +79,8 @@ Measured measure(const std::string& glb, const std::string& joints_file, const r
     m.score = count ? static_cast<float>(sum / count) / diagonal : 0.0f;
     for (const rs::GuideIssue& g : out.checks) m.outside += g.kind == "outside_mesh";
     m.has_tail = scene.project.widgets.find("C_tail1_wdg") >= 0;
+    for (const rs::Widget& w : scene.project.widgets.widgets)
+        if (w.def.side == rs::Side::Left && !w.def.pivot_only) m.nearest_midline = std::min(m.nearest_midline, w.position.x / diagonal);
     if (std::getenv("RS_FIT_VERBOSE"))
         for (const rs::Widget& w : scene.project.widgets.widgets)
             if (w.def.side != rs::Side::Right)
@@ -105,6 +108,9 @@ double score_table(const rs::OpenOptions& options, bool assert_scores, float* wo
         EXPECT_EQ(m.template_name, c.kind) << c.name;
         EXPECT_LE(m.score, c.score + kMargin) << c.name;
         EXPECT_EQ(m.outside, 0) << c.name;
+        // No left joint on the mirror plane, where it would meet its right twin (an ear tip or a
+        // scapula pulled into the body's centre did; the nearest today is a clavicle, 0.9%).
+        EXPECT_GT(m.nearest_midline, 0.005f) << c.name;
     }
     std::printf("average %.2f%%, worst %.2f%%, %d joints outside\n", 100.0 * total / n, 100.0f * worst, outside);
     if (worst_out) *worst_out = worst;
@@ -115,7 +121,7 @@ TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     float worst = 1.0f;
     const double average = score_table({}, true, &worst);
-    EXPECT_LE(average, 0.0221 + 0.001);
+    EXPECT_LE(average, 0.0223 + 0.001);
     EXPECT_LE(average, kTargetAverage);
     EXPECT_LE(worst, kTargetWorst);
 }
