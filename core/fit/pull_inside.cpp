@@ -32,6 +32,13 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         const int parent = t.set.find(w.def.parent);
         const glm::vec3 from = parent >= 0 ? t.set.widgets[parent].position : p;
         const float min_len = parent >= 0 ? 0.5f * glm::length(t.template_at(w.def.name) - t.template_at(w.def.parent)) : 0.0f;
+        // A left widget keeps to its side: the body's centre would put it on its mirror image,
+        // a left and right pair on one spot (an ear tip outside a thin ear pulled into the
+        // skull, a scapula outside a narrow chest). No widget jumps further than five times its
+        // bone's length (an ear outside a small head into the middle of a long body; a thumb
+        // tip comes in by up to four).
+        const float min_x = w.def.side == Side::Left ? 0.5f * p.x : -std::numeric_limits<float>::max();
+        const float reach = parent >= 0 ? 5.0f * glm::length(p - from) : std::numeric_limits<float>::max();
         glm::vec3 best(0.0f);
         float best_d = std::numeric_limits<float>::max();
         for (int axis = 0; axis < 3; ++axis)
@@ -39,19 +46,12 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
                 glm::vec3 centre = c.centre;
                 centre[axis] = p[axis];
                 if (w.def.side == Side::Center) centre.x = 0.0f;
+                if (centre.x < min_x || glm::length(centre - p) > reach) continue;
                 const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
                 if (d < best_d && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
             }
-        if (best_d == std::numeric_limits<float>::max()) continue;
-        // A side widget keeps to its side: the body's centre would put it on its mirror image,
-        // a left and right pair on one spot (an ear tip outside a thin ear pulled into the
-        // skull, a scapula outside a narrow chest). It comes back along its bone instead (to the
-        // first point inside), or else stops at the first point inside on the way to that
-        // centre, on its side; only with neither does it take the centre.
-        if (w.def.side == Side::Left && best.x < 0.5f * p.x) {
-            glm::vec3 q;
-            if (first_inside(inside, p, from, 0.5f * p.x, q) || first_inside(inside, p, best, 0.5f * p.x, q)) best = q;
-        }
+        // With no such centre, it comes back along its bone to the first point inside.
+        if (best_d == std::numeric_limits<float>::max() && !(parent >= 0 && first_inside(inside, p, from, min_x, best))) continue;
         const float c = t.report.confidence[w.def.name];
         t.put(w.def.name, best, c * kConfidenceOutside);
         ++moved;

@@ -11,11 +11,10 @@ namespace rs {
 // For each fitted left or centre joint widget (not pivots, not locked) outside `inside` by more
 // than `tolerance`: the three axis-aligned sections through it are cut, and the widget moves to
 // the centre of the section piece nearest to it (in that piece's plane) whose centre is inside,
-// the nearest such centre of the three. A left widget that this would bring to less than half
-// its distance from the mirror plane x = 0 instead moves back along its bone to the first point
-// inside (from the widget), or else to the first point inside on the way to that centre while
-// it keeps that distance (only with neither does it take the centre). Right
-// partners follow as mirror images. Confidence is
+// the nearest such centre of the three within five times the widget's bone length and, for a
+// left widget, at least half its distance from the mirror plane x = 0. With none, the widget
+// comes back along its bone to the first point inside (from the widget), on the same terms,
+// or stays. Right partners follow as mirror images. Confidence is
 // multiplied by kConfidenceOutside for a widget moved, and one note counts them. Returns how many
 // moved.
 int pull_inside(FitTarget& t, const MeshSlicer& slicer, const InsideMesh& inside, float tolerance, float link);

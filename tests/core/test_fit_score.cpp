@@ -29,17 +29,17 @@ struct Character {
 
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
-    {"Fox", "quadruped", 0.0225f},
+    {"Fox", "quadruped", 0.0235f},
     {"Quaternius_Wolf", "quadruped", 0.0212f},
     {"Quaternius_ShibaInu", "quadruped", 0.0238f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
     {"Quaternius_ModularMen_Casual", "biped", 0.0106f},
-    {"Quaternius_Bull", "quadruped", 0.0311f},
+    {"Quaternius_Bull", "quadruped", 0.0309f},
     {"Quaternius_Husky", "quadruped", 0.0230f},
-    {"Quaternius_Donkey", "quadruped", 0.0236f},
-    {"Quaternius_Stegosaurus", "quadruped", 0.0308f},
-    {"Quaternius_Rat", "quadruped", 0.0285f},
+    {"Quaternius_Donkey", "quadruped", 0.0231f},
+    {"Quaternius_Stegosaurus", "quadruped", 0.0310f},
+    {"Quaternius_Rat", "quadruped", 0.0290f},
     {"Quaternius_Trex", "biped", 0.0270f},
     {"Quaternius_George", "biped", 0.0213f},
     {"Quaternius_platformer_game_Character", "biped", 0.0241f},
