@@ -183,6 +183,27 @@ app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the rule
   press w
   shot app_anim
 }
+app_clips() {  # the foot keyed on frame 1; the clip combo: "clip" renamed "walk", duplicated, renaming the copy "walk" refused
+  start_app assets/samples/biped.glb
+  build_rig
+  click_hook picker:L_legIk_ctrl
+  wait_for "rigstudio: selected L_legIk_ctrl"
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+  click_hook combo:Clip
+  click_hook field:ClipName
+  type_text walk
+  click_hook button:RenameClip
+  wait_for "rigstudio: Renamed the clip 'clip' to 'walk'"
+  click_hook button:DuplicateClip
+  wait_for "rigstudio: Duplicated the clip 'walk' as 'walk copy'"
+  click_hook field:ClipName
+  type_text walk
+  click_hook button:RenameClip
+  wait_for "rigstudio: Clip name: there is already a clip named 'walk'"
+  shot app_clips
+}
 app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both arms turned in the channel box
   [ -f ../shared/assets/CesiumMan.glb ] || { echo "readme_shots: app_textured needs ../shared/assets (kept as it is)"; return 0; }
   start_app ../shared/assets/CesiumMan.glb
@@ -262,7 +283,7 @@ EOF
     --out "$OUT/teach_hand.png"
 }
 
-ALL=(app app_fit app_rig app_pose app_export app_anim app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
+ALL=(app app_fit app_rig app_pose app_export app_anim app_clips app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
   teach_arm teach_hand)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"

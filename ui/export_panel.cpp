@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -16,25 +18,36 @@ namespace rs {
 
 namespace {
 
-ExportChoices choices_of(const ExportWindow& w) {
+// The ticked clips by name; every one is {"all"}, none an empty list (no animation).
+std::vector<std::string> ticked_clips(const Document& doc, const ExportWindow& w) {
+    std::vector<std::string> names;
+    for (const Clip& clip : doc.clips())
+        if (!w.unticked.count(clip.name)) names.push_back(clip.name);
+    if (names.size() == doc.clips().size() && !names.empty()) return {"all"};
+    return names;
+}
+
+ExportChoices choices_of(const Document& doc, const ExportWindow& w) {
     ExportChoices c;
     c.path = w.path;
     c.options.rest = w.rest;
     c.options.poses_as_animations = w.clips;
-    if (w.animation_clips) c.options.clips = {"all"};
+    if (w.animation_clips) c.options.clips = ticked_clips(doc, w);
     c.options.influences = w.influences;
     return c;
 }
 
 // Replans only when something it depends on changed (not every frame).
 void refresh_plan(const Document& doc, ExportWindow& w) {
-    const std::string key = std::string(w.path) + "|" + std::to_string(w.rest) + std::to_string(w.clips) + std::to_string(w.animation_clips) + std::to_string(w.influences) +
+    std::string ticks;
+    for (const std::string& name : ticked_clips(doc, w)) ticks += name + ",";
+    const std::string key = std::string(w.path) + "|" + std::to_string(w.rest) + std::to_string(w.clips) + std::to_string(w.animation_clips) + std::to_string(w.influences) + ticks +
                             "|" + std::to_string(doc.revisions().rig) + "|" + std::to_string(doc.rig().has_value()) + "|" +
                             std::to_string(doc.weights().has_value()) + "|" + std::to_string(doc.scene().project.library.size()) + std::to_string(doc.scene().project.clips.size()) +
                             "|" + std::to_string(doc.rig_mode());
     if (key == w.key) return;
     w.key = key;
-    w.report = plan_document_export(doc, choices_of(w), &w.why);
+    w.report = plan_document_export(doc, choices_of(doc, w), &w.why);
 }
 
 // The format follows the typed path's extension; choosing one rewrites the extension.
@@ -50,6 +63,23 @@ void draw_format(ExportWindow& w) {
             std::snprintf(w.path, sizeof w.path, "%s", fs::path(path).replace_extension(kExtensions[i]).string().c_str());
         test_hook_item(kHooks[i]);
     }
+}
+
+// One tick box per clip under "Animation clips", all ticked at first.
+void draw_clip_ticks(const Document& doc, ExportWindow& w) {
+    if (!w.animation_clips || doc.clips().empty()) return;
+    ImGui::Indent();
+    for (const Clip& clip : doc.clips()) {
+        bool ticked = !w.unticked.count(clip.name);
+        const std::string label = clip.name + "  (" + std::to_string(clip.fps) + " fps, " + std::to_string(clip.start) +
+                                  " to " + std::to_string(clip.end) + ")##tick" + clip.name;
+        if (ImGui::Checkbox(label.c_str(), &ticked)) {
+            if (ticked) w.unticked.erase(clip.name);
+            else w.unticked.insert(clip.name);
+        }
+        test_hook_item("check:Clip:" + clip.name);
+    }
+    ImGui::Unindent();
 }
 
 void draw_report(const ExportReport& report) {
@@ -98,6 +128,7 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     ImGui::SameLine();
     ImGui::Checkbox("Animation clips", &w.animation_clips);  // each clip baked at its fps
     test_hook_item("check:AnimationClips");
+    draw_clip_ticks(doc, w);
     ImGui::TextUnformatted("Influences per vertex:");
     ImGui::SameLine();
     ImGui::RadioButton("4", &w.influences, 4);
@@ -117,7 +148,7 @@ void draw_export_window(Document& doc, ExportWindow& w) {
     const bool export_clicked = ImGui::Button("Export");
     test_hook_item("button:Export");
     if (export_clicked) {
-        w.written = export_document(doc, choices_of(w));
+        w.written = export_document(doc, choices_of(doc, w));
         w.key.clear();  // the weights may have been bound meanwhile
     }
     if (!can) ImGui::EndDisabled();

@@ -1,12 +1,14 @@
 // File > Export (glTF, FBX)...: a small window with the export's choices (path; format glTF
 // binary, glTF or FBX, which the path's extension decides and the choice rewrites; rest or
-// current pose; saved poses as animations; 4 or 8 influences), the report of what travels and what stays in
+// current pose; saved poses as animations; the animation clips, each ticked or not; 4 or 8
+// influences), the report of what travels and what stays in
 // RigStudio, and an Export button. Thin over core/document/document_export.h, which holds the
 // logic (tests run it without a window).
 #pragma once
 #include "core/document/document_export.h"
 
 #include <optional>
+#include <set>
 #include <string>
 
 namespace rs {
@@ -17,6 +19,7 @@ struct ExportWindow {
     char path[1024] = "";
     bool rest = false, clips = false;
     bool animation_clips = true;  // the project's animation clips, baked (core/export/bake_clip.h)
+    std::set<std::string> unticked;  // clips left out by name (a new clip comes ticked)
     int influences = 4;
     std::optional<ExportReport> report, written;  // the plan; the last export's report
     std::string why;

@@ -109,6 +109,10 @@ void draw_ikfk(Document& doc) {
     ImGui::SameLine();
     if (ImGui::Button(ik ? "Switch to FK (K)" : "Switch to IK (K)")) doc.switch_ikfk();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Matches the other mode's controls to the pose first: nothing moves.");
+    if (ImGui::Button("Switch + key")) doc.switch_ikfk_keyed();
+    test_hook_item("button:SwitchKey");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Switches matched and keys it on this frame (the switch stepped), with the pose before on the frame before: no pop. K does this with auto-key on.");
 }
 
 void draw_channel_box(Document& doc) {
@@ -153,6 +157,12 @@ void draw_library_entry(Document& doc, int i, float blend, bool selected_only, T
     if (ImGui::SmallButton("Mirrored")) doc.apply_library_pose(i, true, 1.0f, selected_only);
     ImGui::SameLine();
     if (ImGui::SmallButton("Blend")) doc.apply_library_pose(i, false, blend / 100.0f, selected_only);
+    // Applied and keyed at the current frame (with auto-key on, Apply and Mirrored key too).
+    if (ImGui::SmallButton("Apply as key")) doc.apply_library_pose_as_key(i, false, 1.0f, selected_only);
+    test_hook_item("pose-key:" + p.name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Applies the pose and keys its controls at the current frame");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Mirrored as key")) doc.apply_library_pose_as_key(i, true, 1.0f, selected_only);
     ImGui::EndGroup();
     ImGui::PopID();
 }

@@ -1,6 +1,7 @@
 // The rig-mode panels: the outliner (modules and their controls), the channel box (the active
 // control's channels and attributes, within their ranges, and the matched IK/FK switch) and
-// the pose library (thumbnails; apply, apply mirrored, blend in, save, import, export).
+// the pose library (thumbnails; apply, apply mirrored, blend in, apply as keys, save, import,
+// export).
 #pragma once
 #include "core/document/document.h"
 #include "ui/thumbnail_textures.h"

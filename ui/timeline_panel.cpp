@@ -1,6 +1,7 @@
 // The timeline panel (see timeline_panel.h).
 #include "ui/timeline_panel.h"
 
+#include "ui/clip_panel.h"
 #include "ui/panels.h"
 #include "ui/rig_panels.h"
 #include "ui/test_hooks.h"
@@ -33,13 +34,10 @@ void draw_clip_row(Document& doc, TimelineView& view) {
     if (ImGui::BeginCombo("##clip", clip ? clip->name.c_str() : "(no clip)")) {
         for (int i = 0; i < int(doc.clips().size()); ++i)
             if (ImGui::Selectable(doc.clips()[i].name.c_str(), i == doc.current_clip())) doc.set_current_clip(i);
-        ImGui::Separator();
-        ImGui::SetNextItemWidth(90.0f);
-        ImGui::InputText("##newclip", view.new_clip, sizeof view.new_clip, ImGuiInputTextFlags_AutoSelectAll);
-        ImGui::SameLine();
-        if (ImGui::Button("New clip")) doc.add_clip(view.new_clip);
+        draw_clip_menu(doc, view.new_clip, sizeof view.new_clip);  // new, rename, duplicate, delete (ui/clip_panel.h)
         ImGui::EndCombo();
     }
+    test_hook_item("combo:Clip");  // while closed: the combo itself
     ImGui::SameLine();
     int fps = clip ? clip->fps : 24;
     const int fps_choices[3] = {24, 30, 60};

@@ -458,6 +458,10 @@ bool Document::grab_control(int control, SelectMode mode) {
     select_control(control, mode);
     if (!rig_ || control < 0 || !control_inactive(*rig_, pose_, control)) return false;
     const RigModule* limb = limb_owning_control(*rig_, control);
+    if (anim_.auto_key && rig_mode()) {  // matched and keyed (core/document/document_pose_keys.cpp)
+        switch_limb_keyed(*limb, rig_->controls[control].name + " was inactive");
+        return true;
+    }
     bool to_fk = false;
     const RigPose next = switched_ikfk(*rig_, pose_, *limb, &to_fk);
     set_pose(next, limb->name + (to_fk ? " switched to FK (matched): " : " switched to IK (matched): ") +
@@ -530,6 +534,10 @@ bool Document::switch_ikfk() {
         report("IK/FK switch: select a control of an arm or a leg", true);
         return false;
     }
+    if (anim_.auto_key && rig_mode()) {  // matched and keyed (core/document/document_pose_keys.cpp)
+        switch_limb_keyed(*limb, "");
+        return true;
+    }
     bool to_fk = false;
     const RigPose next = switched_ikfk(*rig_, pose_, *limb, &to_fk);
     set_pose(next, limb->name + (to_fk ? " switched to FK (matched)" : " switched to IK (matched)"));
@@ -563,6 +571,7 @@ void Document::library_changed() {
 void Document::apply_library_pose(int index, bool mirrored, float weight, bool selected_only) {
     if (!rig_ || index < 0 || index >= int(scene_.project.library.size())) return;
     if (selected_only && control_selection_.empty()) return report("Select the controls that should take the pose", true);
+    if (anim_.auto_key && rig_mode()) return apply_library_pose_as_key(index, mirrored, weight, selected_only);
     const LibraryPose& entry = scene_.project.library[index];
     RigPose target = pose_from_names(entry.pose);
     if (mirrored) target = mirror_pose(*rig_, target);

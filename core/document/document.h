@@ -212,6 +212,29 @@ public:
     std::vector<glm::mat4> skin_matrices_at(float frame) const;
     std::vector<float> selected_keyed_frames() const;  // the ticks: frames keyed on the selected controls
 
+    // Keys from the pose library and keyed IK/FK switches (document_pose_keys.cpp), one undo
+    // step each. apply_library_pose_as_key applies the pose as apply_library_pose does, then keys
+    // at the current frame every control it sets: those the pose names (their partners when
+    // mirrored), those it changed and those the clip animates (so the frame shows the pose),
+    // only the selected ones with `selected_only`. The pose library's Apply comes here while
+    // auto-key is on.
+    void apply_library_pose_as_key(int index, bool mirrored, float weight = 1.0f, bool selected_only = false);
+    // Maya's IK/FK match + key, on the active control's limb at the current frame F: the limb is
+    // switched, matched, and keyed at F (the switch attribute stepped, the controls of the mode it
+    // goes to, and whatever else the matching moved); the same curves get the state before the
+    // switch on F - 1 where they have no key there, so the limb does not pop before F. K does this
+    // while auto-key is on.
+    bool switch_ikfk_keyed();
+    void switch_limb_keyed(const RigModule& limb, const std::string& what);
+
+    // Clips by name (document_clips.cpp), one undo step each. A name is refused, with the reason
+    // reported, when it is empty, "all" (the command line's word for every clip), holds a comma
+    // (--clips takes NAME,NAME) or names another clip; clip_name_problem says why ("" when fine;
+    // `index` is the clip being renamed, -1 for a new one).
+    std::string clip_name_problem(const std::string& name, int index = -1) const;
+    bool rename_clip(int index, const std::string& name);
+    bool duplicate_clip(int index);  // "NAME copy" (then "NAME copy 2"...), after it, made current
+
     // ---- messages: the status bar's last line, and every report since the app printed them ----
     void report(const std::string& message, bool error = false);  // status and log
     void show_status(const std::string& message);                 // status only
