@@ -4,6 +4,7 @@
 // has the clips and keys. File > Export lists the clips with tick boxes: with one of two
 // unticked, the .glb holds exactly the other animation, by name.
 #include "core/project/project.h"
+#include "core/project/scene.h"
 #include "support/gui_session.h"
 #include "support/png_image.h"
 #include "support/test_support.h"

@@ -108,3 +108,52 @@ TEST(ExportPanel, TheExportButtonStaysVisibleInASmallWindow) {
     EXPECT_GT(window->DC.CursorMaxPos.y, window->Pos.y + 0.5f * window->Size.y);  // and it was drawn
     ImGui::DestroyContext();
 }
+
+// Issue #15: each clip has a tick box in the window, all ticked at first; the plan carries the
+// ticked clips only (none ticked: no animation), and a clip made later comes ticked.
+TEST(ExportPanel, OnlyTheTickedClipsArePlanned) {
+    Document d;
+    ASSERT_TRUE(d.open(bundled_sample("biped"))) << d.status();
+    ASSERT_TRUE(d.build_rig());
+    for (int i = 0; i < 6000 && !d.weights(); ++i) {
+        d.poll_weights();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(d.weights().has_value());
+    ASSERT_TRUE(d.add_clip("walk"));
+    ASSERT_TRUE(d.add_clip("run", 30, 1, 20));
+    ExportWindow export_window;
+    export_window.open = true;
+    std::snprintf(export_window.path, sizeof export_window.path, "%s", default_export_path(d).c_str());
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280, 800);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels;
+    int w, h;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    auto frames = [&](int count) {
+        for (int frame = 0; frame < count; ++frame) {
+            ImGui::NewFrame();
+            draw_export_window(d, export_window);
+            ImGui::Render();
+        }
+    };
+    frames(3);
+    ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
+    EXPECT_EQ(export_window.report->animations, (std::vector<std::string>{"walk", "run"}));
+    export_window.unticked = {"walk"};
+    frames(2);
+    ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
+    EXPECT_EQ(export_window.report->animations, (std::vector<std::string>{"run"}));
+    export_window.unticked = {"walk", "run"};
+    frames(2);
+    ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
+    EXPECT_TRUE(export_window.report->animations.empty());
+    ASSERT_TRUE(d.add_clip("idle"));
+    frames(2);
+    ASSERT_TRUE(export_window.report.has_value()) << export_window.why;
+    EXPECT_EQ(export_window.report->animations, (std::vector<std::string>{"idle"}));
+    ImGui::DestroyContext();
+}
