@@ -2,9 +2,10 @@
 // combo holds the clip menu (ui/clip_panel.h): rename the first clip, duplicate it, a taken name
 // refused with the reason shown, delete the copy and Ctrl+Z brings it back; the saved project
 // has the clips and keys. File > Export lists the clips with tick boxes: with one of two
-// unticked, the .glb holds exactly the other animation, by name.
+// unticked, the .glb holds exactly the other animation, by name, and validates clean.
 #include "core/project/project.h"
 #include "core/project/scene.h"
+#include "support/gltf_validator.h"
 #include "support/gui_session.h"
 #include "support/png_image.h"
 #include "support/test_support.h"
@@ -148,6 +149,10 @@ TEST(GuiClips, ExportWritesOnlyTheTickedClips) {
     tinygltf::Model model;
     std::string err, warn;
     ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, out)) << err;
+    const test::ValidatorResult v = test::validate_gltf(out);
+    ASSERT_TRUE(v.ran) << v.problem;
+    EXPECT_EQ(v.errors, 0) << v.messages;
+    EXPECT_EQ(v.warnings, 0) << v.messages;
     ASSERT_EQ(model.animations.size(), 1u);
     EXPECT_EQ(model.animations[0].name, "idle");
     EXPECT_GT(model.animations[0].channels.size(), 0u);
