@@ -2,6 +2,7 @@
 // empty, reserved or taken name with the reason), duplicate (the keys copied, a free name),
 // delete, and the range and fps, each one undo step that undo and redo replay.
 #include "core/document/document.h"
+#include "core/document/document_export.h"
 #include "support/test_support.h"
 
 #include <memory>
@@ -115,4 +116,22 @@ TEST(DocumentClips, RangeAndFpsEditsAreUndoSteps) {
     EXPECT_EQ(d->clip()->start, 5);
     EXPECT_EQ(d->clip()->fps, 60);
     EXPECT_EQ(keyed_frames(*d->clip()), (std::vector<float>{1.0f, 30.0f}));  // the keys stay where they were
+}
+
+// File > Export's tick boxes become ExportOptions::clips: the glTF and the FBX carry the ticked
+// clip alone.
+TEST(DocumentClips, ExportCarriesOnlyTheChosenClipInGltfAndFbx) {
+    const std::string dir = test::temp_dir();
+    auto d = rigged_with_walk();
+    ASSERT_TRUE(d->add_clip("idle", 24, 1, 12));
+    for (const char* file : {"/one.glb", "/one.fbx"}) {
+        ExportChoices choices;
+        choices.path = dir + file;
+        choices.options.clips = {"idle"};
+        const auto report = export_document(*d, choices);
+        ASSERT_TRUE(report.has_value()) << d->status();
+        EXPECT_EQ(report->animations, (std::vector<std::string>{"idle"})) << file;
+        choices.options.clips = {"walk", "idle"};
+        EXPECT_EQ(export_document(*d, choices)->animations, (std::vector<std::string>{"walk", "idle"})) << file;
+    }
 }
