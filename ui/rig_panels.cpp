@@ -158,7 +158,7 @@ void draw_library_entry(Document& doc, int i, float blend, bool selected_only, T
     ImGui::SameLine();
     if (ImGui::SmallButton("Blend")) doc.apply_library_pose(i, false, blend / 100.0f, selected_only);
     // Applied and keyed at the current frame (with auto-key on, Apply and Mirrored key too).
-    if (ImGui::SmallButton("Apply as key")) doc.apply_library_pose_as_key(i, false, 1.0f, selected_only);
+    if (ImGui::SmallButton("As key")) doc.apply_library_pose_as_key(i, false, 1.0f, selected_only);
     test_hook_item("pose-key:" + p.name);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Applies the pose and keys its controls at the current frame");
     ImGui::SameLine();

@@ -1,6 +1,7 @@
 // Renaming and duplicating clips (the "animation" section of document.h; adding, removing and
-// the range and fps are in document_anim.cpp). Names are what the command line and the export
-// choose clips by, so they stay unique and usable there.
+// the range and fps are in document_anim.cpp), and the names' rules (document_clips.h).
+#include "core/document/document_clips.h"
+
 #include "core/document/document.h"
 
 #include <algorithm>
@@ -8,14 +9,24 @@
 
 namespace rs {
 
-std::string Document::clip_name_problem(const std::string& name, int index) const {
-    const std::vector<Clip>& clips = scene_.project.clips;
+std::string clip_name_problem(const std::vector<Clip>& clips, const std::string& name, int index) {
     if (name.find_first_not_of(" \t") == std::string::npos) return "a clip needs a name";
     if (name == "all") return "'all' means every clip on the command line (--clips all); choose another name";
     if (name.find(',') != std::string::npos) return "a clip name cannot hold a comma (--clips takes NAME,NAME)";
     for (int i = 0; i < int(clips.size()); ++i)
         if (i != index && clips[i].name == name) return "there is already a clip named '" + name + "'";
     return "";
+}
+
+std::string copy_clip_name(const std::vector<Clip>& clips, const std::string& name) {
+    const std::string base = name + " copy";
+    std::string copy = base;
+    for (int n = 2; !clip_name_problem(clips, copy).empty(); ++n) copy = base + " " + std::to_string(n);
+    return copy;
+}
+
+std::string Document::clip_name_problem(const std::string& name, int index) const {
+    return rs::clip_name_problem(scene_.project.clips, name, index);
 }
 
 bool Document::rename_clip(int index, const std::string& name) {
@@ -35,9 +46,7 @@ bool Document::rename_clip(int index, const std::string& name) {
 bool Document::duplicate_clip(int index) {
     std::vector<Clip>& clips = scene_.project.clips;
     if (index < 0 || index >= int(clips.size())) return false;
-    const std::string base = clips[index].name + " copy";
-    std::string name = base;
-    for (int n = 2; !clip_name_problem(name).empty(); ++n) name = base + " " + std::to_string(n);
+    const std::string name = copy_clip_name(clips, clips[index].name);
     const KeyState before = key_start();
     Clip copy = clips[index];
     copy.name = name;

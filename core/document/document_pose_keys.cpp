@@ -1,9 +1,10 @@
 // Keys that come from other commands (see the "animation" section of document.h): a saved pose
 // applied as keys at the current frame, and the IK/FK switch keyed with matching (Maya's
 // "IK/FK match + key").
-#include "core/document/document.h"
+#include "core/document/document_pose_keys.h"
 
 #include "core/anim/sample_clip.h"
+#include "core/document/document.h"
 #include "core/document/pose_commands.h"
 #include "core/pose/pose_ops.h"
 #include "core/rig/mirror_pose.h"
@@ -22,9 +23,8 @@ bool control_changed(const Rig& rig, const RigPose& a, const RigPose& b, int c) 
     return changed;
 }
 
-// The controls a saved pose sets when applied: those it names (a mirrored pose lands on their
-// partners), those whose values the apply changed, and those the clip animates (without a key
-// on this frame their curves would override the pose). `only`, when given, limits them.
+}  // namespace
+
 std::vector<int> pose_key_controls(const Rig& rig, const NamedPose& named, const Clip& clip, const RigPose& from,
                                    const RigPose& to, bool mirrored, const std::vector<int>* only) {
     const std::vector<int> partners = control_partners(rig);
@@ -39,14 +39,6 @@ std::vector<int> pose_key_controls(const Rig& rig, const NamedPose& named, const
     }
     return out;
 }
-
-// The curves a keyed IK/FK switch keys: every channel and attribute of the controls of the
-// mode the limb goes to, and every other channel or attribute the matching changed (the switch
-// attribute, a leg's toe lift).
-struct SwitchCurves {
-    std::set<std::pair<int, int>> channels;  // (control, channel 0..5)
-    std::set<int> attributes;
-};
 
 SwitchCurves switch_curves(const Rig& rig, const RigModule& limb, const RigPose& from, const RigPose& to, bool to_fk) {
     SwitchCurves out;
@@ -72,6 +64,8 @@ SwitchCurves switch_curves(const Rig& rig, const RigModule& limb, const RigPose&
     return out;
 }
 
+namespace {
+
 AnimCurve& channel_curve(const Rig& rig, Clip& clip, int control, int channel) {
     return clip.controls[rig.controls[control].name].channels[channel];
 }
@@ -81,8 +75,10 @@ AnimCurve& attribute_curve(const Rig& rig, Clip& clip, int attribute) {
     return clip.controls[rig.controls[a.control].name].attributes[a.name];
 }
 
-// Keys the curves with `pose` at `frame`; with `only_missing`, just the curves with no key
-// there. The switch attribute's key is stepped, so the mode changes on the frame, not between.
+std::string frame_text(float frame) { return std::to_string(int(std::lround(frame))); }
+
+}  // namespace
+
 void key_switch_curves(const Rig& rig, Clip& clip, const SwitchCurves& curves, const RigPose& pose, float frame,
                        bool only_missing, int switch_attribute, Interpolation interp) {
     for (const auto& [c, ch] : curves.channels)
@@ -97,10 +93,6 @@ void key_switch_curves(const Rig& rig, Clip& clip, const SwitchCurves& curves, c
         }
     }
 }
-
-std::string frame_text(float frame) { return std::to_string(int(std::lround(frame))); }
-
-}  // namespace
 
 void Document::apply_library_pose_as_key(int index, bool mirrored, float weight, bool selected_only) {
     if (!rig_ || index < 0 || index >= int(scene_.project.library.size())) return;
