@@ -239,6 +239,14 @@ void Document::update_checks() {
     checks_dirty_ = false;
 }
 
+// A key edit undone or redone: its clips and pose back, the current clip kept in range (undoing a
+// new or duplicated clip removes the last one).
+void Document::restore_key_state(KeyState&& state) {
+    scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true, autosaved_ = false;
+    anim_.clip = std::min(anim_.clip, int(scene_.project.clips.size()) - 1);
+    if (anim_.clip < 0 && !scene_.project.clips.empty()) anim_.clip = 0;
+}
+
 void Document::undo() {
     if (paint_mode()) {
         end_stroke();
@@ -256,7 +264,7 @@ void Document::undo() {
         const bool key = anim_.undo_is_key.back();
         KeyState state{scene_.project.clips, pose_};
         if (key ? anim_.history.undo(state) : pose_history_.undo(pose_)) {
-            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true, autosaved_ = false;
+            if (key) restore_key_state(std::move(state));
             anim_.undo_is_key.pop_back();
             anim_.redo_is_key.push_back(key);
             pose_changed();
@@ -290,7 +298,7 @@ void Document::redo() {
         const bool key = anim_.redo_is_key.back();
         KeyState state{scene_.project.clips, pose_};
         if (key ? anim_.history.redo(state) : pose_history_.redo(pose_)) {
-            if (key) scene_.project.clips = std::move(state.clips), pose_ = std::move(state.pose), dirty_ = true, autosaved_ = false;
+            if (key) restore_key_state(std::move(state));
             anim_.redo_is_key.pop_back();
             anim_.undo_is_key.push_back(key);
             pose_changed();

@@ -97,9 +97,12 @@ std::vector<std::string> Document::selected_control_names() const {
 
 bool Document::add_clip(const std::string& name, int fps, int start, int end) {
     std::vector<Clip>& clips = scene_.project.clips;
-    if (name.empty() || !valid_fps(fps) || end < start ||
-        std::any_of(clips.begin(), clips.end(), [&](const Clip& c) { return c.name == name; })) {
-        report("A clip needs a new name, 24, 30 or 60 fps and a range that ends after it starts", true);
+    if (const std::string problem = clip_name_problem(name); !problem.empty()) {
+        report("New clip: " + problem, true);
+        return false;
+    }
+    if (!valid_fps(fps) || end < start) {
+        report("A clip needs 24, 30 or 60 fps and a range that ends after it starts", true);
         return false;
     }
     const KeyState before{clips, pose_};

@@ -51,6 +51,10 @@ TEST(DocumentClips, RenameRefusesEmptyReservedAndTakenNames) {
     EXPECT_EQ(names(*d), (std::vector<std::string>{"walk", "idle"}));
     EXPECT_EQ(d->clip_name_problem("idle", 1), "");  // its own name is fine
     EXPECT_NE(d->clip_name_problem("idle"), "");     // not for a new clip
+    EXPECT_FALSE(d->add_clip("all"));                // nor for the commands' --clips all
+    EXPECT_FALSE(d->add_clip("run,jump"));
+    EXPECT_FALSE(d->add_clip("idle"));
+    EXPECT_EQ(d->clips().size(), 2u);
 
     ASSERT_TRUE(d->rename_clip(1, "breathe"));
     EXPECT_EQ(d->status(), "Renamed the clip 'idle' to 'breathe'");
@@ -93,6 +97,24 @@ TEST(DocumentClips, DuplicateCopiesTheKeysUnderAFreeNameAndDeleteUndoes) {
     d->undo();
     EXPECT_EQ(names(*d), (std::vector<std::string>{"walk", "walk copy 2", "walk copy"}));
     EXPECT_EQ(keyed_frames(d->clips()[1]), (std::vector<float>{30.0f}));
+}
+
+// Undoing a new clip removes the last clip: the current clip must stay a real one.
+TEST(DocumentClips, UndoingANewClipKeepsTheCurrentClipInRange) {
+    auto d = rigged_with_walk();
+    ASSERT_TRUE(d->duplicate_clip(0));
+    ASSERT_EQ(d->current_clip(), 1);
+    d->undo();
+    EXPECT_EQ(d->clips().size(), 1u);
+    EXPECT_EQ(d->current_clip(), 0);
+    d->redo();
+    EXPECT_EQ(d->clips().size(), 2u);
+    EXPECT_EQ(d->current_clip(), 0);  // redo brings the clip back, the choice stays
+    ASSERT_TRUE(d->remove_clip(0));
+    ASSERT_TRUE(d->remove_clip(0));
+    EXPECT_EQ(d->current_clip(), -1);
+    d->undo();
+    EXPECT_EQ(d->current_clip(), 0);  // a clip is back: it is current
 }
 
 TEST(DocumentClips, RangeAndFpsEditsAreUndoSteps) {
