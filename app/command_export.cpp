@@ -29,7 +29,7 @@ ExportReport export_built_scene(const Scene& scene, const Rig& rig, const RigPos
 int command_export(const std::vector<std::string>& argv) {
     std::set<std::string> valued = {"--pose", "--influences", "--out", "--report", "--weights", "--clips"};
     valued.insert(kOpenOptions.begin(), kOpenOptions.end());
-    const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations"});
+    const Args args = parse_args(argv, valued, {"--rest", "--poses-as-animations", "--bake-all"});
     if (args.positional.size() != 1) throw UsageError("export needs one FILE (a project or a mesh)");
     if (!args.has("--out")) throw UsageError("export needs --out OUT.glb, OUT.gltf or OUT.fbx");
     if (!is_export_path(args.get("--out"))) throw UsageError("--out must end with .glb, .gltf or .fbx");
@@ -38,6 +38,7 @@ int command_export(const std::vector<std::string>& argv) {
     ExportOptions options;
     options.rest = args.has("--rest");
     options.poses_as_animations = args.has("--poses-as-animations");
+    options.keep_keys = !args.has("--bake-all");  // every joint every frame, as before keys were kept
     options.influences = std::stoi(influences);
     if (args.has("--clips")) {  // all, or NAME,NAME,...
         const std::string list = args.get("--clips");

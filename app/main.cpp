@@ -44,11 +44,13 @@ Usage:
       the skin weights from a file (the layout `rigstudio weights --out` writes, bones named
       as the rig's joints) as the project's painted weights.
   rigstudio export FILE --out OUT.glb|OUT.gltf|OUT.fbx [--weights WEIGHTS.json] [--pose POSE.json] [--rest]
-                   [--poses-as-animations] [--clips all|NAME,...] [--influences 4|8] [--report REPORT.json]
+                   [--poses-as-animations] [--clips all|NAME,...] [--bake-all] [--influences 4|8]
+                   [--report REPORT.json]
       Builds the rig and the skin weights and writes a skinned glTF 2.0: the mesh, the deform
       skeleton in the project's pose (or --pose, or --rest), with the project's painted
       weights (or --weights) over the automatic ones, saved poses as one-key animations,
-      the project's animation clips (--clips) baked at their fps as named animations,
+      the project's animation clips (--clips) baked at their fps as named animations (a joint
+      one control drives keeps that control's keys; --bake-all bakes every joint every frame),
       and the project in the file's extras (rigstudio FILE.glb reopens it); OUT.fbx writes a
       binary FBX 7.4 with the same skeleton, weights, pose, clips and takes. Prints what travels,
       what stays in RigStudio, and anything an engine would mishandle.

@@ -22,6 +22,7 @@ struct ExportOptions {
     bool poses_as_animations = false;  // each library pose as a one-key animation
     int influences = 4;                // 4 or 8 slots per vertex
     std::vector<std::string> clips;    // the project's animation clips to bake, by name; {"all"}: every one
+    bool keep_keys = true;             // glTF: joints one control drives keep its keys (keep_keys.h), not every frame
 };
 
 // Everything an export writes, gathered by the caller (core/project/scene_export.h gathers it

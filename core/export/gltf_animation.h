@@ -1,7 +1,8 @@
 // Baked clips (baked_clip.h) as glTF animations: one named animation per clip, a time input of
 // (frame - first) / fps seconds shared by its channels, and per exported joint a LINEAR
 // translation sampler and a LINEAR rotation sampler (quaternions kept on one hemisphere from
-// frame to frame, so the slerp between two frames is the short way, as the rig moved).
+// frame to frame, so the slerp between two frames is the short way, as the rig moved); a joint's
+// channel kept as keys (baked_clip.h, keep_keys.h) has its own times and sampler instead.
 #pragma once
 #include "core/export/baked_clip.h"
 

@@ -3,6 +3,7 @@
 #include "core/base/input_error.h"
 #include "core/export/bake_clip.h"
 #include "core/export/fbx_export.h"
+#include "core/export/keep_keys.h"
 
 #include <stdexcept>
 
@@ -44,7 +45,10 @@ std::vector<BakedClip> bake_clips(const Scene& scene, const Rig& rig, const RigP
     } catch (const std::invalid_argument& e) {
         throw InputError(path, e.what());
     }
-    for (const Clip* c : chosen) baked.push_back(bake_clip(rig, skeleton, *c, pose));
+    for (const Clip* c : chosen) {
+        baked.push_back(bake_clip(rig, skeleton, *c, pose));
+        if (options.keep_keys && !is_fbx_path(path)) keep_keys(rig, skeleton, *c, pose, baked.back());  // FBX takes frames
+    }
     return baked;
 }
 
