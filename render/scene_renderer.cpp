@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace rs {
 
@@ -19,6 +20,7 @@ SceneRenderer::SceneRenderer()
     s_color_ = surface_.uniform("u_color");
     l_view_proj_ = lines_.uniform("u_view_proj");
     s_skinned_ = surface_.uniform("u_skinned");
+    s_dual_quaternion_ = surface_.uniform("u_dual_quaternion");
     s_material_ = surface_.uniform("u_material");
     s_factor_ = surface_.uniform("u_factor");
     s_textured_ = surface_.uniform("u_textured");
@@ -44,6 +46,7 @@ SceneRenderer::~SceneRenderer() {
 
 std::vector<std::string> SceneRenderer::set_mesh(const Mesh& mesh) {
     mesh_.upload(mesh.positions, mesh.normals, mesh.indices);
+    ghost_mesh_.upload(mesh.positions, mesh.normals, mesh.indices);
     mesh_.upload_uvs(mesh.uvs);
     primitives_ = mesh.primitives;
     return materials_.upload(mesh);
@@ -82,11 +85,26 @@ void SceneRenderer::upload_joints(const std::vector<glm::mat4>& matrices) {
     glBufferSubData(GL_UNIFORM_BUFFER, 0, n * sizeof(glm::mat4), matrices.data());
 }
 
+// Each skinning matrix as the unit dual quaternion of its rigid part, as the CPU's DQS makes it
+// (core/skin/skinning.cpp): real q = the rotation, dual = 0.5 t q, in columns 0 and 1.
+void SceneRenderer::upload_dual_quaternions(const std::vector<glm::mat4>& matrices) {
+    duals_.resize(matrices.size());
+    for (size_t j = 0; j < matrices.size(); ++j) {
+        const glm::quat r = glm::normalize(glm::quat_cast(glm::mat3(matrices[j])));
+        const glm::vec3 t(matrices[j][3]);
+        const glm::quat d = 0.5f * (glm::quat(0.0f, t.x, t.y, t.z) * r);
+        duals_[j] = glm::mat4(glm::vec4(r.x, r.y, r.z, r.w), glm::vec4(d.x, d.y, d.z, d.w), glm::vec4(0.0f), glm::vec4(0.0f));
+    }
+    upload_joints(duals_);
+}
+
 // The ghosts show only around the current mesh, never over it nor through an x-ray body: the
 // mesh (its skin state still set) is drawn into depth alone at the nearest depth, 0, so every
 // ghost fragment on its silhouette fails the depth test. Then the depth the mesh left is put back.
+// The ghosts skin the rest mesh (ghost_mesh_): with DQS the current mesh's buffer holds the
+// CPU-skinned vertices, which skinning again would move twice.
 void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts, const DrawOptions& o) {
-    if (!mesh_.has_skin()) return;  // the ghosts are GPU-skinned
+    if (!ghost_mesh_.has_skin()) return;  // the ghosts are GPU-skinned
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthFunc(GL_ALWAYS);
     glDepthRange(0.0, 0.0);
@@ -97,12 +115,15 @@ void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts, const Draw
     glDepthMask(GL_FALSE);  // see-through: a ghost does not hide the ghosts drawn after it
     glUniform1i(s_material_, 0);
     glUniform1i(s_skinned_, 1);
+    glUniform1i(s_dual_quaternion_, o.ghosts_dual_quaternion ? 1 : 0);
     for (const GhostDraw& g : ghosts) {
         if (!g.skin_matrices || g.skin_matrices->empty()) continue;
-        upload_joints(*g.skin_matrices);
+        if (o.ghosts_dual_quaternion) upload_dual_quaternions(*g.skin_matrices);
+        else upload_joints(*g.skin_matrices);
         surface_.set(s_color_, g.color);
-        mesh_.draw();
+        ghost_mesh_.draw();
     }
+    glUniform1i(s_dual_quaternion_, 0);
     glDepthMask(GL_TRUE);
     glClear(GL_DEPTH_BUFFER_BIT);
     if (o.xray) return;  // the x-ray mesh wrote no depth

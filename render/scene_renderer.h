@@ -34,6 +34,7 @@ struct DrawOptions {
     const std::vector<OverlayLine>* overlay = nullptr;
     const std::vector<glm::mat4>* skin_matrices = nullptr;  // per joint: GPU-skin the mesh
     const std::vector<GhostDraw>* ghosts = nullptr;         // needs the mesh's skin uploaded
+    bool ghosts_dual_quaternion = false;  // the ghosts skinned by DQS on the GPU (as the CPU-skinned mesh), else LBS
     bool xray = true;          // see-through mesh; widgets drawn over it
     bool show_widgets = true;
     bool show_grid = true;
@@ -56,7 +57,10 @@ public:
     // Upload once per loaded mesh. Returns one line per texture that cannot be shown (its
     // materials then show their colour factor), for the caller to report once.
     std::vector<std::string> set_mesh(const Mesh& mesh);
-    void set_skin(const SkinWeights& weights) { mesh_.upload_skin(weights); }
+    void set_skin(const SkinWeights& weights) {
+        mesh_.upload_skin(weights);
+        ghost_mesh_.upload_skin(weights);
+    }
     void set_heat(const std::vector<float>& heat) { mesh_.upload_heat(heat); }  // empty: off
     // The mesh as skinned on the CPU (dual quaternions): draw it with skin_matrices unset.
     void set_vertices(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals) {
@@ -69,6 +73,7 @@ public:
 private:
     void draw_mesh(bool materials);  // the surface shader in use, its colour and opacity set
     void upload_joints(const std::vector<glm::mat4>& matrices);
+    void upload_dual_quaternions(const std::vector<glm::mat4>& matrices);  // for the shader's DQS
     void draw_ghosts(const std::vector<GhostDraw>& ghosts, const DrawOptions& o);
     void draw_rig(const Rig& rig, const RigState& state, const glm::mat4& view_proj, const std::vector<int>& selected,
                   const std::vector<ControlLook>* looks);
@@ -80,9 +85,11 @@ private:
 
     ShaderProgram surface_, lines_;
     GLint s_view_proj_, s_model_, s_eye_, s_color_, s_skinned_, l_view_proj_;
-    GLint s_material_, s_factor_, s_textured_, s_base_color_;
+    GLint s_material_, s_factor_, s_textured_, s_base_color_, s_dual_quaternion_;
+    std::vector<glm::mat4> duals_;  // the dual quaternions uploaded, two columns per joint (kept to not allocate per frame)
     GLuint joints_ubo_ = 0;  // 256 mat4, std140, binding point 0
     GpuMesh mesh_, sphere_;
+    GpuMesh ghost_mesh_;  // the rest mesh, never replaced by CPU-skinned vertices: the ghosts skin it on the GPU
     GpuMaterials materials_;
     std::vector<Primitive> primitives_;  // the mesh's index runs, each with its material
     LineBatch batch_;

@@ -180,8 +180,9 @@ void run_loop(GLFWwindow* window, Document& doc) {
             hook_manipulator(doc, view.camera, input.manipulator, width, height);
             const bool rest_view = doc.paint_mode() && view.paint.show_rest;  // V in Paint Weights
             if (doc.weights() && !doc.dual_quaternion() && !rest_view) draw.skin_matrices = &doc.skin_matrices();  // GPU LBS
-            // The onion skin's ghosts are GPU-skinned too: drawn with the GPU skin, not over DQS.
-            ghosts = draw.skin_matrices ? ghost_draws(onion.ghosts(doc, view.onion), view.onion) : std::vector<GhostDraw>{};
+            // The onion skin's ghosts are GPU-skinned, by LBS or (as the CPU-skinned mesh) DQS.
+            ghosts = doc.weights() && !rest_view ? ghost_draws(onion.ghosts(doc, view.onion), view.onion) : std::vector<GhostDraw>{};
+            draw.ghosts_dual_quaternion = doc.dual_quaternion();
             draw.ghosts = &ghosts;
             if (test_hooks) test_hook("onion", std::to_string(ghosts.size()) + " " + std::to_string(onion.evaluated()));
             view.paint.draw_cursor(doc, view.camera, width, height);

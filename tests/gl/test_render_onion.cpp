@@ -3,7 +3,9 @@
 // frame 21 shows green where the foot will be and the ghost of frame 1 red where it was, while
 // the right foot, which never moves, the current ankle and the empty floor on the right show no
 // tint at all, with the body opaque or x-ray; with the onion skin off the foot's future place is
-// the plain background.
+// the plain background. With dual-quaternion skinning on (the mesh skinned on the CPU), the
+// ghosts are skinned by DQS in the shader and land where the LBS ghosts do on this pose (a foot
+// carried sideways, no twist: the two skinnings agree).
 #include "core/document/onion_skin.h"
 #include "render/document_buffers.h"
 #include "render/gl_context.h"
@@ -36,7 +38,103 @@ int tinted(const Image& img, glm::vec2 at, int radius, bool green) {
     return n;
 }
 
+// The tinted pixels of one colour: their count and centroid.
+struct Tint {
+    int count = 0;
+    glm::vec2 centroid{0.0f};
+};
+
+Tint tint_of(const Image& img, bool green) {
+    Tint t;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            if (tinted(img, glm::vec2(float(x), float(y)), 0, green)) {
+                ++t.count;
+                t.centroid += glm::vec2(float(x), float(y));
+            }
+    if (t.count) t.centroid /= float(t.count);
+    return t;
+}
+
+// The biped with its left foot keyed (linear) at rest on frame 1 and 0.2 heights out to the
+// left on frame 21, the weights bound.
+void key_foot_out(Document& doc) {
+    ASSERT_TRUE(doc.open(bundled_sample("biped"))) << doc.status();
+    ASSERT_TRUE(doc.build_rig());
+    for (int i = 0; i < 6000 && doc.weights_job(); ++i) {
+        doc.poll_weights();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(doc.weights().has_value()) << doc.status();
+    const Rig& rig = *doc.rig();
+    const int foot = rig.find_control("L_legIk_ctrl");
+    ASSERT_GE(foot, 0);
+    doc.set_key_interpolation(Interpolation::Linear);
+    doc.select_control(foot);
+    doc.set_frame(1.0f);
+    doc.key_selected();
+    doc.set_frame(21.0f);
+    RigPose p = doc.pose();
+    p.channels[foot].translate = glm::vec3(0.2f * rig.height, 0.0f, 0.0f);  // out to the left (+x)
+    doc.set_pose(p, "foot out");
+    doc.key_selected();
+}
+
 }  // namespace
+
+TEST(RenderOnion, WithDualQuaternionSkinningTheGhostsAreDrawnWhereTheLinearOnesAre) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GL tests run under Xvfb (scripts/test.sh starts it)";
+    Document doc;
+    key_foot_out(doc);
+    if (HasFatalFailure()) return;
+    doc.set_frame(11.0f);
+    Camera camera;
+    camera.set_view(View::Front);
+    camera.frame(doc.scene().bounds);
+    GLFWwindow* window = create_gl_window(kSize, kSize, "onion dqs test", false);
+    {
+        SceneRenderer renderer;
+        DocumentBuffers buffers;
+        OnionSkin onion;
+        OnionSettings settings;
+        settings.on = true;
+        settings.before = settings.after = 1;
+        settings.step = 10;
+        DrawOptions draw;
+        draw.xray = false;
+        draw.show_grid = false;
+        draw.show_widgets = false;
+        draw.skin_matrices = &doc.skin_matrices();  // LBS: the GPU skins the mesh and the ghosts
+        buffers.sync(doc, renderer);
+        const std::vector<GhostDraw> ghosts = ghost_draws(onion.ghosts(doc, settings), settings);
+        ASSERT_EQ(ghosts.size(), 2u);
+        draw.ghosts = &ghosts;
+        const Image lbs = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        // DQS, as the app draws it: the mesh skinned on the CPU and uploaded, the ghosts by the shader's DQS.
+        doc.set_dual_quaternion(true);
+        buffers.sync(doc, renderer);
+        ASSERT_EQ(doc.skinned_positions().size(), doc.scene().mesh.vertex_count());
+        draw.skin_matrices = nullptr;
+        draw.ghosts_dual_quaternion = true;
+        const std::vector<GhostDraw> dq_ghosts = ghost_draws(onion.ghosts(doc, settings), settings);
+        ASSERT_EQ(dq_ghosts.size(), 2u);
+        draw.ghosts = &dq_ghosts;
+        const Image dqs = render_offscreen(renderer, doc.widgets(), doc.scene().bounds, camera, kSize, kSize, draw);
+        save_png(dqs, test::temp_dir() + "/onion_dqs.png");
+        save_png(lbs, test::temp_dir() + "/onion_lbs.png");
+        for (bool green : {true, false}) {
+            SCOPED_TRACE(green ? "after (green)" : "before (red)");
+            const Tint l = tint_of(lbs, green), d = tint_of(dqs, green);
+            std::printf("onion %s: LBS %d px centred at (%.1f, %.1f), DQS %d px centred at (%.1f, %.1f)\n",
+                        green ? "after" : "before", l.count, l.centroid.x, l.centroid.y, d.count, d.centroid.x, d.centroid.y);
+            EXPECT_GT(l.count, 200) << "the LBS ghost is missing: the scene is not what this test expects";
+            EXPECT_GT(d.count, 200) << "no ghost drawn with DQS on";
+            EXPECT_NEAR(float(d.count), float(l.count), 0.05f * float(l.count));
+            EXPECT_LT(glm::distance(d.centroid, l.centroid), 3.0f) << "the DQS ghost is not where the LBS one is";
+        }
+    }
+    glfwDestroyWindow(window);
+}
 
 TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GL tests run under Xvfb (scripts/test.sh starts it)";
