@@ -1,9 +1,12 @@
 // Animation speed: baking a 10-second clip at 60 fps (600 frames) of the bundled biped for
 // export, every control keyed on 5 frames (smooth): per frame the clip sampled, the rig
 // evaluated and each deform joint read relative to its parent. The budget: 20 ms.
+// BakeAndKeepKeys adds what the glTF export does on top (keep_keys.h): the probing of every
+// control channel and attribute at two poses, and the check of the kept channels.
 #include "core/anim/key_ops.h"
 #include "core/anim/sample_clip.h"
 #include "core/export/bake_clip.h"
+#include "core/export/keep_keys.h"
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 
@@ -45,7 +48,27 @@ void BM_BakeTenSecondsAt60(benchmark::State& bench, const char* sample) {
     bench.counters["joints"] = double(skeleton.joints.size());
 }
 
+void BM_BakeAndKeepKeysTenSecondsAt60(benchmark::State& bench, const char* sample) {
+    const Scene scene = open_scene(bundled_sample(sample));
+    const Rig rig = build_scene_rig(scene).result.rig;
+    const ExportSkeleton skeleton = export_skeleton(rig.skeleton);
+    const Clip clip = ten_seconds(rig);
+    const RigPose base = rest_pose(rig);
+    size_t kept = 0;
+    for (auto _ : bench) {
+        BakedClip baked = bake_clip(rig, skeleton, clip, base);
+        keep_keys(rig, skeleton, clip, base, baked);
+        kept = 0;
+        for (size_t e = 0; e < baked.rotation_keys.size(); ++e) kept += !baked.translation_keys[e].empty() + !baked.rotation_keys[e].empty();
+        benchmark::DoNotOptimize(baked.frames.data());
+    }
+    bench.counters["kept_channels"] = double(kept);
+    bench.counters["channels"] = double(2 * skeleton.joints.size());
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_BakeAndKeepKeysTenSecondsAt60, biped, "biped")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BakeAndKeepKeysTenSecondsAt60, quadruped, "quadruped")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BakeTenSecondsAt60, biped, "biped")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BakeTenSecondsAt60, quadruped, "quadruped")->Unit(benchmark::kMillisecond);
