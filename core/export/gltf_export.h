@@ -6,7 +6,8 @@
 //   and a skin with its inverse bind matrices (the bind pose) and that root as skeleton;
 // - the current pose on the nodes (or the rest pose), and each saved library pose as a named
 //   animation with one keyframe when asked; animation clips baked at their fps as named
-//   animations with LINEAR samplers (gltf_animation.h);
+//   animations with LINEAR samplers (gltf_animation.h), a joint one control drives keeping
+//   that control's keys (keep_keys.h);
 // - the project (widgets, template, options, pose, pose library) in asset.extras.rigstudio, so
 //   open_scene on the file restores the widgets and the rig rebuilds identically.
 // A .glb is binary; a .gltf embeds its buffer as a data URI, so either is one file, written

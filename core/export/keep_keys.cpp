@@ -180,7 +180,7 @@ public:
 private:
     const LocalPose& at(float frame) {
         const float whole = std::round(frame);
-        if (whole == frame && frame >= float(clip_.start) && frame <= float(clip_.end)) return baked_.frames[size_t(frame) - size_t(clip_.start)];
+        if (whole == frame && frame >= float(clip_.start) && frame <= float(clip_.end)) return baked_.frames[size_t(int(frame) - clip_.start)];
         auto it = extra_.find(frame);
         if (it == extra_.end()) {
             RigPose p = base_;
