@@ -1,6 +1,7 @@
 // Animation on the command line: `rigstudio key` sets keys from pose files and the project
 // reopens with them (the foot halfway up at the middle frame), grows an existing clip, refuses
-// bad input without writing; `rigstudio export --clips` carries the clips; `rigstudio render
+// bad input without writing; `rigstudio export --clips` carries the clips (held joints as two
+// keys, every frame with --bake-all); `rigstudio render
 // --clip` draws two frames that differ where the keyed foot moved and nowhere on the other
 // side, and `--frames A:B` writes one picture per frame.
 #include "core/anim/sample_clip.h"
@@ -12,6 +13,9 @@
 #include "support/png_image.h"
 #include "support/test_support.h"
 
+#include <tiny_gltf.h>
+
+#include <algorithm>
 #include <filesystem>
 
 using namespace rs;
@@ -89,6 +93,22 @@ TEST(CliKey, PoseFilesBecomeKeysAndTheProjectReopensWithThem) {
     const auto exported = test::run_rigstudio("export " + quoted(dir + "/k.rig.json") + " --clips all --out " + quoted(dir + "/k.glb"));
     ASSERT_EQ(exported.exit_code, 0) << exported.err;
     EXPECT_NE(exported.out.find("1 clip baked as animations"), std::string::npos) << exported.out;
+    // The joints no key moves keep two held keys; --bake-all gives every channel its 25 frames.
+    const auto baked = test::run_rigstudio("export " + quoted(dir + "/k.rig.json") + " --clips all --bake-all --out " + quoted(dir + "/kb.glb"));
+    ASSERT_EQ(baked.exit_code, 0) << baked.err;
+    const auto sampler_keys = [](const std::string& file) {
+        tinygltf::TinyGLTF loader;
+        tinygltf::Model m;
+        std::string err, warn;
+        EXPECT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, file)) << err;
+        std::vector<size_t> keys;
+        for (const tinygltf::AnimationSampler& s : m.animations.at(0).samplers) keys.push_back(m.accessors[s.input].count);
+        return keys;
+    };
+    const std::vector<size_t> kept = sampler_keys(dir + "/k.glb"), all = sampler_keys(dir + "/kb.glb");
+    ASSERT_EQ(kept.size(), all.size());
+    EXPECT_EQ(std::count(all.begin(), all.end(), size_t(25)), std::ptrdiff_t(all.size()));
+    EXPECT_GT(std::count(kept.begin(), kept.end(), size_t(2)), 0) << "no channel kept as keys";
     const auto missing = test::run_rigstudio("export " + quoted(dir + "/k.rig.json") + " --clips walk,run --out " + quoted(dir + "/m.glb"));
     EXPECT_EQ(missing.exit_code, 1);
     EXPECT_NE(missing.err.find("m.glb: the project has no clip 'run'"), std::string::npos) << missing.err;
