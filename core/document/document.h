@@ -211,6 +211,16 @@ public:
     // evaluated (the onion skin's ghosts, core/document/onion_skin.h). Empty without a rig.
     std::vector<glm::mat4> skin_matrices_at(float frame) const;
     std::vector<float> selected_keyed_frames() const;  // the ticks: frames keyed on the selected controls
+    // The dope sheet's row drag: one control's keys on `from` moved to `to` (one undo step).
+    int move_control_keys(const std::string& control, float from, float to);
+    // The curve view's edit of one key of one channel (0..5): the key on old_frame moved to
+    // new_frame (a whole frame, or old_frame itself, in the clip's range and not onto another
+    // key) with `value`; refused (false, reported) otherwise. The pose takes the clip at the
+    // current frame. One undo step, or, between begin_key_drag and end_key_drag, live edits
+    // that end_key_drag records as one step (none when nothing changed).
+    bool set_key(int control, int channel, float old_frame, float new_frame, float value);
+    void begin_key_drag();
+    void end_key_drag();
 
     // ---- messages: the status bar's last line, and every report since the app printed them ----
     void report(const std::string& message, bool error = false);  // status and log

@@ -2,12 +2,14 @@
 // document.h).
 #include "core/document/document.h"
 
+#include "core/anim/curve_edit.h"
 #include "core/anim/sample_clip.h"
 #include "core/rig/evaluate.h"
 #include "core/skin/rig_skinning.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rs {
 namespace {
@@ -67,6 +69,7 @@ void Document::note_rig_step(bool key) {
 
 KeyState Document::key_start() {
     end_pose_edit();  // a drag still open is its own step, before this one
+    end_key_drag();
     return {scene_.project.clips, pose_};
 }
 
@@ -281,6 +284,55 @@ void Document::step_key(int direction) {
         auto it = std::lower_bound(frames.begin(), frames.end(), now - 1e-4f);
         set_frame(it == frames.begin() ? frames.back() : *std::prev(it));
     }
+}
+
+int Document::move_control_keys(const std::string& control, float from, float to) {
+    if (!rig_ || !clip() || from == to) return 0;
+    const KeyState before = key_start();
+    const int n = rs::move_keys(*edit_clip(), from, to, {control});
+    if (n) key_edit(before, "Moved " + std::to_string(n) + " key(s) of " + control + " to frame " + std::to_string(int(std::lround(to))));
+    return n;
+}
+
+bool Document::set_key(int control, int channel, float old_frame, float new_frame, float value) {
+    const Clip* c = clip();
+    if (!rig_ || !c || control < 0 || control >= int(rig_->controls.size()) || channel < 0 || channel >= kChannelCount)
+        return false;
+    const std::string& name = rig_->controls[control].name;
+    const auto anim = c->controls.find(name);
+    std::string why;
+    if (anim == c->controls.end()) why = "no key on that frame";
+    else if (new_frame != old_frame && new_frame != std::round(new_frame)) why = "keys move by whole frames";
+    AnimCurve curve = anim == c->controls.end() ? AnimCurve{} : anim->second.channels[channel];
+    if (why.empty()) move_curve_key(curve, old_frame, new_frame, value, float(c->start), float(c->end), &why);  // sets why when refused
+    if (!why.empty()) {
+        report("Key not moved: " + name + "." + channel_name(channel) + ": " + why, true);
+        return false;
+    }
+    const bool live = anim_.drag_start.has_value();
+    const KeyState before = live ? KeyState{} : key_start();
+    edit_clip()->controls[name].channels[channel] = std::move(curve);
+    sample_bound_clip(bind_clip(*rig_, *clip()), anim_.frame, pose_);
+    pose_changed();  // also the ghosts' revision
+    char what[160];
+    std::snprintf(what, sizeof what, "Key %s.%s at frame %d: %.4g", name.c_str(), channel_name(channel),
+                  int(std::lround(new_frame)), value);
+    if (live) anim_.drag_what = what;
+    else key_edit(before, what);
+    return true;
+}
+
+void Document::begin_key_drag() {
+    if (anim_.drag_start) return;
+    anim_.drag_start = key_start();
+    anim_.drag_what.clear();
+}
+
+void Document::end_key_drag() {
+    if (!anim_.drag_start) return;
+    const KeyState before = std::move(*anim_.drag_start);
+    anim_.drag_start.reset();
+    if (!anim_.drag_what.empty()) key_edit(before, anim_.drag_what);
 }
 
 }  // namespace rs

@@ -12,6 +12,8 @@
 #include "core/anim/key_ops.h"
 #include "core/document/undo_stack.h"
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace rs {
@@ -34,6 +36,8 @@ struct AnimSession {
     // Per rig-mode undo step, in order: true for a key edit (history), false for a pose edit
     // (the pose history); the same for redo.
     std::vector<bool> undo_is_key, redo_is_key;
+    std::optional<KeyState> drag_start;  // a curve-view key drag open: the state before it
+    std::string drag_what;               // its last edit, reported when it ends
 };
 
 }  // namespace rs
