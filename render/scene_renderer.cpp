@@ -115,7 +115,7 @@ void SceneRenderer::draw_ghosts(const std::vector<GhostDraw>& ghosts, const Draw
 
 void SceneRenderer::draw(const WidgetSet& widgets, const Bounds& bounds, const Camera& camera, int width, int height,
                          const DrawOptions& o) {
-    glViewport(0, 0, width, height);
+    glViewport(0, o.viewport_y, width, height);
     glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

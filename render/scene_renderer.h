@@ -44,6 +44,7 @@ struct DrawOptions {
     const std::vector<ControlLook>* control_looks = nullptr;  // per control: dimmed or hidden (IK/FK)
     glm::vec4 mesh_color{0.72f, 0.74f, 0.78f, 1.0f};
     glm::vec3 background{0.20f, 0.21f, 0.23f};
+    int viewport_y = 0;  // GL pixels under the 3D view (the timeline's and status bar's height)
 };
 
 class SceneRenderer {

@@ -183,6 +183,41 @@ app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the rule
   press w
   shot app_anim
 }
+app_curve() {  # the left foot smooth-keyed at rest on 1 and 24 and raised 0.15 on 12; Translate Y's curve, its frame-12 dot dragged up 40 px; Rows expanded
+  start_app assets/samples/biped.glb
+  build_rig
+  click_hook picker:L_legIk_ctrl
+  wait_for "rigstudio: selected L_legIk_ctrl"
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+  local x0 y x1
+  read -r x0 y x1 <<<"$(hook timeline)"
+  click "$x1" "$y"
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 24"
+  click $((x0 + (x1 - x0) * 11 / 23)) "$y"
+  click_hook field:TranslateY ctrl
+  type_text 0.15
+  press Return
+  move 640 40
+  press s
+  wait_for "rigstudio: Keyed 1 control(s) at frame 12"
+  click_hook button:Rows
+  local fx fy
+  read -r fx fy <<<"$(hook field:TranslateY)"
+  move "$fx" "$fy"
+  xdotool mousedown 3; wait_frames; xdotool mouseup 3; wait_frames
+  click_hook menu:ShowCurve
+  local dots
+  read -r -a dots <<<"$(hook curve-keys)"
+  [ "${#dots[@]}" -eq 6 ] || fail "the curve view shows no three keys"
+  drag "${dots[2]}" "${dots[3]}" 0 -40
+  wait_for "rigstudio: Key L_legIk_ctrl.translateY at frame 12"
+  click_hook button:FrameAll
+  shot app_curve
+}
 app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both arms turned in the channel box
   [ -f ../shared/assets/CesiumMan.glb ] || { echo "readme_shots: app_textured needs ../shared/assets (kept as it is)"; return 0; }
   start_app ../shared/assets/CesiumMan.glb
@@ -262,7 +297,7 @@ EOF
     --out "$OUT/teach_hand.png"
 }
 
-ALL=(app app_fit app_rig app_pose app_export app_anim app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
+ALL=(app app_fit app_rig app_pose app_export app_anim app_curve app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
   teach_arm teach_hand)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"

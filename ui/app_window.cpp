@@ -27,6 +27,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -123,8 +124,12 @@ void run_loop(GLFWwindow* window, Document& doc) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        int width, height;
-        glfwGetFramebufferSize(window, &width, &height);
+        int width, window_height;
+        glfwGetFramebufferSize(window, &width, &window_height);
+        // The 3D view ends above the timeline (and the status bar under it), so nothing it
+        // shows hides behind them: its height in framebuffer pixels, drawn at the window's top.
+        const float below = doc.rig_mode() ? 26.0f + timeline_height(doc, timeline) : 0.0f;
+        const int height = window_height - int(std::lround(below * ImGui::GetIO().DisplayFramebufferScale.y));
         if (width <= 0 || height <= 0) {  // minimised
             ImGui::EndFrame();
             continue;
@@ -139,6 +144,7 @@ void run_loop(GLFWwindow* window, Document& doc) {
             std::string selection = "none";
             for (int i : selected_widgets(view, doc.widgets())) selection += " " + std::to_string(i);
             test_hook("widgets-selected", selection);
+            test_hook("view", std::to_string(width) + " " + std::to_string(height));  // the 3D view's size
         }
         doc.update_checks();
         doc.poll_weights();
@@ -186,10 +192,11 @@ void run_loop(GLFWwindow* window, Document& doc) {
             if (test_hooks) test_hook("onion", std::to_string(ghosts.size()) + " " + std::to_string(onion.evaluated()));
             view.paint.draw_cursor(doc, view.camera, width, height);
         }
+        draw.viewport_y = window_height - height;
         renderer.draw(doc.widgets(), doc.scene().bounds, view.camera, width, height, draw);
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        save_screenshot_if_asked(doc, width, height);
+        save_screenshot_if_asked(doc, width, window_height);
         glfwSwapBuffers(window);
 
         for (const std::string& m : doc.take_messages()) std::printf("rigstudio: %s\n", m.c_str());  // saves, errors too

@@ -29,7 +29,8 @@ void hook_frame(const Document& doc) {
 
 void draw_clip_row(Document& doc, TimelineView& view) {
     const Clip* clip = doc.clip();
-    ImGui::SetNextItemWidth(110.0f);
+    // Widths chosen so the row, with the onion skin's fields, fits a 1280-pixel window.
+    ImGui::SetNextItemWidth(92.0f);
     if (ImGui::BeginCombo("##clip", clip ? clip->name.c_str() : "(no clip)")) {
         for (int i = 0; i < int(doc.clips().size()); ++i)
             if (ImGui::Selectable(doc.clips()[i].name.c_str(), i == doc.current_clip())) doc.set_current_clip(i);
@@ -51,12 +52,12 @@ void draw_clip_row(Document& doc, TimelineView& view) {
     }
     ImGui::SameLine();
     int range[2] = {clip ? clip->start : 1, clip ? clip->end : 24};
-    ImGui::SetNextItemWidth(90.0f);
+    ImGui::SetNextItemWidth(80.0f);
     if (ImGui::InputInt2("##range", range, ImGuiInputTextFlags_EnterReturnsTrue) && clip) doc.set_clip_range(range[0], range[1]);
     ImGui::SameLine();
     const char* interps[3] = {"stepped", "linear", "smooth"};
     int interp = int(doc.key_interpolation());
-    ImGui::SetNextItemWidth(80.0f);
+    ImGui::SetNextItemWidth(72.0f);
     if (ImGui::Combo("##interp", &interp, interps, 3)) doc.set_key_interpolation(Interpolation(interp));
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The interpolation of new keys (toggles and choices are always stepped)");
     ImGui::SameLine();
@@ -86,6 +87,7 @@ void draw_onion_row(Document& doc, OnionSettings& onion) {
     field("##onion_before", "Ghosts before the current frame", onion.before, 0, 5);
     field("##onion_after", "Ghosts after the current frame", onion.after, 0, 5);
     field("##onion_step", "Frames between ghosts", onion.step, 1, 12);
+    test_hook_item("field:OnionStep");
 }
 
 void draw_transport_row(Document& doc, TimelineView& view) {
@@ -125,53 +127,95 @@ void draw_transport_row(Document& doc, TimelineView& view) {
     ImGui::Text("frame %g", std::round(doc.current_frame() * 10.0f) / 10.0f);
 }
 
+constexpr float kLeftColumn = 96.0f;  // the Rows and Curves buttons, the dope sheet's control names
+
+// The frame axis the ruler and the dope sheet's rows share.
+struct FrameAxis {
+    float x0 = 0.0f, per_frame = 1.0f;
+    int start = 1, end = 24;
+    float x_of(float f) const { return x0 + (f - float(start)) * per_frame; }
+    float frame_at(float x) const {
+        return std::clamp(std::round((x - x0) / per_frame) + float(start), float(start), float(end));
+    }
+};
+
+// The dope sheet's rows: the selected controls in the rig's order, or every keyed control.
+std::vector<std::string> dope_rows(const Document& doc) {
+    std::vector<std::string> out;
+    if (!doc.rig()) return out;
+    const std::vector<RigControl>& controls = doc.rig()->controls;
+    std::vector<int> selected = doc.control_selection();
+    std::sort(selected.begin(), selected.end());
+    for (int c : selected) out.push_back(controls[c].name);
+    if (selected.empty() && doc.clip())
+        for (const RigControl& c : controls) {
+            const auto it = doc.clip()->controls.find(c.name);
+            if (it != doc.clip()->controls.end() && !it->second.empty()) out.push_back(c.name);
+        }
+    return out;
+}
+
+int rows_shown(const Document& doc) { return std::clamp(int(dope_rows(doc).size()), 1, kDopeRowsShown); }
+
+// The left column: Rows (the dope sheet) and Curves (the curve view), stacked small buttons.
+void draw_left_buttons(TimelineView& view) {
+    ImGui::BeginGroup();
+    if (ImGui::SmallButton(view.rows ? "- Rows" : "+ Rows")) view.rows = !view.rows, view.row_scroll = 0;
+    test_hook_item("button:Rows");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The dope sheet: a row of keys per selected control (every keyed control with none selected)");
+    if (ImGui::SmallButton("Curves")) view.curve.open = !view.curve.open;
+    test_hook_item("button:Curves");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The curve view of the active control's channels");
+    ImGui::EndGroup();
+    ImGui::SameLine(kLeftColumn + ImGui::GetStyle().WindowPadding.x);
+}
+
 // The ruler: one tick per frame (labels where they fit), the keys of the selected controls as
 // yellow ticks, the current frame as a red line. Click or drag scrubs; a drag that starts on a
 // key tick moves those keys when released.
-void draw_ruler(Document& doc, TimelineView& view) {
+FrameAxis draw_ruler(Document& doc, TimelineView& view) {
     const Clip* clip = doc.clip();
     const int start = clip ? clip->start : 1, end = clip ? clip->end : 24;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const float width = std::max(50.0f, ImGui::GetContentRegionAvail().x), height = 34.0f;
     ImGui::InvisibleButton("##ruler", ImVec2(width, height));
     const float margin = 10.0f;
-    const float per_frame = (width - 2.0f * margin) / float(std::max(1, end - start));
-    auto x_of = [&](float f) { return p0.x + margin + (f - float(start)) * per_frame; };
-    auto frame_at = [&](float x) { return std::clamp(std::round((x - p0.x - margin) / per_frame) + float(start), float(start), float(end)); };
+    const FrameAxis axis{p0.x + margin, (width - 2.0f * margin) / float(std::max(1, end - start)), start, end};
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(38, 40, 44, 255));
+    const float per_frame = axis.per_frame;
     const int label_every = per_frame >= 18.0f ? 1 : per_frame >= 7.0f ? 5 : per_frame >= 3.0f ? 10 : 50;
     for (int f = start; f <= end; ++f) {
         const bool labelled = (f - start) % label_every == 0 || f == end;
-        const float x = x_of(float(f));
+        const float x = axis.x_of(float(f));
         draw->AddLine(ImVec2(x, p0.y + height - (labelled ? 12.0f : 6.0f)), ImVec2(x, p0.y + height), IM_COL32(150, 150, 150, 255));
         if (labelled) draw->AddText(ImVec2(x + 2.0f, p0.y + 2.0f), IM_COL32(180, 180, 180, 255), std::to_string(f).c_str());
     }
     const std::vector<float> keys = doc.selected_keyed_frames();
     for (float k : keys) {
-        const float x = x_of(k);
+        const float x = axis.x_of(k);
         const bool dragged = view.dragged_key >= 0.0f && std::abs(k - view.dragged_key) < 1e-3f;
         draw->AddRectFilled(ImVec2(x - 2.5f, p0.y + 14.0f), ImVec2(x + 2.5f, p0.y + height - 2.0f),
                             dragged ? IM_COL32(255, 240, 150, 120) : IM_COL32(240, 200, 40, 255));
     }
     if (view.dragged_key >= 0.0f && view.drag_to >= 0.0f) {
-        const float x = x_of(view.drag_to);
+        const float x = axis.x_of(view.drag_to);
         draw->AddRectFilled(ImVec2(x - 2.5f, p0.y + 14.0f), ImVec2(x + 2.5f, p0.y + height - 2.0f), IM_COL32(255, 240, 150, 255));
     }
     const float now = std::clamp(doc.current_frame(), float(start), float(end));
-    draw->AddLine(ImVec2(x_of(now), p0.y), ImVec2(x_of(now), p0.y + height), IM_COL32(230, 60, 50, 255), 2.0f);
+    draw->AddLine(ImVec2(axis.x_of(now), p0.y), ImVec2(axis.x_of(now), p0.y + height), IM_COL32(230, 60, 50, 255), 2.0f);
 
     const float mx = ImGui::GetIO().MousePos.x;
     if (ImGui::IsItemActivated()) {  // the press: on a key tick it grabs the keys, else it scrubs
         view.dragged_key = -1.0f;
         for (float k : keys)
-            if (std::abs(x_of(k) - mx) <= 4.0f) view.dragged_key = k;
+            if (std::abs(axis.x_of(k) - mx) <= 4.0f) view.dragged_key = k;
         view.scrubbing = view.dragged_key < 0.0f;
         if (doc.playing()) doc.set_playing(false);
     }
     if (ImGui::IsItemActive()) {
-        if (view.scrubbing && frame_at(mx) != doc.current_frame()) doc.set_frame(frame_at(mx));
-        if (view.dragged_key >= 0.0f) view.drag_to = frame_at(mx);
+        if (view.scrubbing && axis.frame_at(mx) != doc.current_frame()) doc.set_frame(axis.frame_at(mx));
+        if (view.dragged_key >= 0.0f) view.drag_to = axis.frame_at(mx);
     }
     if (ImGui::IsItemDeactivated()) {
         if (view.dragged_key >= 0.0f && view.drag_to >= 0.0f && view.drag_to != view.dragged_key) {
@@ -185,9 +229,79 @@ void draw_ruler(Document& doc, TimelineView& view) {
     }
     if (test_hooks_enabled()) {  // where the first and last frames are: "x_start y x_end"
         char text[96];
-        std::snprintf(text, sizeof text, "%.1f %.1f %.1f", x_of(float(start)), p0.y + height * 0.5f, x_of(float(end)));
+        std::snprintf(text, sizeof text, "%.1f %.1f %.1f", axis.x_of(float(start)), p0.y + height * 0.5f, axis.x_of(float(end)));
         test_hook("timeline", text);
     }
+    return axis;
+}
+
+// A press on a row's tick selects that key (control and frame); released where it was, it goes
+// to the key's frame; dragged, it moves that control's keys on that frame (one undo step).
+void drag_row_key(Document& doc, TimelineView& view, const FrameAxis& axis, const std::vector<std::string>& rows,
+                  float top) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (ImGui::IsItemActivated()) {
+        view.row_drag.clear();
+        const int row = view.row_scroll + int((mouse.y - top) / kDopeRowHeight);
+        if (row >= 0 && row < int(rows.size()) && doc.clip())
+            for (float k : keyed_frames(*doc.clip(), {rows[row]}))
+                if (std::abs(axis.x_of(k) - mouse.x) <= 4.0f) view.row_drag = rows[row], view.row_from = k;
+        if (!view.row_drag.empty()) {
+            view.key_control = view.row_drag, view.key_frame = view.row_from;
+            if (doc.playing()) doc.set_playing(false);
+        }
+    }
+    if (!view.row_drag.empty() && ImGui::IsItemActive()) view.row_to = axis.frame_at(mouse.x);
+    if (!view.row_drag.empty() && ImGui::IsItemDeactivated()) {
+        if (view.row_to >= 0.0f && view.row_to != view.row_from && doc.move_control_keys(view.row_drag, view.row_from, view.row_to))
+            view.key_frame = view.row_to;
+        doc.set_frame(view.key_frame);
+        view.row_drag.clear();
+        view.row_from = view.row_to = -1.0f;
+    }
+}
+
+// The dope sheet: a row per control, its name on the left and its key ticks on the ruler's
+// axis; the wheel scrolls when there are more rows than shown.
+void draw_rows(Document& doc, TimelineView& view, const FrameAxis& axis, float right) {
+    const std::vector<std::string> rows = dope_rows(doc);
+    const int shown = rows_shown(doc);
+    view.row_scroll = std::clamp(view.row_scroll, 0, std::max(0, int(rows.size()) - shown));
+    const ImVec2 p0 = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##dope", ImVec2(std::max(50.0f, right - p0.x), float(shown) * kDopeRowHeight));
+    if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f)
+        view.row_scroll = std::clamp(view.row_scroll - int(ImGui::GetIO().MouseWheel), 0, std::max(0, int(rows.size()) - shown));
+    drag_row_key(doc, view, axis, rows, p0.y);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    if (rows.empty()) {
+        draw->AddText(ImVec2(p0.x + 4.0f, p0.y + 2.0f), IM_COL32(150, 150, 150, 255), "No keyed controls");
+        return;
+    }
+    for (int i = 0; i < shown && view.row_scroll + i < int(rows.size()); ++i) {
+        const std::string& name = rows[view.row_scroll + i];
+        const float y = p0.y + float(i) * kDopeRowHeight;
+        draw->AddRectFilled(ImVec2(axis.x0 - 10.0f, y), ImVec2(right, y + kDopeRowHeight - 1.0f),
+                            i % 2 ? IM_COL32(40, 42, 46, 255) : IM_COL32(46, 48, 53, 255));
+        draw->PushClipRect(ImVec2(p0.x, y), ImVec2(p0.x + kLeftColumn - 4.0f, y + kDopeRowHeight), true);
+        draw->AddText(ImVec2(p0.x + 2.0f, y + 2.0f), IM_COL32(200, 200, 200, 255), name.c_str());
+        draw->PopClipRect();
+        for (float k : doc.clip() ? keyed_frames(*doc.clip(), {name}) : std::vector<float>{}) {
+            const bool picked = name == view.key_control && std::abs(k - view.key_frame) < 1e-3f;
+            const bool moving = name == view.row_drag && std::abs(k - view.row_from) < 1e-3f;
+            const float x = axis.x_of(k);
+            draw->AddRectFilled(ImVec2(x - 2.5f, y + 3.0f), ImVec2(x + 2.5f, y + kDopeRowHeight - 4.0f),
+                                moving ? IM_COL32(255, 240, 150, 120) : picked ? IM_COL32(255, 255, 255, 255) : IM_COL32(240, 200, 40, 255));
+        }
+        if (name == view.row_drag && view.row_to >= 0.0f) {
+            const float x = axis.x_of(view.row_to);
+            draw->AddRectFilled(ImVec2(x - 2.5f, y + 3.0f), ImVec2(x + 2.5f, y + kDopeRowHeight - 4.0f), IM_COL32(255, 240, 150, 255));
+        }
+        test_hook("dope-row:" + name, std::to_string(y + 0.5f * kDopeRowHeight));
+    }
+    const float now = axis.x_of(std::clamp(doc.current_frame(), float(axis.start), float(axis.end)));
+    draw->AddLine(ImVec2(now, p0.y), ImVec2(now, p0.y + float(shown) * kDopeRowHeight), IM_COL32(230, 60, 50, 255), 2.0f);
+    if (test_hooks_enabled())
+        test_hook("dope-key", view.key_frame >= 0.0f ? view.key_control + " " + std::to_string(int(std::lround(view.key_frame))) : "none");
 }
 
 }  // namespace
@@ -199,17 +313,26 @@ void toggle_onion(Document& doc, OnionSettings& onion) {
                              : std::string("Onion skin off"));
 }
 
+float timeline_height(const Document& doc, const TimelineView& view) {
+    if (!doc.rig_mode()) return 0.0f;
+    return kTimelineHeight + (view.rows ? 4.0f + float(rows_shown(doc)) * kDopeRowHeight : 0.0f);
+}
+
 void draw_timeline(Document& doc, TimelineView& view, OnionSettings& onion) {
+    draw_curve_view(doc, view.curve);
     if (!doc.rig_mode()) return;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float left = kPanelWidth, right = kRigPanelWidth;
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + left, vp->WorkPos.y + vp->WorkSize.y - 26.0f - kTimelineHeight));
-    ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, vp->WorkSize.x - left - right), kTimelineHeight));
-    ImGui::Begin("##timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+    const float left = kPanelWidth, right = kRigPanelWidth, height = timeline_height(doc, view);
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + left, vp->WorkPos.y + vp->WorkSize.y - 26.0f - height));
+    ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, vp->WorkSize.x - left - right), height));
+    ImGui::Begin("##timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                            ImGuiWindowFlags_NoScrollWithMouse);
     draw_clip_row(doc, view);
     draw_onion_row(doc, onion);
     draw_transport_row(doc, view);
-    draw_ruler(doc, view);
+    draw_left_buttons(view);
+    const FrameAxis axis = draw_ruler(doc, view);
+    if (view.rows) draw_rows(doc, view, axis, ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x);
     ImGui::End();
     hook_frame(doc);
 }
@@ -227,6 +350,8 @@ void channel_key_menu(Document& doc, int channel) {
     if (!ImGui::BeginPopupContextItem()) return;
     if (ImGui::MenuItem("Key this channel")) doc.key_channel(doc.active_control(), channel);
     if (ImGui::MenuItem("Key selected controls (S)")) doc.key_selected();
+    if (ImGui::MenuItem("Show curve")) request_curve(channel);
+    test_hook_item("menu:ShowCurve");
     ImGui::EndPopup();
 }
 

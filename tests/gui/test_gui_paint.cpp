@@ -49,17 +49,17 @@ TEST(GuiPaint, PickAJointPaintAStrokeUndoSaveAndReopen) {
     const Ray front{glm::vec3(0.07f, b.min.y + 0.68f * b.size().y, b.max.z + 1.0f), glm::vec3(0.0f, 0.0f, -1.0f)};
     const auto chest_hit = pick_surface(scene.mesh.positions, scene.mesh.indices, front);
     ASSERT_TRUE(chest_hit.has_value());
-    const glm::vec3 at = camera.project(chest_hit->point, kW, kH);
+    const glm::vec3 at = camera.project(chest_hit->point, kW, test::kRigViewHeight);
     const glm::vec2 from(at.x - 30.0f, at.y), to(at.x + 30.0f, at.y);
     // The cursor's path on the surface (the pose is rest), and the brush's radius there.
     std::vector<glm::vec3> path;
     for (int i = 0; i <= 12; ++i) {
         const glm::vec2 c = from + (to - from) * (float(i) / 12.0f);
-        const auto h = pick_surface(scene.mesh.positions, scene.mesh.indices, camera.pixel_ray(c.x, c.y, kW, kH));
+        const auto h = pick_surface(scene.mesh.positions, scene.mesh.indices, camera.pixel_ray(c.x, c.y, kW, test::kRigViewHeight));
         ASSERT_TRUE(h.has_value()) << "the stroke leaves the mesh at cursor step " << i;
         path.push_back(h->point);
     }
-    const float reach = kRadiusPixels * camera.pixel_size_at(chest_hit->point, kH);
+    const float reach = kRadiusPixels * camera.pixel_size_at(chest_hit->point, test::kRigViewHeight);
 
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";

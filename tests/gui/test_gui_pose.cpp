@@ -106,7 +106,7 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     evaluate(rig, rest_pose(rig), rest);
     evaluate(rig, resolve_pose(rig, project.pose, "saved"), posed);
     const glm::vec3 ball_rest = joint(rig, rest, "L_ball_jnt");
-    const float up = 90.0f * camera.pixel_size_at(glm::vec3(rest.world[rig.controls[rig.find_control("L_legIk_ctrl")].node][3]), kH);
+    const float up = 90.0f * camera.pixel_size_at(glm::vec3(rest.world[rig.controls[rig.find_control("L_legIk_ctrl")].node][3]), test::kRigViewHeight);
     EXPECT_NEAR(foot.translate.y, up, 0.1f * up);
     // Rolling onto the ball lifts the heel about the ball: the ball rose with the control,
     // the ankle rose more; the right leg stayed.
@@ -135,7 +135,7 @@ TEST(GuiPose, ClickingACurveInTheViewportSelectsIt) {
     const RigControl& hand = rig.controls[rig.find_control("L_armIk_ctrl")];
     std::vector<glm::vec3> segments;
     control_curve_segments(hand, rest.world[hand.node], segments);
-    const glm::vec2 at(camera.project(glm::mix(segments[0], segments[1], 0.5f), kW, kH));
+    const glm::vec2 at(camera.project(glm::mix(segments[0], segments[1], 0.5f), kW, test::kRigViewHeight));
     s.click(at);
     EXPECT_TRUE(s.app.seen_or_wait("rigstudio: selected L_armIk_ctrl").has_value());
     // The arrow keys pick-walk: Right to the mirror side, Down and Up along the chain.

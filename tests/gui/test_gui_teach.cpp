@@ -178,8 +178,8 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     const test::PngImage png = test::load_png(*shot);
     ASSERT_EQ(png.w, kW);
     for (const glm::vec3& p : {ik.mid, ik.end_position}) {
-        const glm::vec2 at(camera.project(p, kW, kH));
+        const glm::vec2 at(camera.project(p, kW, test::kRigViewHeight));
         EXPECT_GT(pixels_of(png, at, 12, kTeachBoneColor), 8) << "no overlay near " << at.x << ", " << at.y;
     }
-    EXPECT_GT(pixels_of(png, glm::vec2(camera.project(ik.pole, kW, kH)), 12, kTeachPoleColor), 4) << "no pole mark";
+    EXPECT_GT(pixels_of(png, glm::vec2(camera.project(ik.pole, kW, test::kRigViewHeight)), 12, kTeachPoleColor), 4) << "no pole mark";
 }

@@ -11,6 +11,10 @@
 
 namespace rs::test {
 
+// The 3D view's height in rig mode in the 1280x800 window: it ends above the status bar (26
+// pixels) and the collapsed timeline (100), so points project with this height there.
+inline constexpr int kRigViewHeight = 800 - 26 - 100;
+
 class GuiSession {
 public:
     // Starts the app on `file` at 1280x800 with its state (autosave) under `dir`.
