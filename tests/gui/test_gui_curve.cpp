@@ -47,6 +47,7 @@ void drag(test::GuiSession& s, glm::vec2 a, glm::vec2 b, int steps) {
 void save(test::GuiSession& s, const std::string& path) {
     s.move({640.0f, 60.0f});
     s.press("ctrl+s");
+    ASSERT_EQ(s.hook("popups"), (std::vector<float>{1.0f})) << "no Save As dialog";
     s.press("Return");  // the Save As dialog's suggested path
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved " + path).has_value());
 }
@@ -111,6 +112,13 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
     // The foot (its manipulator's centre) rose on screen.
     EXPECT_LT(s.hook("manipulator translate")[7], centre_before - 3.0f);
 
+    ASSERT_NO_FATAL_FAILURE(save(s, dir + "/hero.rig.json"));
+    const Project saved = load_project(dir + "/hero.rig.json");
+    const AnimCurve& ty = saved.clips.at(0).controls.at("L_legIk_ctrl").channels[1];
+    ASSERT_EQ(ty.keys.size(), 2u);
+    EXPECT_EQ(ty.keys[1].frame, 24.0f);
+    EXPECT_NEAR(ty.keys[1].value, expected, 2e-5f);
+
     // Frame all: the raised key (above the plot now) comes back to the top of the view, where
     // it was before the drag, the scale grown by the value's ratio. The screenshot has its dot
     // where the hook says, white (the picked key).
@@ -131,13 +139,6 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
             dot_pixels += (c.r > 235 && c.g > 235 && c.b > 235);  // the picked key's dot is white
         }
     EXPECT_GT(dot_pixels, 15) << "no key dot at the dragged key";
-
-    ASSERT_NO_FATAL_FAILURE(save(s, dir + "/hero.rig.json"));
-    const Project saved = load_project(dir + "/hero.rig.json");
-    const AnimCurve& ty = saved.clips.at(0).controls.at("L_legIk_ctrl").channels[1];
-    ASSERT_EQ(ty.keys.size(), 2u);
-    EXPECT_EQ(ty.keys[1].frame, 24.0f);
-    EXPECT_NEAR(ty.keys[1].value, expected, 2e-5f);
 
     // Ctrl+Z: the key's old value, the foot back.
     s.move({640.0f, 60.0f});
@@ -197,13 +198,13 @@ TEST(GuiCurve, DopeSheetRowsMoveOneControlsKeysAndTheViewEndsAboveThem) {
     EXPECT_TRUE(s.app.seen_or_wait("hook dope-key R_legIk_ctrl 1").has_value());
     EXPECT_NEAR(s.hook("anim")[0], 1.0f, 1e-3f);
 
-    s.move({640.0f, 60.0f});
-    s.press("F12");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: screenshot ").has_value());
     ASSERT_NO_FATAL_FAILURE(save(s, dir + "/hero.rig.json"));
     const Project saved = load_project(dir + "/hero.rig.json");
     EXPECT_EQ(keyed_frames(saved.clips.at(0), {"L_legIk_ctrl"}), (std::vector<float>{1.0f, 12.0f}));
     EXPECT_EQ(keyed_frames(saved.clips.at(0), {"R_legIk_ctrl"}), (std::vector<float>{1.0f, 24.0f}));
+    s.move({640.0f, 60.0f});
+    s.press("F12");
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: screenshot ").has_value());
 
     s.move({640.0f, 60.0f});
     s.press("ctrl+z");
