@@ -15,7 +15,8 @@ namespace rs {
 bool move_curve_key(AnimCurve& curve, float old_frame, float new_frame, float value, float first, float last,
                     std::string* why = nullptr);
 
-// `count` values at frames spread evenly from f0 to f1 (both included; count >= 2).
+// `count` values at frames spread evenly from f0 to f1 (both included; count >= 2): value i
+// is sample_curve at f0 + (f1 - f0) * (i / (count - 1)).
 std::vector<float> sample_curve_span(const AnimCurve& curve, float f0, float f1, int count, float fallback = 0.0f);
 
 struct ValueRange {

@@ -59,7 +59,7 @@ TEST(CurveEdit, SpanSamplesArePlaybacksValuesForEachInterpolation) {
         const AnimCurve c = three_keys(interp);
         const std::vector<float> s = sample_curve_span(c, -2.0f, 24.0f, 105);
         ASSERT_EQ(s.size(), 105u);
-        for (int i = 0; i < 105; ++i) EXPECT_EQ(s[i], sample_curve(c, -2.0f + 26.0f * float(i) / 104.0f)) << i;
+        for (int i = 0; i < 105; ++i) EXPECT_EQ(s[i], sample_curve(c, -2.0f + 26.0f * (float(i) / 104.0f))) << i;
     }
     // Stepped holds 0 until frame 10, linear is at 1 on frame 5.5.
     const std::vector<float> stepped = sample_curve_span(three_keys(Interpolation::Stepped), 1.0f, 10.0f, 10);

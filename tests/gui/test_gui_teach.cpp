@@ -19,6 +19,7 @@
 #include "support/png_image.h"
 #include "support/test_support.h"
 
+#include <cmath>
 #include <filesystem>
 
 using namespace rs;
@@ -76,7 +77,9 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     const std::vector<float> before = s.hook("teach-ik");
     ASSERT_EQ(before.size(), 6u) << "Explain shows no IK numbers for the foot";
 
-    // Drag the Y arrow up 80 pixels; halfway the numbers have already moved.
+    // Drag the Y arrow up 80 pixels of an 800-pixel view (the 3D view is shorter above the
+    // timeline: the same lift is fewer pixels); halfway the numbers have already moved.
+    const float step = 10.0f * float(test::kRigViewHeight) / float(kH);
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
@@ -84,9 +87,9 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     s.move(grab);
     test::xdotool("mousedown 1");
     s.app.wait_frames();
-    for (int i = 1; i <= 4; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
+    for (int i = 1; i <= 4; ++i) s.move(grab - glm::vec2(0.0f, std::round(step * i)));
     const std::vector<float> during = s.hook("teach-ik");
-    for (int i = 5; i <= 8; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
+    for (int i = 5; i <= 8; ++i) s.move(grab - glm::vec2(0.0f, std::round(step * i)));
     test::xdotool("mouseup 1");
     s.app.wait_frames();
     const std::vector<float> after = s.hook("teach-ik");
