@@ -102,10 +102,15 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     EXPECT_EQ(after[2], 1.0f);  // X below C: no stretch
     EXPECT_GT(std::fabs(after[4] - before[4]) + std::fabs(after[5] - before[5]), 1e-3f);
 
+    // The Explain panel (at 318, 28) covers the raised knee in the shorter 3D view: collapsed
+    // by its title bar's arrow for the picture, opened again after it.
+    const glm::vec2 collapse_arrow(329.0f, 37.0f);
+    s.click(collapse_arrow);
     s.move({kW - 40.0f, kH - 60.0f});  // off the handles and the windows for the picture
     s.press("F12");
     const auto shot = nth_screenshot(s.app, 1);
     ASSERT_TRUE(shot.has_value());
+    s.click(collapse_arrow);
     s.press("ctrl+s");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved " + project_path).has_value());
     const std::string saved = test::read_file(project_path);
