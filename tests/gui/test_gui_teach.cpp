@@ -19,6 +19,7 @@
 #include "support/png_image.h"
 #include "support/test_support.h"
 
+#include <cmath>
 #include <filesystem>
 
 using namespace rs;
@@ -76,7 +77,9 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     const std::vector<float> before = s.hook("teach-ik");
     ASSERT_EQ(before.size(), 6u) << "Explain shows no IK numbers for the foot";
 
-    // Drag the Y arrow up 80 pixels; halfway the numbers have already moved.
+    // Drag the Y arrow up 80 pixels of an 800-pixel view (the 3D view is shorter above the
+    // timeline: the same lift is fewer pixels); halfway the numbers have already moved.
+    const float step = 10.0f * float(test::kRigViewHeight) / float(kH);
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
@@ -84,9 +87,9 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     s.move(grab);
     test::xdotool("mousedown 1");
     s.app.wait_frames();
-    for (int i = 1; i <= 4; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
+    for (int i = 1; i <= 4; ++i) s.move(grab - glm::vec2(0.0f, std::round(step * i)));
     const std::vector<float> during = s.hook("teach-ik");
-    for (int i = 5; i <= 8; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
+    for (int i = 5; i <= 8; ++i) s.move(grab - glm::vec2(0.0f, std::round(step * i)));
     test::xdotool("mouseup 1");
     s.app.wait_frames();
     const std::vector<float> after = s.hook("teach-ik");
@@ -99,10 +102,15 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     EXPECT_EQ(after[2], 1.0f);  // X below C: no stretch
     EXPECT_GT(std::fabs(after[4] - before[4]) + std::fabs(after[5] - before[5]), 1e-3f);
 
+    // The Explain panel (at 318, 28) covers the raised knee in the shorter 3D view: collapsed
+    // by its title bar's arrow for the picture, opened again after it.
+    const glm::vec2 collapse_arrow(329.0f, 37.0f);
+    s.click(collapse_arrow);
     s.move({kW - 40.0f, kH - 60.0f});  // off the handles and the windows for the picture
     s.press("F12");
     const auto shot = nth_screenshot(s.app, 1);
     ASSERT_TRUE(shot.has_value());
+    s.click(collapse_arrow);
     s.press("ctrl+s");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved " + project_path).has_value());
     const std::string saved = test::read_file(project_path);
@@ -178,8 +186,8 @@ TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     const test::PngImage png = test::load_png(*shot);
     ASSERT_EQ(png.w, kW);
     for (const glm::vec3& p : {ik.mid, ik.end_position}) {
-        const glm::vec2 at(camera.project(p, kW, kH));
+        const glm::vec2 at(camera.project(p, kW, test::kRigViewHeight));
         EXPECT_GT(pixels_of(png, at, 12, kTeachBoneColor), 8) << "no overlay near " << at.x << ", " << at.y;
     }
-    EXPECT_GT(pixels_of(png, glm::vec2(camera.project(ik.pole, kW, kH)), 12, kTeachPoleColor), 4) << "no pole mark";
+    EXPECT_GT(pixels_of(png, glm::vec2(camera.project(ik.pole, kW, test::kRigViewHeight)), 12, kTeachPoleColor), 4) << "no pole mark";
 }
