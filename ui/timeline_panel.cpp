@@ -111,6 +111,11 @@ void draw_transport_row(Document& doc, TimelineView& view) {
     ImGui::SameLine();
     if (ImGui::Button("Key (S)")) doc.key_selected();
     test_hook_item("button:SetKey");
+    if (ImGui::BeginPopupContextItem()) {  // right click: the whole rig at once (Maya's "Key all")
+        if (ImGui::MenuItem("Key every control")) doc.key_all();
+        test_hook_item("menu:KeyAll");
+        ImGui::EndPopup();
+    }
     ImGui::SameLine();
     if (ImGui::Button("Delete key")) doc.delete_keys_here();
     ImGui::SameLine();

@@ -3,9 +3,11 @@
 // the translate manipulator lifts the foot and S keys it there. Play (looping): every frame
 // drawn has the foot on the smooth curve between the keys, which passes the midpoint of the
 // rise at frame 12.5, with frames drawn on both sides of it. Ctrl+Z takes the frame-24 key away; the saved project keeps the
-// frame-1 key only. An F12 screenshot shows the key ticks on the ruler.
+// frame-1 key only. An F12 screenshot shows the key ticks on the ruler. Right click Key (S) >
+// Key every control keys the whole rig on frame 1.
 #include "core/project/project.h"
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
 #include "support/gui_session.h"
 #include "support/png_image.h"
 #include "support/test_support.h"
@@ -128,6 +130,19 @@ TEST(GuiAnim, KeyTheFootPlayThroughTheMidpointAndUndoTheKey) {
     s.press("ctrl+z");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Undo (keys)").has_value());
     EXPECT_EQ(s.hook("keys"), (std::vector<float>{1.0f}));
+
+    // Right click Key (S) > Key every control, on frame 1: the whole rig keyed there.
+    s.click({ruler[0], ruler[1]});
+    const std::vector<float> key_button = s.hook("button:SetKey");
+    ASSERT_EQ(key_button.size(), 2u);
+    s.move({key_button[0], key_button[1]});
+    test::xdotool("mousedown 3");
+    s.app.wait_frames();
+    test::xdotool("mouseup 3");
+    s.app.wait_frames();
+    ASSERT_TRUE(s.click_hook("menu:KeyAll"));
+    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Keyed every control at frame 1").has_value());
+    s.move({640.0f, 60.0f});
     s.press("ctrl+s");
     s.press("Return");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Saved " + dir + "/hero.rig.json").has_value());
@@ -137,4 +152,9 @@ TEST(GuiAnim, KeyTheFootPlayThroughTheMidpointAndUndoTheKey) {
     const ControlAnim& foot = project.clips[0].controls.at("L_legIk_ctrl");
     ASSERT_EQ(foot.channels[1].keys.size(), 1u);
     EXPECT_EQ(foot.channels[1].keys[0].frame, 1.0f);
+    // Every control of the rig has its keys, all on frame 1.
+    Scene scene = open_scene(dir + "/hero.rig.json");
+    const Rig rig = build_scene_rig(scene).result.rig;
+    EXPECT_EQ(project.clips[0].controls.size(), rig.controls.size());
+    EXPECT_EQ(keyed_frames(project.clips[0]), (std::vector<float>{1.0f}));
 }
