@@ -2,8 +2,9 @@
 // headless) reads `rigstudio export ... --out OUT.fbx` and must see one armature with every
 // exported joint, every vertex weighted, and the skinned positions of the pose equal to
 // RigStudio's own skinning within 1e-4 of the character's height: on both bundled samples
-// posed, on a project's saved poses as takes, on a keyed clip played frame by frame, and on
-// every shared character (one Blender run over all of them). Also: bad output paths give one line naming the file and leave nothing.
+// posed, on a project's saved poses as takes, on a keyed clip played frame by frame (as an FBX
+// take and, through Blender's glTF importer, as a glTF animation), and on every shared
+// character (one Blender run over all of them). Also: bad output paths give one line naming the file and leave nothing.
 #include "core/anim/sample_clip.h"
 #include "core/pose/named_pose.h"
 #include "core/pose/pose_file.h"
@@ -158,24 +159,27 @@ TEST(CliFbx, SavedPosesTravelAsTakesBlenderPlays) {
     expect_blender_sees(e, blender.files[0]);
 }
 
-TEST(CliFbx, AKeyedClipIsATakeBlenderPlaysFrameByFrame) {
-    const std::string dir = test::temp_dir();
-    const std::string built = dir + "/b.rig.json", project = dir + "/k.rig.json", out = dir + "/k.fbx";
+namespace {
+
+// A project whose clip "step" (24 fps, frames 1 to 24, smooth) steps the left foot up and down
+// again under an arm raised over the whole clip; empty when a command failed.
+std::string keyed_step_project(const std::string& dir) {
+    const std::string built = dir + "/b.rig.json", project = dir + "/k.rig.json";
     auto r = test::run_rigstudio("build " + q(bundled_sample("biped")) + " --save " + q(built));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    // A step of the left foot that lands again, under an arm raised over the whole clip.
+    EXPECT_EQ(r.exit_code, 0) << r.err;
     test::write_file(dir + "/rest.json", R"({"controls": {"L_legIk_ctrl": {}, "R_shoulderFk_ctrl": {}}})");
     test::write_file(dir + "/step.json", R"({"controls": {"L_legIk_ctrl": {"translate": [0, 0.2, 0.15], "attributes": {"footRoll": 20}}}})");
     test::write_file(dir + "/raise.json", R"({"controls": {"L_legIk_ctrl": {}, "R_shoulderFk_ctrl": {"rotate": [0, 0, -70]}}})");
     r = test::run_rigstudio("key " + q(built) + " --clip step --frame 1 --pose " + q(dir + "/rest.json") + " --frame 12 --pose " +
                             q(dir + "/step.json") + " --frame 24 --pose " + q(dir + "/raise.json") + " --interpolation smooth --out " +
                             q(project));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    r = test::run_rigstudio("export " + q(project) + " --clips all --out " + q(out));
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("1 clip baked as animations"), std::string::npos) << r.out;
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? project : "";
+}
 
-    // RigStudio's own positions: the clip sampled over the project's pose, evaluated, skinned.
+// The exported clip as Blender plays it, frame by frame, against RigStudio's own skinning of the
+// clip: `take_first` is the Blender frame showing the clip's first frame.
+void expect_blender_plays_the_step(const std::string& project, const std::string& out, int take_first, const char* what) {
     const Scene scene = open_scene(project);
     const Rig rig = build_scene_rig(scene).result.rig;
     ASSERT_EQ(scene.project.clips.size(), 1u);
@@ -195,9 +199,9 @@ TEST(CliFbx, AKeyedClipIsATakeBlenderPlaysFrameByFrame) {
     ASSERT_EQ(b.takes.size(), 1u);
     ASSERT_TRUE(b.takes.count("step"));
     const test::BlenderTake& take = b.takes.at("step");
-    // Blender's timeline shows the take on RigStudio's frames, at the clip's rate.
-    EXPECT_EQ(take.first, 1);
-    EXPECT_EQ(take.last, 24);
+    // Blender's timeline shows the clip's 24 frames at the clip's rate.
+    EXPECT_EQ(take.first, take_first);
+    EXPECT_EQ(take.last, take_first + 23);
     EXPECT_DOUBLE_EQ(take.fps, 24.0);
     ASSERT_EQ(take.frames.size(), 24u);
     float worst = 0.0f, moved = 0.0f;
@@ -205,15 +209,38 @@ TEST(CliFbx, AKeyedClipIsATakeBlenderPlaysFrameByFrame) {
     for (int f : {1, 6, 12, 18, 24}) {
         SCOPED_TRACE("frame " + std::to_string(f));
         const std::vector<glm::vec3> ours = skinned(rig, sample_clip(rig, clip, float(f), base), weights, rest);
-        const std::vector<glm::vec3>& theirs = take.frames[size_t(f - take.first)];
+        const std::vector<glm::vec3>& theirs = take.frames[size_t(f - clip.start)];
         ASSERT_EQ(theirs.size(), ours.size());
         worst = std::max(worst, max_distance(theirs, ours) / height);
         moved = std::max(moved, max_distance(ours, first) / height);
     }
     EXPECT_GT(moved, 0.05f);  // the clip moves the body, so a take played wrong shows
     EXPECT_LT(worst, 1e-4f);
-    std::printf("fbx take in blender: 24 frames at 24 fps, vertices move %.2g of the height, frames 1 6 12 18 24 within %.2g\n",
+    std::printf("%s in blender: 24 frames at 24 fps, vertices move %.2g of the height, frames 1 6 12 18 24 within %.2g\n", what,
                 double(moved), double(worst));
+}
+
+}  // namespace
+
+TEST(CliFbx, AKeyedClipIsATakeBlenderPlaysFrameByFrame) {
+    const std::string dir = test::temp_dir();
+    const std::string project = keyed_step_project(dir), out = dir + "/k.fbx";
+    ASSERT_FALSE(project.empty());
+    const auto r = test::run_rigstudio("export " + q(project) + " --clips all --out " + q(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 clip baked as animations"), std::string::npos) << r.out;
+    expect_blender_plays_the_step(project, out, 1, "fbx take");  // on RigStudio's frame numbers
+}
+
+// The glTF animation in Blender's glTF importer (issue #15: "so Blender ... plays it"), with the
+// clip's keys kept where one control drives a joint and baked elsewhere.
+TEST(CliFbx, AKeyedClipInTheGlbIsAnActionBlenderPlaysFrameByFrame) {
+    const std::string dir = test::temp_dir();
+    const std::string project = keyed_step_project(dir), out = dir + "/k.glb";
+    ASSERT_FALSE(project.empty());
+    const auto r = test::run_rigstudio("export " + q(project) + " --clips all --out " + q(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_blender_plays_the_step(project, out, 0, "glb animation");  // glTF time 0 is Blender's frame 0
 }
 
 TEST(CliFbx, EverySharedCharacterImportsInBlenderAsInRigStudio) {

@@ -1,5 +1,7 @@
 # Imports FBX files into Blender, as a user would (File > Import > FBX, default options), and
-# writes what Blender made of each as JSON, for the FBX export tests (tests/e2e/test_cli_fbx.cpp):
+# writes what Blender made of each as JSON, for the FBX export tests (tests/e2e/test_cli_fbx.cpp);
+# a .glb or .gltf goes through File > Import > glTF 2.0 instead (its animations as actions named
+# "ANIMATION_ARMATURE", reported as takes named ANIMATION, their first frame Blender's frame 0):
 #   blender -b --factory-startup --python tools/blender/fbx_check.py -- IN.fbx OUT.json [IN2.fbx OUT2.json ...]
 # Per file: "armatures" (how many), "bones" (the first armature's bone names), "meshes", and for
 # the skinned mesh "groups" (per vertex, how many vertex groups weigh it above 0), "positions"
@@ -15,6 +17,11 @@ import json
 import sys
 
 import bpy
+import numpy
+
+# Debian 12's Blender 3.4 glTF importer still uses numpy.bool, which numpy 1.24 removed.
+if not hasattr(numpy, "bool"):
+    numpy.bool = bool
 
 
 def evaluated_positions(obj):
@@ -39,7 +46,11 @@ def keyed_range(action):
 
 def check(path):
     bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.import_scene.fbx(filepath=path)
+    gltf = path.lower().endswith((".glb", ".gltf"))
+    if gltf:
+        bpy.ops.import_scene.gltf(filepath=path)
+    else:
+        bpy.ops.import_scene.fbx(filepath=path)
     scene = bpy.context.scene
     armatures = [o for o in scene.objects if o.type == 'ARMATURE']
     meshes = [o for o in scene.objects if o.type == 'MESH']
@@ -75,7 +86,9 @@ def check(path):
     arm = armatures[0]
     if arm.animation_data:
         for action in bpy.data.actions:
-            if not action.name.startswith(arm.name + "|"):
+            if gltf and not action.name.endswith("_" + arm.name):
+                continue
+            if not gltf and not action.name.startswith(arm.name + "|"):
                 continue
             arm.animation_data.action = action
             first, last = keyed_range(action)
@@ -83,7 +96,7 @@ def check(path):
             for f in range(first, last + 1):
                 scene.frame_set(f)
                 frames.append(evaluated_positions(body))
-            take = action.name.split("|")[1]
+            take = action.name[: -len(arm.name) - 1] if gltf else action.name.split("|")[1]
             result["clips"][take] = frames[0]
             result["takes"][take] = {"first": first, "last": last, "fps": scene.render.fps / scene.render.fps_base, "frames": frames}
     return result
