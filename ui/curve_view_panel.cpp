@@ -16,6 +16,7 @@ namespace rs {
 namespace {
 
 int g_requested_channel = -1;  // request_curve's channel, taken by the next draw
+bool g_hovered = false;        // the mouse was over the view at its last draw
 
 const AnimCurve* shown_curve(const Document& doc, int control, int channel) {
     if (!doc.rig() || !doc.clip() || control < 0 || control >= int(doc.rig()->controls.size()) || channel < 0 ||
@@ -163,7 +164,10 @@ void channel_combo(const Document& doc, CurveView& view) {
 
 void request_curve(int channel) { g_requested_channel = channel; }
 
+bool curve_view_hovered() { return g_hovered; }
+
 void draw_curve_view(Document& doc, CurveView& view) {
+    g_hovered = false;
     if (g_requested_channel >= 0) {
         view.open = true, view.channel = g_requested_channel, view.control = doc.active_control();
         view.framed = false, view.selected_key = -1;
@@ -186,6 +190,7 @@ void draw_curve_view(Document& doc, CurveView& view) {
         ImGui::End();
         return;
     }
+    g_hovered = ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows);
     const AnimCurve* curve = shown_curve(doc, view.control, view.channel);
     if (view.control < 0) {
         ImGui::TextDisabled("Select a keyed control to see its curves.");

@@ -30,4 +30,7 @@ void draw_curve_view(Document& doc, CurveView& view);
 // active control at the next draw_curve_view (the channel box has no CurveView to hand).
 void request_curve(int channel);
 
+// The mouse is over the curve view: its F frames the curve, not the 3D view.
+bool curve_view_hovered();
+
 }  // namespace rs

@@ -2,6 +2,7 @@
 
 #include "ui/control_looks.h"
 #include "ui/control_picking.h"
+#include "ui/curve_view_panel.h"
 #include "ui/fit_panel.h"
 #include "ui/timeline_panel.h"
 #include "ui/widget_picking.h"
@@ -210,7 +211,7 @@ void ViewportInput::handle_keys(Document& doc, ViewState& view) {
         if (pressed(GLFW_KEY_Q)) view.request_quit = true;
         return;
     }
-    if (pressed(GLFW_KEY_F)) view.frame_selected(doc);
+    if (pressed(GLFW_KEY_F) && !curve_view_hovered()) view.frame_selected(doc);
     if (pressed(GLFW_KEY_A) || pressed(GLFW_KEY_HOME)) view.frame_all(doc);
     if (pressed(GLFW_KEY_1) || pressed(GLFW_KEY_KP_1)) view.set_view(View::Front, doc);
     if (pressed(GLFW_KEY_3) || pressed(GLFW_KEY_KP_3)) view.set_view(View::Side, doc);

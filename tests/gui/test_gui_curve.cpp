@@ -127,6 +127,17 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
     ASSERT_EQ(framed.size(), 4u);
     EXPECT_NEAR(framed[3], dots[3], 0.01f);
     EXPECT_NEAR(s.hook("curve-scale")[0], per_px * expected / keyed, 1e-3f * per_px);
+    // F over the curve view frames the curve (already framed: it stays) and leaves the 3D
+    // view's camera alone: the foot's manipulator stays where it is on screen.
+    const std::vector<float> before_f = s.hook("manipulator translate");
+    s.move({framed[2] - 40.0f, framed[3] + 30.0f});
+    s.press("f");
+    s.app.wait_frames();
+    const std::vector<float> after_f = s.hook("manipulator translate");
+    ASSERT_EQ(after_f.size(), 8u);
+    EXPECT_NEAR(after_f[6], before_f[6], 0.5f);
+    EXPECT_NEAR(after_f[7], before_f[7], 0.5f);
+    EXPECT_NEAR(s.hook("curve-keys")[3], framed[3], 0.01f);
     s.move({kWindowW - 60.0f, 60.0f});
     s.press("F12");
     const auto shot = s.app.seen_or_wait("rigstudio: screenshot ");
