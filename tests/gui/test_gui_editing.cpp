@@ -111,7 +111,8 @@ TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
     const Rig rig = build_scene_rig(scene).result.rig;
     ASSERT_EQ(project.pose.controls.count("L_armSettings_ctrl"), 1u);
     EXPECT_EQ(project.pose.controls.at("L_armSettings_ctrl").attributes.at("ikFk"), 100.0f);  // now IK
-    // The arm's IK control went 120 px' worth straight down in the front view: no Z at all.
+    // The arm's IK control went 120 px' worth straight down in the front view (in rig mode the
+    // 3D view ends above the timeline: test::kRigViewHeight): no Z at all.
     NamedPose switched_only = project.pose;
     switched_only.controls.erase("L_armIk_ctrl");
     RigState rest, posed;
@@ -121,7 +122,7 @@ TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
     evaluate(rig, resolve_pose(rig, project.pose, "saved"), posed);
     const glm::vec3 start = control_at(rig, rest, "L_armIk_ctrl");
     const glm::vec3 moved = control_at(rig, posed, "L_armIk_ctrl") - start;
-    const float down = 120.0f * front_camera(scene).pixel_size_at(start, kH);
+    const float down = 120.0f * front_camera(scene).pixel_size_at(start, test::kRigViewHeight);
     EXPECT_NEAR(-moved.y, down, 0.01f * down);
     EXPECT_LT(std::fabs(moved.z), 1e-4f * down);
     EXPECT_LT(std::fabs(moved.x), 0.01f * down);
