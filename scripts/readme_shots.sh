@@ -161,7 +161,7 @@ app_export() {  # the left foot up 0.1, that pose saved to the library, File > E
   hook button:Export >/dev/null
   shot app_export
 }
-app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the ruler clicked at frame 12
+foot_keyed_on_frame_1() {  # the biped rigged, its left foot's IK control picked and keyed with S on frame 1
   start_app assets/samples/biped.glb
   build_rig
   click_hook picker:L_legIk_ctrl
@@ -169,6 +169,9 @@ app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the rule
   move 640 40
   press s
   wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+}
+app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the ruler clicked at frame 12
+  foot_keyed_on_frame_1
   local x0 y x1
   read -r x0 y x1 <<<"$(hook timeline)"
   click "$x1" "$y"
@@ -184,13 +187,7 @@ app_anim() {  # the left foot keyed on frame 1 and, raised 0.15, on 24; the rule
   shot app_anim
 }
 app_clips() {  # the foot keyed on frame 1; the clip combo: "clip" renamed "walk", duplicated, renaming the copy "walk" refused
-  start_app assets/samples/biped.glb
-  build_rig
-  click_hook picker:L_legIk_ctrl
-  wait_for "rigstudio: selected L_legIk_ctrl"
-  move 640 40
-  press s
-  wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+  foot_keyed_on_frame_1
   click_hook combo:Clip
   click_hook field:ClipName
   type_text walk
@@ -205,13 +202,7 @@ app_clips() {  # the foot keyed on frame 1; the clip combo: "clip" renamed "walk
   shot app_clips
 }
 app_curve() {  # the left foot smooth-keyed at rest on 1 and 24 and raised 0.15 on 12; Translate Y's curve, its frame-12 dot dragged up 40 px; Rows expanded
-  start_app assets/samples/biped.glb
-  build_rig
-  click_hook picker:L_legIk_ctrl
-  wait_for "rigstudio: selected L_legIk_ctrl"
-  move 640 40
-  press s
-  wait_for "rigstudio: Keyed 1 control(s) at frame 1"
+  foot_keyed_on_frame_1
   local x0 y x1
   read -r x0 y x1 <<<"$(hook timeline)"
   click "$x1" "$y"

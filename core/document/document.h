@@ -290,7 +290,8 @@ private:
     KeyState key_start();  // the state before a key edit (closing an open pose edit first)
     void key_edit(const KeyState& before, const std::string& what);  // one undo step, reported
     void note_rig_step(bool key);
-    void restore_key_state(KeyState&& state);  // undo or redo of a key edit; the current clip kept valid
+    void restore_key_state(KeyState&& state);
+    void sample_current_clip(float frame, RigPose& pose) const;  // keyed controls from the current clip  // undo or redo of a key edit; the current clip kept valid
     void auto_key_edit(const RigPose& start);  // keys the controls changed since `start` (auto-key)  // a new rig-mode undo step: clears both redos
     std::vector<std::string> selected_control_names() const;
     Clip* edit_clip();             // the current clip, made when there is none

@@ -151,19 +151,25 @@ bool Document::set_clip_fps(int fps) {
     return true;
 }
 
+// The current clip sampled at `frame` into `pose`: keyed controls take their curves, the others
+// keep their values.
+void Document::sample_current_clip(float frame, RigPose& pose) const {
+    if (rig_ && clip()) sample_bound_clip(bind_clip(*rig_, *clip()), frame, pose);
+}
+
 void Document::set_frame(float frame) {
     if (!std::isfinite(frame)) return;
     end_pose_edit();
     anim_.frame = frame;
     if (!rig_ || !clip()) return;
-    sample_bound_clip(bind_clip(*rig_, *clip()), frame, pose_);
+    sample_current_clip(frame, pose_);
     pose_changed(true);
 }
 
 std::vector<glm::mat4> Document::skin_matrices_at(float frame) const {
     if (!rig_) return {};
     RigPose pose = pose_;
-    if (clip()) sample_bound_clip(bind_clip(*rig_, *clip()), frame, pose);
+    sample_current_clip(frame, pose);
     RigState state;
     state.resize(*rig_);
     evaluate(*rig_, pose, state, teach_.options());
@@ -235,7 +241,7 @@ void Document::paste_keys(bool mirrored) {
     if (!rig_ || anim_.clipboard.empty()) return;
     const KeyState before = key_start();
     rs::paste_keys(*rig_, *edit_clip(), anim_.clipboard, anim_.frame, mirrored);
-    sample_bound_clip(bind_clip(*rig_, *clip()), anim_.frame, pose_);
+    sample_current_clip(anim_.frame, pose_);
     pose_changed();
     key_edit(before, mirrored ? "Pasted the keys mirrored" : "Pasted the keys");
 }
@@ -315,7 +321,7 @@ bool Document::set_key(int control, int channel, float old_frame, float new_fram
     const bool live = anim_.drag_start.has_value();
     const KeyState before = live ? KeyState{} : key_start();
     edit_clip()->controls[name].channels[channel] = std::move(curve);
-    sample_bound_clip(bind_clip(*rig_, *clip()), anim_.frame, pose_);
+    sample_current_clip(anim_.frame, pose_);
     pose_changed();  // also the ghosts' revision
     char what[160];
     std::snprintf(what, sizeof what, "Key %s.%s at frame %d: %.4g", name.c_str(), channel_name(channel),

@@ -193,7 +193,9 @@ TEST(DocumentFit, TheLeastSureWidgetsComeFromTheFit) {
         const Widget& w = d->widgets().widgets[least[i].first];
         EXPECT_NE(w.def.side, Side::Right) << w.def.name;
         EXPECT_EQ(least[i].second, d->scene().fit.confidence.at(w.def.name));
-        if (i) EXPECT_LE(least[i - 1].second, least[i].second);
+        if (i) {
+            EXPECT_LE(least[i - 1].second, least[i].second);
+        }
     }
     // A low-confidence widget the user drags is no longer marked: the user placed it.
     const std::vector<int> low = low_confidence_widgets(*d);

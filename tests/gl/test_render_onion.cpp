@@ -139,25 +139,8 @@ TEST(RenderOnion, WithDualQuaternionSkinningTheGhostsAreDrawnWhereTheLinearOnesA
 TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GL tests run under Xvfb (scripts/test.sh starts it)";
     Document doc;
-    ASSERT_TRUE(doc.open(bundled_sample("biped"))) << doc.status();
-    ASSERT_TRUE(doc.build_rig());
-    for (int i = 0; i < 6000 && doc.weights_job(); ++i) {
-        doc.poll_weights();
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ASSERT_TRUE(doc.weights().has_value()) << doc.status();
+    ASSERT_NO_FATAL_FAILURE(key_foot_out(doc));
     const Rig& rig = *doc.rig();
-    const int foot = rig.find_control("L_legIk_ctrl");
-    ASSERT_GE(foot, 0);
-    doc.set_key_interpolation(Interpolation::Linear);
-    doc.select_control(foot);
-    doc.set_frame(1.0f);
-    doc.key_selected();
-    doc.set_frame(21.0f);
-    RigPose p = doc.pose();
-    p.channels[foot].translate = glm::vec3(0.2f * rig.height, 0.0f, 0.0f);  // out to the left (+x)
-    doc.set_pose(p, "foot out");
-    doc.key_selected();
 
     Camera camera;
     camera.set_view(View::Front);

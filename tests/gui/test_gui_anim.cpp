@@ -43,12 +43,8 @@ TEST(GuiAnim, KeyTheFootPlayThroughTheMidpointAndUndoTheKey) {
     fs::copy_file(bundled_sample("biped"), mesh);
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
-    s.press("b");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
-    const std::vector<float> button = s.hook("picker:L_legIk_ctrl");
-    ASSERT_EQ(button.size(), 2u);
-    s.click({button[0], button[1]});
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(s.build_rig());
+    ASSERT_TRUE(s.pick("L_legIk_ctrl"));
 
     // S on frame 1.
     s.move({640.0f, 60.0f});

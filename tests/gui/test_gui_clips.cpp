@@ -55,10 +55,8 @@ TEST(GuiClips, RenameDuplicateRefuseDeleteAndUndoInTheClipMenu) {
     fs::copy_file(bundled_sample("biped"), mesh);
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
-    s.press("b");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
-    ASSERT_TRUE(s.click_hook("picker:L_legIk_ctrl"));
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(s.build_rig());
+    ASSERT_TRUE(s.pick("L_legIk_ctrl"));
     key_foot(s, 1);  // makes the clip "clip"
 
     ASSERT_TRUE(s.click_hook("combo:Clip")) << "no clip combo on the timeline";
@@ -117,8 +115,7 @@ TEST(GuiClips, ExportWritesOnlyTheTickedClips) {
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
     s.press("b");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
-    ASSERT_TRUE(s.click_hook("picker:L_legIk_ctrl"));
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(s.pick("L_legIk_ctrl"));
     key_foot(s, 1);  // the clip "clip"
     ASSERT_TRUE(s.click_hook("combo:Clip"));
     clip_menu(s, "idle", "button:NewClip");

@@ -26,12 +26,8 @@ constexpr float kRightPanel = 300.0f, kWindowW = 1280.0f;
 // A rigged biped copied to `dir`, the left foot's IK control selected.
 void rig_and_pick_foot(test::GuiSession& s) {
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
-    s.press("b");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
-    const std::vector<float> button = s.hook("picker:L_legIk_ctrl");
-    ASSERT_EQ(button.size(), 2u);
-    s.click({button[0], button[1]});
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(s.build_rig());
+    ASSERT_TRUE(s.pick("L_legIk_ctrl"));
 }
 
 // Presses and drags the left button from `a` to `b` in `steps` moves.

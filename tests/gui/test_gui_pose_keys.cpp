@@ -20,10 +20,8 @@ TEST(GuiPoseKeys, ApplyAsKeyThenSwitchAndKeyTheLeg) {
     fs::copy_file(bundled_sample("biped"), mesh);
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
-    s.press("b");
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Built the rig").has_value());
-    ASSERT_TRUE(s.click_hook("picker:L_legIk_ctrl"));
-    ASSERT_TRUE(s.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(s.build_rig());
+    ASSERT_TRUE(s.pick("L_legIk_ctrl"));
     ASSERT_TRUE(s.click_hook("field:TranslateY", "ctrl"));
     test::xdotool("type --delay 50 0.1");
     s.app.wait_frames();

@@ -63,6 +63,15 @@ bool GuiSession::click_hook(const std::string& key, const std::string& modifier)
     return true;
 }
 
+bool GuiSession::build_rig() {
+    press("b");
+    return app.seen_or_wait("rigstudio: Built the rig").has_value();
+}
+
+bool GuiSession::pick(const std::string& control) {
+    return click_hook("picker:" + control) && app.seen_or_wait("rigstudio: selected " + control).has_value();
+}
+
 void GuiSession::quit() {
     // With unsaved changes the app asks first (it may take a while to answer after a long
     // command); Ctrl+Q again quits without saving.

@@ -26,6 +26,8 @@ public:
     void click(glm::vec2 p, const std::string& modifier = "");
     bool click_hook(const std::string& key, const std::string& modifier = "");  // false if never reported
     std::vector<float> hook(const std::string& key);  // the latest report's numbers
+    bool build_rig();                                  // B, then waits for "Built the rig"
+    bool pick(const std::string& control);             // its picker button, then waits for "selected CONTROL"
     void quit();  // Ctrl+Q; expects exit status 0
 
     AppProcess app;
