@@ -127,13 +127,17 @@ struct StepRunner {
     void operator()(const TwoBoneIkStep& st) const {
         const TwoBoneIkInput in = two_bone_ik_input(rig, pose, s, st, options);
         const TwoBoneIkOutput out = solve_two_bone_ik(in);
-        // Frames: X along each bone, Y towards the fold (away from the pole side).
-        const glm::vec3 line = out.end - in.root;
-        const float len2 = std::max(glm::dot(line, line), 1e-20f);
-        glm::vec3 bend = out.mid - (in.root + line * (glm::dot(out.mid - in.root, line) / len2));
-        if (glm::dot(bend, bend) < 1e-12f * len2) bend = in.pole - in.root;  // straight: the pole decides
-        s.world[st.upper] = aim_frame(in.root, out.mid - in.root, -bend, st.sign);
-        s.world[st.lower] = aim_frame(out.mid, out.end - out.mid, -bend, st.sign);
+        // Frames: X along each bone, Y towards the fold: for the upper bone the side the end
+        // lies on, for the lower the side the root lies on. (The mid's offset from the
+        // root-end line, projected off each bone, flips sign once the angle at the root or
+        // at the end passes 90 deg, which twisted a deeply folded thigh by 180 deg.)
+        const glm::vec3 upper = out.mid - in.root, lower = out.end - out.mid;
+        const glm::vec3 across = glm::cross(upper, lower);  // the fold plane's normal
+        const float len2 = std::max(glm::dot(upper, upper) * glm::dot(lower, lower), 1e-30f);
+        glm::vec3 upper_fold = lower, lower_fold = -upper;
+        if (glm::dot(across, across) < 1e-12f * len2) upper_fold = lower_fold = in.root - in.pole;  // straight: away from the pole
+        s.world[st.upper] = aim_frame(in.root, upper, upper_fold, st.sign);
+        s.world[st.lower] = aim_frame(out.mid, lower, lower_fold, st.sign);
         glm::mat4 end = s.world[st.target] * st.end_offset;
         end[3] = glm::vec4(out.end, 1.0f);
         s.world[st.end] = end;

@@ -94,26 +94,37 @@ struct Orienter {
         return false;
     }
 
-    glm::vec3 pole_side(int j, bool mirrored, const glm::vec3& x) const {
+    // Y of a limb joint: towards the fold, perpendicular to its bone x. The upper joint of the
+    // triple a-m-e folds towards the side its lower bone runs to, the mid joint towards the
+    // side of a; the IK solver's frames (evaluate.cpp) use the same rule. (Projecting the
+    // mid's offset from the line a-e instead flips once the angle at a or at e passes 90
+    // degrees.) A straight limb takes the template's bend, else the module's pole direction.
+    glm::vec3 fold_side(int j, bool mirrored, const glm::vec3& x) const {
         int a, m, e;
         if (limb_triple(j, a, m, e)) {
-            const glm::vec3 b = perpendicular(bend_vector(pos(a, mirrored), pos(m, mirrored), pos(e, mirrored)), x);
-            if (b != glm::vec3(0.0f)) return b;
+            const glm::vec3 f = fold_of(j == a, pos(a, mirrored), pos(m, mirrored), pos(e, mirrored), x);
+            if (f != glm::vec3(0.0f)) return f;
             if (defaults) {
                 const int da = defaults->find(def(a).name), dm = defaults->find(def(m).name), de = defaults->find(def(e).name);
                 if (da >= 0 && dm >= 0 && de >= 0) {
                     auto dp = [&](int i) { return mirrored ? kMirror * defaults->widgets[i].position : defaults->widgets[i].position; };
-                    const glm::vec3 db = perpendicular(bend_vector(dp(da), dp(dm), dp(de)), x);
-                    if (db != glm::vec3(0.0f)) {
+                    const glm::vec3 df = fold_of(j == a, dp(da), dp(dm), dp(de), x);
+                    if (df != glm::vec3(0.0f)) {
                         note_straight(m, "the template's bend direction");
-                        return db;
+                        return df;
                     }
                 }
             }
             note_straight(m, "the default bend direction for a " + def(j).type);
         }
         const glm::vec3 hint = perpendicular(find_module_type(def(j).type).traits.pole_direction, x);
-        return hint != glm::vec3(0.0f) ? hint : perpendicular(glm::vec3(0, 1, 0), x);
+        return hint != glm::vec3(0.0f) ? -hint : -perpendicular(glm::vec3(0, 1, 0), x);
+    }
+
+    // The fold side for the upper (a) or mid (m) joint of a-m-e; zero when a-m-e is straight.
+    static glm::vec3 fold_of(bool upper, const glm::vec3& a, const glm::vec3& m, const glm::vec3& e, const glm::vec3& x) {
+        if (bend_vector(a, m, e) == glm::vec3(0.0f)) return glm::vec3(0.0f);
+        return perpendicular(upper ? e - m : a - m, x);
     }
 
     void note_straight(int m, const std::string& what) const {
@@ -129,7 +140,7 @@ struct Orienter {
             return glm::mat3(x, glm::cross(z, x), z);
         }
         if (find_module_type(def(j).type).traits.limb_like && !is_generic_side_joint(def(j).name))
-            return frame_from_xy(x, -pole_side(j, mirrored, x));  // Y towards the fold
+            return frame_from_xy(x, fold_side(j, mirrored, x));
         glm::vec3 y = perpendicular(glm::vec3(0, 0, 1), x);  // generic: Y forward, else up
         if (y == glm::vec3(0.0f)) y = perpendicular(glm::vec3(0, 1, 0), x);
         return frame_from_xy(x, y);

@@ -122,9 +122,20 @@ TEST(RigBuild, JointsAimAtTheirChildAndRightSideIsTheBehaviourMirror) {
 }
 
 TEST(RigBuild, RestPoseGivesTheSkeletonExactlyInIkAndInFk) {
-    for (const char* sample : {"biped", "quadruped"})
+    for (const char* sample : {"biped", "quadruped", "quadruped, stifles above the hips"})
     for (float ikfk : {0.0f, 100.0f}) {
-        Built b = build(sample);
+        Built b = build(std::strchr(sample, ',') ? "quadruped" : sample);
+        if (std::strchr(sample, ',')) {  // a rest leg folded past a right angle at the hip
+            WidgetSet& w = b.scene.project.widgets;
+            for (const char* side : {"L_", "R_"}) {
+                const glm::vec3 hip = w.widgets[w.find(std::string(side) + "hip_wdg")].position;
+                glm::vec3& stifle = w.widgets[w.find(std::string(side) + "stifle_wdg")].position;
+                stifle.y = hip.y + 0.5f * (hip.y - stifle.y);
+            }
+            b.rig = build_scene_rig(b.scene).result.rig;
+            b.pose = rest_pose(b.rig);
+            b.state.resize(b.rig);
+        }
         for (const RigModule& m : b.rig.modules)
             if (m.has_ik()) b.pose.attributes[m.limb.ikfk] = ikfk;  // no pop when switching at rest
         evaluate(b.rig, b.pose, b.state);
@@ -404,4 +415,35 @@ TEST(RigBuild, PickWalkReachesTheRootFromEveryControl) {
             EXPECT_EQ(b.rig.controls[b.rig.find_control("L_index2_ctrl")].pick_parent, b.rig.find_control("L_index1_ctrl"));
         }
     }
+}
+
+// A leg folded until the thigh makes more than a right angle with the hip-to-hock line: each IK
+// bone's Y keeps pointing to the fold (the thigh's towards the lower bone, the lower bone's
+// towards the hip) and the frames never flip 180 degrees about the bone (the plane itself turns fast, by up to
+// 30 degrees a step, as the hock nears the hip).
+TEST(RigBuild, IkFramesKeepToTheFoldPastARightAngle) {
+    Built b = build("quadruped");
+    const LimbRoles& r = b.rig.modules[module_index(b.rig, "L_hindLeg")].limb;
+    const int hip = b.rig.deform_nodes[b.rig.skeleton.find("L_hip_jnt")];
+    const int stifle = b.rig.deform_nodes[b.rig.skeleton.find("L_stifle_jnt")];
+    float widest = 0.0f;
+    glm::vec3 last_z[2] = {glm::vec3(b.rig.nodes[hip].rest[2]), glm::vec3(b.rig.nodes[stifle].rest[2])};
+    for (int step = 0; step <= 40; ++step) {
+        b.pose.channels[r.ik_control].translate = glm::vec3(0.0f, 0.01f * float(step), 0.004f * float(step)) * b.h;
+        evaluate(b.rig, b.pose, b.state);
+        const glm::vec3 h = joint_pos(b, "L_hip_jnt"), s = joint_pos(b, "L_stifle_jnt"), k = joint_pos(b, "L_hock_jnt");
+        widest = std::max(widest, glm::degrees(std::acos(glm::dot(glm::normalize(s - h), glm::normalize(k - h)))));
+        const glm::mat4& fh = b.state.world[hip];
+        const glm::mat4& fs = b.state.world[stifle];
+        EXPECT_GT(glm::dot(glm::vec3(fh[1]), k - s), 0.0f) << "step " << step << ": the thigh's Y points away from the fold";
+        EXPECT_GT(glm::dot(glm::vec3(fs[1]), h - s), 0.0f) << "step " << step << ": the lower bone's Y points away from the fold";
+        int i = 0;
+        for (const glm::mat4* f : {&fh, &fs}) {
+            const glm::vec3 z = glm::vec3((*f)[2]);
+            EXPECT_GT(glm::dot(z, last_z[i]), 0.5f) << "step " << step << ": a frame jumped";
+            last_z[i++] = z;
+        }
+    }
+    std::printf("the thigh's widest angle from the hip-hock line: %.1f deg\n", widest);
+    EXPECT_GT(widest, 95.0f);  // the sweep passes the right angle
 }
