@@ -18,7 +18,7 @@ struct FitParams {
     float pelvis_inset = 0.18f;
     // Quadruped: the stifle and hock heights above the ground, as fractions of the pelvis's
     // (the template's own are 0.61 and 0.26).
-    float stifle_height = 0.75f;
+    float stifle_height = 0.7f;
     float hock_height = 0.4f;
 };
 

@@ -17,6 +17,39 @@ bool first_inside(const InsideMesh& inside, const glm::vec3& a, const glm::vec3&
     return false;
 }
 
+// The middle of the first stretch of skin on the way from a towards b whose x stays at least
+// `min_x`: where a left joint outside the body's side lands when the section's centre is across
+// the mirror plane. Found at 5% steps, its ends refined by bisection so that it moves
+// continuously with the mesh (an .fbx and a .glb of one character agree).
+bool middle_of_first_inside(const InsideMesh& inside, const glm::vec3& a, const glm::vec3& b, float min_x, glm::vec3& out) {
+    const auto in = [&](float f) {
+        const glm::vec3 q = a + f * (b - a);
+        return q.x >= min_x && inside.inside(q);
+    };
+    // The boundary between fraction `out_f` (outside) and `in_f` (inside).
+    const auto edge = [&](float out_f, float in_f) {
+        for (int i = 0; i < 16; ++i) {
+            const float m = 0.5f * (out_f + in_f);
+            (in(m) ? in_f : out_f) = m;
+        }
+        return in_f;
+    };
+    int first = -1, last = -1;
+    for (int k = 1; k <= 20; ++k) {
+        if (in(float(k) / 20.0f)) {
+            if (first < 0) first = k;
+            last = k;
+        } else if (first >= 0) {
+            break;
+        }
+    }
+    if (first < 0) return false;
+    const float enter = edge(float(first - 1) / 20.0f, float(first) / 20.0f);
+    const float leave = last == 20 ? 1.0f : edge(float(last + 1) / 20.0f, float(last) / 20.0f);
+    out = a + 0.5f * (enter + leave) * (b - a);
+    return true;
+}
+
 }  // namespace
 
 int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, float tolerance, float link) {
@@ -46,7 +79,8 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
                 glm::vec3 centre = c.centre;
                 centre[axis] = p[axis];
                 if (w.def.side == Side::Center) centre.x = 0.0f;
-                if (centre.x < min_x || glm::length(centre - p) > reach) continue;
+                if (glm::length(centre - p) > reach) continue;
+                if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
                 const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
                 if (d < best_d && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
             }

@@ -28,10 +28,8 @@ using namespace rs;
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions: folds at a quadruped's lifted hind legs (the Stegosaurus's since its hips are on
-// its legs, no longer both on the spine).
-const std::map<std::string, double> kNotWithinYet = {
-    {"Fox.glb, knees bent", 31}, {"Quaternius_Stegosaurus.glb, knees bent", 60}, {"spot.obj, knees bent", 449}};
+// regressions: folds at a quadruped's lifted hind legs.
+const std::map<std::string, double> kNotWithinYet = {{"Fox.glb, knees bent", 27}, {"spot.obj, knees bent", 384}};
 
 struct TestPose {
     const char* name;
