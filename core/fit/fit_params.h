@@ -20,6 +20,14 @@ struct FitParams {
     // (the template's own are 0.61 and 0.26).
     float stifle_height = 0.7f;
     float hock_height = 0.4f;
+    // A joint pulled back inside the skin (pull_inside.h) moves at most this many of its
+    // bone's lengths.
+    float pull_reach = 5.0f;
+    // ... and a left joint keeps at least this fraction of its distance from the mirror plane.
+    // A guard, not a fit: not in the leave-one-out grid, because the joints' mean distance to
+    // the artist's always prefers less (0.1 of five tried), towards a left and right pair on
+    // one spot, which that score cannot see.
+    float pull_keep_side = 0.5f;
 };
 
 }  // namespace rs

@@ -70,8 +70,8 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         // skull, a scapula outside a narrow chest). No widget jumps further than five times its
         // bone's length (an ear outside a small head into the middle of a long body; a thumb
         // tip comes in by up to four).
-        const float min_x = w.def.side == Side::Left ? 0.5f * p.x : -std::numeric_limits<float>::max();
-        const float reach = parent >= 0 ? 5.0f * glm::length(p - from) : std::numeric_limits<float>::max();
+        const float min_x = w.def.side == Side::Left ? t.params.pull_keep_side * p.x : -std::numeric_limits<float>::max();
+        const float reach = parent >= 0 ? t.params.pull_reach * glm::length(p - from) : std::numeric_limits<float>::max();
         glm::vec3 best(0.0f);
         float best_d = std::numeric_limits<float>::max();
         for (int axis = 0; axis < 3; ++axis)

@@ -11,8 +11,8 @@ namespace rs {
 // For each fitted left or centre joint widget (not pivots, not locked) outside `inside` by more
 // than `tolerance`: the three axis-aligned sections through it are cut, and the widget moves to
 // the centre of the section piece nearest to it (in that piece's plane) whose centre is inside,
-// the nearest such centre of the three within five times the widget's bone length and, for a
-// left widget, at least half its distance from the mirror plane x = 0. A left widget whose
+// the nearest such centre of the three within FitParams::pull_reach of the widget's bone length
+// and, for a left widget, at least pull_keep_side of its distance from the mirror plane x = 0. A left widget whose
 // section centre lies nearer the plane than that stops halfway through the first stretch of
 // skin on its way to the centre (a hip just outside a flank stays by the flank, not down in
 // the leg's column). With none, the widget

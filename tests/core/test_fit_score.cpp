@@ -186,7 +186,7 @@ float score_with(const Character& c, const rs::FitParams& params) {
 struct Tuned {
     const char* name;
     float rs::FitParams::*field;
-    const char* kind;  // the characters it acts on
+    const char* kind;  // the characters it acts on ("": all)
     std::vector<float> grid;
 };
 
@@ -199,6 +199,7 @@ TEST(FitScore, LeaveOneOut) {
         {"pelvis_inset", &rs::FitParams::pelvis_inset, "quadruped", {0.06f, 0.12f, 0.18f, 0.24f, 0.3f}},
         {"stifle_height", &rs::FitParams::stifle_height, "quadruped", {0.65f, 0.7f, 0.75f, 0.8f, 0.85f}},
         {"hock_height", &rs::FitParams::hock_height, "quadruped", {0.3f, 0.35f, 0.4f, 0.45f, 0.5f}},
+        {"pull_reach", &rs::FitParams::pull_reach, "", {3.0f, 4.0f, 5.0f, 6.0f, 8.0f}},
     };
     const size_t n = std::size(kCharacters);
     const rs::FitParams defaults;
@@ -210,7 +211,7 @@ TEST(FitScore, LeaveOneOut) {
             rs::FitParams params = defaults;
             params.*tuned[p].field = v;
             for (size_t c = 0; c < n; ++c)
-                if (std::string(kCharacters[c].kind) == tuned[p].kind) row[c] = score_with(kCharacters[c], params);
+                if (!*tuned[p].kind || std::string(kCharacters[c].kind) == tuned[p].kind) row[c] = score_with(kCharacters[c], params);
             score[p].push_back(row);
         }
     const auto best_value = [&](size_t p, int held_out) {
