@@ -135,7 +135,9 @@ struct StepRunner {
         const glm::vec3 across = glm::cross(upper, lower);  // the fold plane's normal
         const float len2 = std::max(glm::dot(upper, upper) * glm::dot(lower, lower), 1e-30f);
         glm::vec3 upper_fold = lower, lower_fold = -upper;
-        if (glm::dot(across, across) < 1e-12f * len2) upper_fold = lower_fold = in.root - in.pole;  // straight: away from the pole
+        // Straight within 1e-4 rad (float noise would pick the side): away from the pole, the
+        // side the solved triangle folds to as it straightens.
+        if (glm::dot(across, across) < 1e-8f * len2) upper_fold = lower_fold = in.root - in.pole;
         s.world[st.upper] = aim_frame(in.root, upper, upper_fold, st.sign);
         s.world[st.lower] = aim_frame(out.mid, lower, lower_fold, st.sign);
         glm::mat4 end = s.world[st.target] * st.end_offset;
