@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <cmath>
 #include <span>
 #if defined(__SSE2__)
@@ -125,6 +126,7 @@ struct StepRunner {
     }
 
     void operator()(const TwoBoneIkStep& st) const {
+        spring_target(rig, pose, s, st);
         const TwoBoneIkInput in = two_bone_ik_input(rig, pose, s, st, options);
         const TwoBoneIkOutput out = solve_two_bone_ik(in);
         // Frames: X along each bone, Y towards the fold: for the upper bone the side the end
@@ -243,6 +245,40 @@ void evaluate_steps(const Rig& rig, const RigPose& pose, RigState& state, size_t
                     const EvaluateOptions& options) {
     const StepRunner runner{rig, pose, state, options};
     for (size_t i = first; i < std::min(last, rig.steps.size()); ++i) std::visit(runner, rig.steps[i]);
+}
+
+void spring_target(const Rig& rig, const RigPose& pose, RigState& s, const TwoBoneIkStep& st) {
+    if (st.spring < 0) return;
+    const float w = std::clamp(attribute(pose, st.spring, 0.0f) / 100.0f, 0.0f, 1.0f);
+    if (w == 0.0f) return;
+    // The mid joint's angle from the rest bone lengths a, b and the root-target distance x.
+    const glm::vec3 r0 = origin_of(rig.nodes[st.upper].rest), m0 = origin_of(rig.nodes[st.lower].rest), e0 = origin_of(rig.nodes[st.end].rest);
+    const float a = glm::length(m0 - r0), b = glm::length(e0 - m0);
+    if (a <= 0.0f || b <= 0.0f) return;
+    const auto mid_angle = [&](float x) {
+        x = std::clamp(x, std::abs(a - b), a + b);
+        return std::acos(std::clamp((a * a + b * b - x * x) / (2.0f * a * b), -1.0f, 1.0f));
+    };
+    const float rest_angle = mid_angle(glm::length(e0 - r0));
+    const glm::vec3 root = origin_of(parent_world(rig, s, st.upper) * rig.nodes[st.upper].offset);
+    const glm::mat4& pivot = s.world[st.spring_pivot];
+    const glm::vec3 p = origin_of(pivot), axis = st.spring_sign * glm::normalize(glm::vec3(pivot[0]));
+    const glm::vec3 arm = origin_of(s.world[st.target]) - p;
+    // The mid joint's fold past rest with the target turned by phi (negative: straighter).
+    const auto fold = [&](float phi) { return rest_angle - mid_angle(glm::length(p + glm::angleAxis(phi, axis) * arm - root)); };
+    // phi = w fold(phi): g(phi) = phi - w fold(phi) rises with phi (turning the target away
+    // from the root unfolds the leg), and g(0) and g(w fold(0)) have opposite signs, so
+    // bisect between 0 and w fold(0), within 90 degrees either way.
+    const float start = std::clamp(w * fold(0.0f), -1.5707964f, 1.5707964f);
+    if (start == 0.0f) return;
+    float lo = std::min(0.0f, start), hi = std::max(0.0f, start);
+    for (int i = 0; i < 24; ++i) {
+        const float mid = 0.5f * (lo + hi);
+        (mid - w * fold(mid) < 0.0f ? lo : hi) = mid;
+    }
+    const float phi = 0.5f * (lo + hi);
+    const glm::mat4 turn = glm::translate(glm::mat4(1.0f), p) * glm::mat4_cast(glm::angleAxis(phi, axis)) * glm::translate(glm::mat4(1.0f), -p);
+    s.world[st.target] = turn * s.world[st.target];
 }
 
 glm::vec3 default_pole(const Rig& rig, const RigState& state, const TwoBoneIkStep& st) {

@@ -40,6 +40,11 @@ TwoBoneIkInput two_bone_ik_input(const Rig& rig, const RigPose& pose, const RigS
 // the rest root-end line), turned as the limb's parent has turned since rest, one chain length
 // from the root. The mid then stays in the plane of that direction and the target.
 glm::vec3 default_pole(const Rig& rig, const RigState& state, const TwoBoneIkStep& step);
+// The hock spring (TwoBoneIkStep::spring): turns world[step.target] about the spring pivot so
+// that the hock folds (or straightens) by spring% of the mid joint's fold (or straightening)
+// since rest: phi = w * (rest angle - angle(x(phi))), x the root-target distance with the
+// target turned by phi, solved by bisection; no-op without a spring or at 0%.
+void spring_target(const Rig& rig, const RigPose& pose, RigState& state, const TwoBoneIkStep& step);
 
 // The spline IK solver's inputs: the Bezier curve from the start and end controls as they are
 // in the state, the rest lengths, and the stretch switch.

@@ -47,11 +47,18 @@ void switch_to_ik(const Rig& rig, RigPose& pose, RigState& s, int module) {
     const glm::mat4 end = s.world[rig.deform_nodes[r.joints[2]]];
     const glm::mat4 ball = r.joints[3] >= 0 ? s.world[rig.deform_nodes[r.joints[3]]] : glm::mat4(1.0f);
 
-    // IK control: where it must be for its (pivot-carried) target to sit on the end joint.
+    // IK control: where it must be for its (pivot-carried) target to sit on the end joint. A
+    // hind leg's hock spring turns the target by an angle that depends on where it lands, so
+    // the placement repeats with the turn the last one gave (a fixed point: the turn depends
+    // only on the end's distance from the root, which the placement makes FK's).
     const int ik_node = rig.controls[r.ik_control].node;
-    const glm::mat4 carried = glm::inverse(s.world[ik_node]) * s.world[r.ik_target];
     const glm::mat4 target = end * glm::inverse(r.end_offset);
-    set_channels(rig, pose, r.ik_control, parent_rest_space(rig, s, ik_node), target * glm::inverse(carried));
+    for (int pass = 0; pass < 8; ++pass) {
+        const glm::mat4 carried = glm::inverse(s.world[ik_node]) * s.world[r.ik_target];
+        set_channels(rig, pose, r.ik_control, parent_rest_space(rig, s, ik_node), target * glm::inverse(carried));
+        evaluate(rig, pose, s);
+        if (glm::length(origin_of(s.world[r.ik_target]) - origin_of(target)) < 1e-6f * rig.height) break;
+    }
 
     // Pole: on the bend's side at the same distance as the rig places it; with elbow lock on,
     // exactly on the mid joint so the lock holds it there.

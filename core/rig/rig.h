@@ -101,6 +101,12 @@ struct TwoBoneIkStep {
     int stretch = -1, lock = -1;  // attributes (toggle, percent), -1 for none
     float sign = 1.0f;            // -1 on the right side (behaviour-mirrored frames)
     glm::mat4 end_offset{1.0f};   // end's rest frame relative to the target control's rest frame
+    // A hind leg's hock spring: as the chain folds (or straightens) at the mid joint from its
+    // rest angle, the target turns about `spring_pivot`'s X axis (through its origin, the paw)
+    // by spring% of that change, so the hock folds along with the stifle (Maya's spring solver
+    // in spirit). spring_sign picks the way that carries the target away from the root.
+    int spring = -1, spring_pivot = -1;  // attribute (percent), node; -1 for none
+    float spring_sign = 1.0f;
 };
 // world[out] = blend(world[a], world[b], attribute / 100)  (a at 0, b at 100)
 struct BlendStep { int a, b, out; int attribute; };

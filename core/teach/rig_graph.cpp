@@ -101,6 +101,12 @@ std::vector<Dependency> step_dependencies(const Rig& rig, const RigStep& step, c
             reached = (x < (1.0f - 1e-5f) * reach && x > (1.0f + 1e-5f) * std::fabs(a - b)) || in.lock >= 1.0f;
         }
         if (!reached) end.push_back(parent(s->upper).empty() ? s->target : parent(s->upper)[0]);
+        // A hind leg's hock spring turns the target about its pivot by the fold at the stifle,
+        // which the root's distance sets.
+        if (s->spring >= 0 && attribute_value(pose, s->spring, 100.0f) > 0.0f) {
+            end.push_back(s->spring_pivot);
+            if (!parent(s->upper).empty()) end.push_back(parent(s->upper)[0]);
+        }
         one(s->end, end);
     } else if (const auto* s = std::get_if<BlendStep>(&step)) {
         const float w = std::clamp(attribute_value(pose, s->attribute, 50.0f) / 100.0f, 0.0f, 1.0f);

@@ -28,8 +28,9 @@ using namespace rs;
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions: folds at a quadruped's lifted hind legs.
-const std::map<std::string, double> kNotWithinYet = {{"Fox.glb, knees bent", 27}, {"spot.obj, knees bent", 384}};
+// regressions: spot's short thighs still fold hard as its hind paws lift (no artist weights,
+// so its bound is 1% of the triangles).
+const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 181}};
 
 struct TestPose {
     const char* name;

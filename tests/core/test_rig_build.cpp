@@ -354,6 +354,57 @@ TEST(RigBuild, QuadrupedHindLegIkAndHockAngle) {
     expect_all_finite(b);
 }
 
+// The hock spring: a paw lifted far folds the hock by hockSpring% of the stifle's fold past
+// rest (the hock target turns about the paw by that angle), the paw stays on its control, and
+// at 0% the target keeps its place on the paw. Switching to FK and back moves no joint.
+TEST(RigBuild, HockSpringFoldsTheHockWithTheStifle) {
+    Built b = build("quadruped");
+    const LimbRoles& r = b.rig.modules[module_index(b.rig, "L_hindLeg")].limb;
+    const int spring = attr(b, "L_hindLegIk_ctrl", "hockSpring");
+    EXPECT_EQ(b.pose.attributes[spring], 25.0f);
+    const Skeleton& sk = b.rig.skeleton;
+    const auto rest = [&](const char* n) { return sk.joints[sk.find(n)].position(); };
+    const auto angle = [](glm::vec3 a, glm::vec3 m, glm::vec3 e) { return glm::degrees(std::acos(glm::dot(glm::normalize(a - m), glm::normalize(e - m)))); };
+    const float rest_stifle = angle(rest("L_hip_jnt"), rest("L_stifle_jnt"), rest("L_hock_jnt"));
+    b.pose.channels[r.ik_control].translate = glm::vec3(0.0f, 0.2f, 0.08f) * b.h;
+    for (float w : {0.0f, 25.0f, 100.0f}) {
+        b.pose.attributes[spring] = w;
+        evaluate(b.rig, b.pose, b.state);
+        const glm::vec3 paw = joint_pos(b, "L_hindPaw_jnt"), hock = joint_pos(b, "L_hock_jnt");
+        EXPECT_LT(glm::length(paw - control_world(b, "L_hindLegIk_ctrl")), 1e-4f * b.h) << w;
+        const float fold = rest_stifle - angle(joint_pos(b, "L_hip_jnt"), joint_pos(b, "L_stifle_jnt"), hock);
+        // The metatarsus (paw to hock) against its direction with the spring off.
+        b.pose.attributes[spring] = 0.0f;
+        evaluate(b.rig, b.pose, b.state);
+        const float turn = angle(joint_pos(b, "L_hock_jnt"), joint_pos(b, "L_hindPaw_jnt"), hock);
+        std::printf("hockSpring %.0f%%: the stifle folds %.1f deg past rest, the hock target turns %.1f deg\n", w, fold, turn);
+        EXPECT_GT(fold, 20.0f) << w;
+        EXPECT_NEAR(turn, 0.01f * w * fold, 0.2f) << w;
+    }
+    // FK to IK and back with the spring on: the joints stay.
+    b.pose.attributes[spring] = 25.0f;
+    evaluate(b.rig, b.pose, b.state);
+    const std::vector<glm::mat4> ik = b.state.world;
+    const int m = module_index(b.rig, "L_hindLeg");
+    switch_to_fk(b.rig, b.pose, b.state, m);
+    evaluate(b.rig, b.pose, b.state);
+    for (int k = 0; k < 4; ++k) {
+        const int n = b.rig.deform_nodes[r.joints[k]];
+        EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - ik[n][3])), 1e-4f * b.h) << k;
+    }
+    // The stifle bent further in FK: the spring's turn changes with the new fold, and the
+    // switch must still land every joint where FK has it.
+    b.pose.channels[r.fk_controls[1]].rotate.z += 20.0f;
+    evaluate(b.rig, b.pose, b.state);
+    const std::vector<glm::mat4> fk = b.state.world;
+    switch_to_ik(b.rig, b.pose, b.state, m);
+    evaluate(b.rig, b.pose, b.state);
+    for (int k = 0; k < 4; ++k) {
+        const int n = b.rig.deform_nodes[r.joints[k]];
+        EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - fk[n][3])), 1e-4f * b.h) << k;
+    }
+}
+
 TEST(RigBuild, BuildsOnTheSharedCharactersFromTemplatePlacedWidgets) {
     RS_REQUIRE_SHARED_ASSET(probe, "Fox.glb");
     struct Case {
@@ -426,6 +477,7 @@ TEST(RigBuild, IkFramesKeepToTheFoldPastARightAngle) {
     const LimbRoles& r = b.rig.modules[module_index(b.rig, "L_hindLeg")].limb;
     const int hip = b.rig.deform_nodes[b.rig.skeleton.find("L_hip_jnt")];
     const int stifle = b.rig.deform_nodes[b.rig.skeleton.find("L_stifle_jnt")];
+    b.pose.attributes[attr(b, "L_hindLegIk_ctrl", "hockSpring")] = 0.0f;  // the whole fold at the hip and stifle
     float widest = 0.0f;
     glm::vec3 last_z[2] = {glm::vec3(b.rig.nodes[hip].rest[2]), glm::vec3(b.rig.nodes[stifle].rest[2])};
     for (int step = 0; step <= 40; ++step) {

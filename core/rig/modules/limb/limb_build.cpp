@@ -22,6 +22,12 @@ namespace {
 
 const glm::mat3 kMirror(glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
 
+// The hind legs' hockSpring default (percent): the hock folds by this much of the stifle's
+// fold since rest (and straightens with it). Chosen on the 16 shared characters' lifted hind legs (PosedDeformation,
+// 0 to 100 tried): the most within their bound (all but spot from 0 to 25), then the least
+// excess over it.
+constexpr float kHockSpring = 25.0f;
+
 struct LimbJoints {
     int girdle = -1, upper = -1, lower = -1, end = -1, ball = -1, tip = -1;
 };
@@ -170,7 +176,7 @@ struct LimbBuild {
         return fallback;
     }
 
-    struct Foot { int ik_ctrl, target, toe_tap, toe_lift; };
+    struct Foot { int ik_ctrl, target, toe_tap, toe_lift, hock_pivot = -1, hock_spring = -1; };
 
     // The reverse foot under the IK control: heel -> toe tip -> outer bank -> inner bank ->
     // ball -> (hock pivot) -> the IK target; the toes hang from the inner bank, so a heel
@@ -218,9 +224,10 @@ struct LimbBuild {
         drive(ball_pivot, roll, 0, {{0, 0}, {brk, brk}});
         drive(ball_pivot, ball_lift, 0, {{-180, -180}, {180, 180}});
         b.fk(ball_pivot);
-        int target_parent = ball_pivot;
+        int target_parent = ball_pivot, spring = -1;
         if (hind) {  // the hock angle: the hock target swings about the paw
             const int hock_angle = b.add_attribute(ik, "hockAngle", AttributeUnit::Degrees, -180, 180, 0);
+            spring = b.add_attribute(ik, "hockSpring", AttributeUnit::Percent, 0, 100, kHockSpring);
             target_parent = pivot("Hock", ball_pivot, frame, P(ball));
             drive(target_parent, hock_angle, 0, {{-180, -180}, {180, 180}});
             b.fk(target_parent);
@@ -230,7 +237,7 @@ struct LimbBuild {
         const int tap = b.add_node(prefix + "ToeTap_mch", bank_in, Layer::Mch, J(ball).rest);
         drive(tap, toe_lift, 2, {{-180, -180}, {180, 180}});  // about the toes' own Z: lifts them
         b.fk(tap);
-        return {ik, target, tap, toe_lift};
+        return {ik, target, tap, toe_lift, hind ? target_parent : -1, spring};
     }
 
     int make_hand_ik(int& ik_control) {
@@ -271,6 +278,13 @@ struct LimbBuild {
         const int en = b.add_node(prefix + "IkEnd_mch", lo, Layer::Mch, J(j.end).rest);
         TwoBoneIkStep ik{limb_parent, up, lo, en, target, pole, stretch, lock, sign,
                          glm::inverse(b.rig().nodes[target].rest) * J(j.end).rest};
+        if (foot.hock_spring >= 0) {
+            ik.spring = foot.hock_spring, ik.spring_pivot = foot.hock_pivot;
+            // The turn about the pivot's X that moves the rest hock away from the hip.
+            const glm::vec3 axis(b.rig().nodes[foot.hock_pivot].rest[0]);
+            const glm::vec3 away = glm::cross(axis, P(j.end) - P(j.ball));
+            ik.spring_sign = glm::dot(away, P(j.end) - P(j.upper)) >= 0.0f ? 1.0f : -1.0f;
+        }
         b.add_step(ik);
         int ik_ball = -1;
         if (j.ball >= 0) {
