@@ -291,6 +291,15 @@ EOF
   render assets/samples/biped.glb --pose "$TMP/pose.json" --size 700x700 --view persp --out "$OUT/biped_posed.png"
 }
 
+hock_spring() {  # the quadruped's left hind paw lifted, the hock rigid on the paw (0%) and sprung (the default 25%)
+  for w in 0 25; do
+    cat >"$TMP/hock.json" <<EOF
+{"controls": {"L_hindLegIk_ctrl": {"translate": [0, 0.22, 0.08], "attributes": {"hockSpring": $w}}}}
+EOF
+    render assets/samples/quadruped.glb --pose "$TMP/hock.json" --rig --view side --size 640x480 --out "$OUT/hock_spring_$w.png"
+  done
+}
+
 teach_arm() {  # the left arm in IK, stretch on, its IK control pulled past its reach
   cat >"$TMP/arm.json" <<'EOF'
 {"controls": {
@@ -310,7 +319,7 @@ EOF
 }
 
 ALL=(app app_fit app_rig app_pose app_export app_anim app_clips app_curve app_textured app_teach app_teach_graph quadruped quadruped_rig biped_posed
-  teach_arm teach_hand)
+  hock_spring teach_arm teach_hand)
 for name in "${@:-${ALL[@]}}"; do
   [[ " ${ALL[*]} " == *" $name "* ]] || fail "no picture '$name' (one of: ${ALL[*]})"
   "$name"
