@@ -216,7 +216,10 @@ TEST(RigBuild, FootRollHeelThenBallThenToe) {
 }
 
 TEST(RigBuild, MirroredPoseGivesMirrorImageJoints) {
-    Built b = build("biped");
+    for (const char* sample : {"biped", "quadruped"}) {
+    SCOPED_TRACE(sample);
+    Built b = build(sample);
+    const bool biped = std::string(sample) == "biped";
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> deg(-40.0f, 40.0f), dist(-0.05f, 0.05f);
     for (size_t c = 0; c < b.rig.controls.size(); ++c) {
@@ -225,8 +228,19 @@ TEST(RigBuild, MirroredPoseGivesMirrorImageJoints) {
         if (ctrl.rotate) b.pose.channels[c].rotate = {deg(rng), deg(rng), deg(rng)};
         if (ctrl.translate) b.pose.channels[c].translate = glm::vec3(dist(rng), dist(rng), dist(rng)) * b.h;
     }
-    b.pose.attributes[attr(b, "L_legIk_ctrl", "footRoll")] = 25.0f;
-    b.pose.attributes[attr(b, "L_armSettings_ctrl", "ikFk")] = 100.0f;
+    if (biped) {
+        b.pose.attributes[attr(b, "L_legIk_ctrl", "footRoll")] = 25.0f;
+        b.pose.attributes[attr(b, "L_armSettings_ctrl", "ikFk")] = 100.0f;
+    } else {  // the hind paw lifted far enough for the hock spring to turn the hock
+        channels(b, "L_hindLegIk_ctrl").translate += glm::vec3(0.0f, 0.15f, 0.05f) * b.h;
+        const int spring = attr(b, "L_hindLegIk_ctrl", "hockSpring");
+        b.pose.attributes[spring] = 0.0f;
+        evaluate(b.rig, b.pose, b.state);
+        const glm::vec3 rigid = joint_pos(b, "L_hock_jnt");
+        b.pose.attributes[spring] = 25.0f;
+        evaluate(b.rig, b.pose, b.state);
+        EXPECT_GT(glm::length(joint_pos(b, "L_hock_jnt") - rigid), 0.01f * b.h);  // the spring is at work
+    }
     evaluate(b.rig, b.pose, b.state);
     std::vector<glm::vec3> before;
     for (size_t j = 0; j < b.rig.skeleton.joints.size(); ++j) before.push_back(glm::vec3(b.state.world[b.rig.deform_nodes[j]][3]));
@@ -237,6 +251,7 @@ TEST(RigBuild, MirroredPoseGivesMirrorImageJoints) {
         ASSERT_GE(partner, 0);
         const glm::vec3 p(b.state.world[b.rig.deform_nodes[partner]][3]);
         EXPECT_LT(glm::length(p - glm::vec3(-before[j].x, before[j].y, before[j].z)), 1e-4f * b.h) << b.rig.skeleton.joints[j].name;
+    }
     }
 }
 
