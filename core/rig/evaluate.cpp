@@ -272,7 +272,7 @@ void spring_target(const Rig& rig, const RigPose& pose, RigState& s, const TwoBo
     const float start = std::clamp(w * fold(0.0f), -1.5707964f, 1.5707964f);
     if (start == 0.0f) return;
     float lo = std::min(0.0f, start), hi = std::max(0.0f, start);
-    for (int i = 0; i < 24; ++i) {
+    for (int i = 0; i < 16; ++i) {  // to 90 / 2^16 degrees
         const float mid = 0.5f * (lo + hi);
         (mid - w * fold(mid) < 0.0f ? lo : hi) = mid;
     }
