@@ -23,9 +23,9 @@ namespace {
 const glm::mat3 kMirror(glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
 
 // The hind legs' hockSpring default (percent): the hock folds by this much of the stifle's
-// fold since rest (and straightens with it). Chosen on the 16 shared characters' lifted hind legs (PosedDeformation,
-// 0 to 100 tried): the most within their bound (all but spot from 0 to 25), then the least
-// excess over it.
+// fold since rest (and straightens with it). Chosen on the 16 shared characters' lifted hind
+// legs (PosedDeformation, 0 to 100 tried): the most within their bound (all but spot from 10
+// to 25), then the least excess over it.
 constexpr float kHockSpring = 25.0f;
 
 struct LimbJoints {
