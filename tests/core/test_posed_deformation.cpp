@@ -6,11 +6,13 @@
 // it) no region may collapse or tear: a triangle is bad when its area grows or shrinks by more
 // than 10x, or when it flips (its normal turns against its rest normal carried by its first
 // vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
-// same joint motions: each artist bone moves with the RigStudio joint nearest its head. The
-// figures are printed.
+// same joint motions: each artist bone moves with the RigStudio joint nearest its head. And no
+// limb joint twists about its own bone by 60 degrees or more. The figures are printed.
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "core/rig/evaluate.h"
+#include "core/rig/module_registry.h"
+#include "core/rig/rotation.h"
 #include "core/skin/rig_binding.h"
 #include "core/skin/rig_skinning.h"
 #include "core/skin/prune_weights.h"
@@ -31,6 +33,9 @@ namespace {
 // regressions: spot's short thighs still fold hard as its hind paws lift (no artist weights,
 // so its bound is 1% of the triangles).
 const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 181}};
+
+// The most a limb joint may turn about its own bone in these poses, in degrees.
+constexpr float kMostTwist = 60.0f;
 
 struct TestPose {
     const char* name;
@@ -126,6 +131,32 @@ std::optional<ArtistSkin> artist_skin(const std::string& name, const Mesh& mesh,
     return a;
 }
 
+// The limb joint that turns most about its own bone, relative to its parent (a raised arm
+// carries its fingers round without twisting them), and by how many degrees. A flip of the IK's
+// fold side twisted lifted thighs by 180 degrees, which the flip count cannot see (it compares
+// each triangle with its heaviest joint's own turn). A limb whose end rises above its root is
+// left out: the rotate-plane solve then truly folds it through the pole's plane the other way
+// (a short-legged character's foot lifted above its hip bends the knee backwards).
+std::pair<std::string, float> most_twisted_limb_joint(const Rig& rig, const RigState& state, const std::vector<glm::mat4>& skin) {
+    const auto above_its_root = [&](const std::string& module) {
+        for (const RigModule& m : rig.modules)
+            if (m.name == module && m.has_ik())
+                return state.world[rig.deform_nodes[size_t(m.limb.joints[2])]][3].y >
+                       state.world[rig.deform_nodes[size_t(m.limb.joints[0])]][3].y;
+        return false;
+    };
+    std::pair<std::string, float> most{"", 0.0f};
+    for (size_t j = 0; j < rig.skeleton.joints.size(); ++j) {
+        const Joint& joint = rig.skeleton.joints[j];
+        if (!joint.deform || !find_module_type(joint.type).traits.limb_like || above_its_root(joint.module)) continue;
+        glm::mat3 turn(skin[j]);
+        if (joint.parent >= 0) turn = glm::transpose(glm::mat3(skin[size_t(joint.parent)])) * turn;
+        const float t = std::fabs(swing_twist(glm::quat_cast(turn), glm::vec3(joint.rest[0])).twist_deg);
+        if (t > most.second) most = {joint.name, t};
+    }
+    return most;
+}
+
 }  // namespace
 
 TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
@@ -170,6 +201,10 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
             }
             std::cout << "\n";
             EXPECT_GT(moved, 0.05f * rig.height) << p.name << ": the pose must move the skin";
+            // No limb joint turns about its own bone by much (most_twisted_limb_joint).
+            const auto [twisted, twist] = most_twisted_limb_joint(rig, state, skin);
+            std::cout << "  the most twisted limb joint: " << twisted << ", " << twist << " degrees\n";
+            EXPECT_LT(twist, kMostTwist) << p.name << ": " << twisted;
             const auto today = kNotWithinYet.find(ch.name + ", " + p.name);
             if (today == kNotWithinYet.end()) EXPECT_LE(double(d.bad()), bound) << p.name;
             else EXPECT_LE(double(d.bad()), 1.1 * today->second) << p.name << ": worse than today";
