@@ -79,9 +79,9 @@ TEST(Fit, LeftAndRightAreExactMirrorImagesAndConfidencesInRange) {
         for (size_t i = 0; i < w.size(); ++i) {
             const glm::vec3& p = w.widgets[i].position;
             EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << name << " " << w.widgets[i].def.name;
-            if (w.widgets[i].def.side == Side::Center) EXPECT_EQ(p.x, 0.0f) << name << " " << w.widgets[i].def.name;
+            if (w.widgets[i].def.side == Side::Center) { EXPECT_EQ(p.x, 0.0f) << name << " " << w.widgets[i].def.name; }
             const int m = w.mirror_of(static_cast<int>(i));
-            if (m >= 0) EXPECT_EQ(p, mirror_point(w.widgets[m].position)) << name << " " << w.widgets[i].def.name;
+            if (m >= 0) { EXPECT_EQ(p, mirror_point(w.widgets[m].position)) << name << " " << w.widgets[i].def.name; }
             const auto c = scene.fit.confidence.find(w.widgets[i].def.name);
             ASSERT_NE(c, scene.fit.confidence.end()) << name << " " << w.widgets[i].def.name;
             EXPECT_GT(c->second, 0.0f);

@@ -26,8 +26,8 @@ void expect_exact_mirror(const WidgetSet& set) {
     for (size_t i = 0; i < set.size(); ++i) {
         const Widget& w = set.widgets[i];
         const int m = set.mirror_of(int(i));
-        if (w.def.side == Side::Left && m >= 0) EXPECT_EQ(set.widgets[m].position, mirror_point(w.position)) << w.def.name;
-        if (w.def.side == Side::Center) EXPECT_EQ(w.position.x, 0.0f) << w.def.name;
+        if (w.def.side == Side::Left && m >= 0) { EXPECT_EQ(set.widgets[m].position, mirror_point(w.position)) << w.def.name; }
+        if (w.def.side == Side::Center) { EXPECT_EQ(w.position.x, 0.0f) << w.def.name; }
     }
 }
 
@@ -35,7 +35,7 @@ void expect_exact_mirror(const WidgetSet& set) {
 void expect_modules_unchanged(const WidgetSet& a, const WidgetSet& b, const std::vector<std::string>& modules) {
     for (size_t i = 0; i < a.size(); ++i)
         for (const std::string& m : modules)
-            if (a.widgets[i].def.module == m) EXPECT_EQ(a.widgets[i].position, b.widgets[i].position) << a.widgets[i].def.name;
+            if (a.widgets[i].def.module == m) { EXPECT_EQ(a.widgets[i].position, b.widgets[i].position) << a.widgets[i].def.name; }
 }
 
 TEST(FitMarkers, MixamoLandmarksAtTheFittedWidgets) {
@@ -157,7 +157,7 @@ TEST(FitMarkers, MovedFootReplacesTheLegInsideTheMesh) {
     const InsideMesh inside(scene.mesh);
     for (const char* w : {"L_elbow_wdg", "L_carpus_wdg", "L_frontToe_wdg"}) {
         EXPECT_GT(at(set, w).z - at(before, w).z, 0.005f * len) << w << " did not follow the foot forward";
-        if (std::string(w) != "L_frontToe_wdg") EXPECT_TRUE(inside.inside(at(set, w))) << w;
+        if (std::string(w) != "L_frontToe_wdg") { EXPECT_TRUE(inside.inside(at(set, w))) << w; }
     }
     expect_exact_mirror(set);
     expect_modules_unchanged(before, set, {"C_spine", "C_neck", "C_tail", "L_hindLeg", "R_hindLeg"});
