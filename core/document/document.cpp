@@ -146,7 +146,7 @@ void Document::move_widget(int index, const glm::vec3& position) {
 
 void Document::end_edit() {
     if (!edit_start_) return;
-    history_.push(*edit_start_, scene_.project.widgets);
+    history_.push({*edit_start_, scene_.fit}, {scene_.project.widgets, scene_.fit});
     edit_start_.reset();
 }
 
@@ -182,7 +182,7 @@ void Document::add_part(const std::string& part_template, const std::string& par
         const WidgetTemplate part = load_template(template_path(part_template));
         WidgetSet next = scene_.project.widgets;
         rs::add_part(next, part, parent, tag, scene_.bounds);
-        history_.push(scene_.project.widgets, next);
+        history_.push({scene_.project.widgets, scene_.fit}, {next, scene_.fit});
         scene_.project.widgets = std::move(next);
         widgets_edited();
         report("Added " + part_template + " under " + parent);
@@ -191,10 +191,12 @@ void Document::add_part(const std::string& part_template, const std::string& par
     }
 }
 
-void Document::replace_widgets(WidgetSet next, const std::string& message) {
+void Document::replace_widgets(WidgetSet next, const std::string& message, std::optional<FitReport> fit) {
     end_edit();
-    history_.push(scene_.project.widgets, next);
+    if (!fit) fit = scene_.fit;
+    history_.push({scene_.project.widgets, scene_.fit}, {next, *fit});
     scene_.project.widgets = std::move(next);
+    scene_.fit = std::move(*fit);
     widgets_edited();
     report(message);
 }
@@ -225,7 +227,7 @@ void Document::remove_widgets(const std::vector<int>& selected) {
     const std::vector<std::string> removed = rs::remove_widgets(next, selected);
     if (removed.empty()) return;
     end_edit();
-    history_.push(scene_.project.widgets, next);
+    history_.push({scene_.project.widgets, scene_.fit}, {next, scene_.fit});
     scene_.project.widgets = std::move(next);
     widgets_edited();
     report("Removed " + std::to_string(removed.size()) + " widget" + (removed.size() == 1 ? "" : "s") + " (" +
@@ -274,7 +276,8 @@ void Document::undo() {
     }
     end_edit();
     checks_dirty_ = true;
-    if (history_.undo(scene_.project.widgets)) {
+    if (WidgetsState state{scene_.project.widgets, scene_.fit}; history_.undo(state)) {
+        scene_.project.widgets = std::move(state.widgets), scene_.fit = std::move(state.fit);
         dirty_ = true;
         autosaved_ = false;
         report("Undo");
@@ -308,7 +311,8 @@ void Document::redo() {
     }
     end_edit();
     checks_dirty_ = true;
-    if (history_.redo(scene_.project.widgets)) {
+    if (WidgetsState state{scene_.project.widgets, scene_.fit}; history_.redo(state)) {
+        scene_.project.widgets = std::move(state.widgets), scene_.fit = std::move(state.fit);
         dirty_ = true;
         autosaved_ = false;
         report("Redo");

@@ -79,9 +79,9 @@ public:
     void update_checks();                    // after widgets moved (cheap: the mesh context is kept)
     const std::vector<GuideIssue>& checks() const { return checks_; }
     // Replaces every widget at once as one undo step (Auto-fit, Fit chain, Markers: see
-    // core/document/document_fit.h), with the fit's confidence; reports `message`.
-    void replace_widgets(WidgetSet next, const std::string& message);
-    void set_fit_report(FitReport report) { scene_.fit = std::move(report); }
+    // core/document/document_fit.h), with the fit's report (its confidence) when one is given;
+    // undo brings both back. Reports `message`.
+    void replace_widgets(WidgetSet next, const std::string& message, std::optional<FitReport> fit = std::nullopt);
     void undo();  // the pose in rig mode, the widgets otherwise
     void redo();
 

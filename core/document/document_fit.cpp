@@ -49,9 +49,8 @@ int auto_fit(Document& doc) {
         return 0;
     }
     const int moved = count_moved(doc.widgets(), next), kept = locked_count(next);
-    doc.replace_widgets(std::move(next), "Auto-fit: " + std::to_string(moved) + " widgets moved, " + std::to_string(kept) +
-                                             " kept (locked)");
-    doc.set_fit_report(std::move(report));
+    doc.replace_widgets(std::move(next), "Auto-fit: " + std::to_string(moved) + " widgets moved, " + std::to_string(kept) + " kept (locked)",
+                        std::move(report));
     return moved;
 }
 

@@ -3,6 +3,7 @@
 // exact and every kind of edit (drags, mirror-now, added parts, pose library) undoable the
 // same way. One history for the widgets and one for the pose of the built rig.
 #pragma once
+#include "core/fit/fit_report.h"
 #include "core/rig/rig.h"
 #include "core/widgets/widget_set.h"
 
@@ -13,7 +14,15 @@ namespace rs {
 bool same_widgets(const WidgetSet& a, const WidgetSet& b);  // names, exact positions and locks
 bool same_pose(const RigPose& a, const RigPose& b);         // exact channels and attributes
 
-inline bool same_state(const WidgetSet& a, const WidgetSet& b) { return same_widgets(a, b); }
+// The widgets with the fit's report, so that undoing an Auto-fit brings its confidence back too.
+struct WidgetsState {
+    WidgetSet widgets;
+    FitReport fit;
+};
+
+inline bool same_state(const WidgetsState& a, const WidgetsState& b) {
+    return same_widgets(a.widgets, b.widgets) && a.fit.confidence == b.fit.confidence;
+}
 inline bool same_state(const RigPose& a, const RigPose& b) { return same_pose(a, b); }
 
 template <class State>
@@ -49,7 +58,7 @@ private:
     std::vector<Step> undo_, redo_;
 };
 
-using UndoStack = History<WidgetSet>;
+using UndoStack = History<WidgetsState>;
 using PoseHistory = History<RigPose>;
 
 }  // namespace rs

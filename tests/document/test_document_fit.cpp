@@ -10,6 +10,7 @@
 #include "core/widgets/widget_groups.h"
 #include "support/test_support.h"
 
+#include <map>
 #include <memory>
 
 using namespace rs;
@@ -231,4 +232,32 @@ TEST(DocumentFit, ASphereOpensWithTheReasonTheFitWasSkipped) {
     EXPECT_EQ(auto_fit(d), 0);  // nothing to fit to: the widgets stay
     EXPECT_NE(d.status().find("Auto-fit: fit skipped"), std::string::npos) << d.status();
     EXPECT_TRUE(same_widgets(d.widgets(), placed));
+}
+
+// Undo of an Auto-fit brings back the confidence the widgets had before it, not only their
+// places (the Fit panel's least-sure list and the viewport's rings read it); redo the fit's.
+TEST(DocumentFit, UndoOfAutoFitBringsBackTheConfidence) {
+    auto d = open_sample("quadruped");
+    const std::map<std::string, float> opened = d->scene().fit.confidence;
+    ASSERT_FALSE(opened.empty());
+    // Inject a different report (as a file's saved widgets without one would open), so that
+    // the fit's own numbers tell apart before and after.
+    WidgetSet set = d->widgets();
+    FitReport none;
+    d->replace_widgets(set, "report cleared", none);
+    EXPECT_TRUE(d->scene().fit.confidence.empty());
+    drag(*d, "C_tail3_wdg", {0.0f, 0.04f, 0.0f});
+    unlock_all(*d);
+    EXPECT_GE(auto_fit(*d), 1);
+    const std::map<std::string, float> fitted = d->scene().fit.confidence;
+    EXPECT_EQ(fitted.size(), opened.size());
+    d->undo();
+    EXPECT_TRUE(d->scene().fit.confidence.empty()) << "undo keeps the fit's confidence";
+    d->redo();
+    EXPECT_EQ(d->scene().fit.confidence, fitted);
+    d->undo();
+    d->undo();  // the unlock
+    d->undo();  // the drag
+    d->undo();  // the cleared report
+    EXPECT_EQ(d->scene().fit.confidence, opened);
 }
