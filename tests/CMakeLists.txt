@@ -24,7 +24,7 @@ endfunction()
 rs_test(core rs_core GLOBS core/*.cpp SUPPORT support/weight_meshes.cpp support/weight_references.cpp)
 # The document (what the editor edits: undo, saving, the rig, posing, the pose library, the
 # background weights, the export, revisions) with no display: it links rs_core only.
-rs_test(document rs_core GLOBS document/*.cpp)
+rs_test(document rs_core GLOBS document/*.cpp SUPPORT support/document_support.cpp)
 # The view over it: picking and dragging widgets and controls, the manipulators, the picker
 # layout, and the export window drawn headless with ImGui.
 rs_test(ui rs_ui GLOBS ui/*.cpp)

@@ -7,6 +7,7 @@
 #include "core/document/document_export.h"
 #include "core/project/project.h"
 #include "support/test_support.h"
+#include "support/document_support.h"
 
 #include <memory>
 
@@ -14,13 +15,7 @@ using namespace rs;
 
 namespace {
 
-std::unique_ptr<Document> rigged_biped() {
-    auto d = std::make_unique<Document>();
-    EXPECT_TRUE(d->open(bundled_sample("biped"))) << d->status();
-    EXPECT_TRUE(d->build_rig()) << d->status();
-    d->stop_weights();  // the keys need no weights
-    return d;
-}
+std::unique_ptr<Document> rigged_biped() { return test::rigged_sample("biped"); }
 
 int control(const Document& d, const std::string& name) {
     const int c = d.rig()->find_control(name);

@@ -4,6 +4,7 @@
 #include "core/document/document.h"
 #include "core/document/document_export.h"
 #include "support/test_support.h"
+#include "support/document_support.h"
 
 #include <memory>
 
@@ -12,10 +13,7 @@ using namespace rs;
 namespace {
 
 std::unique_ptr<Document> rigged_with_walk() {
-    auto d = std::make_unique<Document>();
-    EXPECT_TRUE(d->open(bundled_sample("biped"))) << d->status();
-    EXPECT_TRUE(d->build_rig()) << d->status();
-    d->stop_weights();
+    auto d = test::rigged_sample("biped");
     EXPECT_TRUE(d->add_clip("walk", 30, 1, 30));
     const int foot = d->rig()->find_control("L_legIk_ctrl");
     d->select_control(foot);

@@ -4,6 +4,7 @@
 // undo step, and one control's keys moved on the dope sheet while the others stay.
 #include "core/document/document.h"
 #include "support/test_support.h"
+#include "support/document_support.h"
 
 #include <memory>
 
@@ -11,13 +12,7 @@ using namespace rs;
 
 namespace {
 
-std::unique_ptr<Document> rigged_biped() {
-    auto d = std::make_unique<Document>();
-    EXPECT_TRUE(d->open(bundled_sample("biped"))) << d->status();
-    EXPECT_TRUE(d->build_rig()) << d->status();
-    d->stop_weights();  // the keys need no weights
-    return d;
-}
+std::unique_ptr<Document> rigged_biped() { return test::rigged_sample("biped"); }
 
 // Linear keys on the left foot (all its channels): rest on frame 1, translate Y 0.3 on 24.
 int keyed_foot(Document& d) {

@@ -4,6 +4,7 @@
 // ghost again.
 #include "core/document/onion_skin.h"
 #include "support/test_support.h"
+#include "support/document_support.h"
 
 #include <memory>
 
@@ -12,10 +13,7 @@ using namespace rs;
 namespace {
 
 std::unique_ptr<Document> keyed_foot() {
-    auto d = std::make_unique<Document>();
-    EXPECT_TRUE(d->open(bundled_sample("biped"))) << d->status();
-    EXPECT_TRUE(d->build_rig()) << d->status();
-    d->stop_weights();  // the matrices need no weights
+    auto d = test::rigged_sample("biped");  // the matrices need no weights
     const int foot = d->rig()->find_control("L_legIk_ctrl");
     d->set_key_interpolation(Interpolation::Linear);
     d->select_control(foot);
