@@ -80,6 +80,25 @@ void key_foot_out(Document& doc) {
     doc.key_selected();
 }
 
+// One ghost 10 frames before and one 10 after.
+OnionSettings one_ghost_each_side() {
+    OnionSettings settings;
+    settings.on = true;
+    settings.before = settings.after = 1;
+    settings.step = 10;
+    return settings;
+}
+
+// The mesh alone, opaque, skinned on the GPU by the document's matrices.
+DrawOptions opaque_skinned(const Document& doc) {
+    DrawOptions draw;
+    draw.xray = false;
+    draw.show_grid = false;
+    draw.show_widgets = false;
+    draw.skin_matrices = &doc.skin_matrices();
+    return draw;
+}
+
 }  // namespace
 
 TEST(RenderOnion, WithDualQuaternionSkinningTheGhostsAreDrawnWhereTheLinearOnesAre) {
@@ -96,15 +115,8 @@ TEST(RenderOnion, WithDualQuaternionSkinningTheGhostsAreDrawnWhereTheLinearOnesA
         SceneRenderer renderer;
         DocumentBuffers buffers;
         OnionSkin onion;
-        OnionSettings settings;
-        settings.on = true;
-        settings.before = settings.after = 1;
-        settings.step = 10;
-        DrawOptions draw;
-        draw.xray = false;
-        draw.show_grid = false;
-        draw.show_widgets = false;
-        draw.skin_matrices = &doc.skin_matrices();  // LBS: the GPU skins the mesh and the ghosts
+        const OnionSettings settings = one_ghost_each_side();
+        DrawOptions draw = opaque_skinned(doc);  // LBS: the GPU skins the mesh and the ghosts
         buffers.sync(doc, renderer);
         const std::vector<GhostDraw> ghosts = ghost_draws(onion.ghosts(doc, settings), settings);
         ASSERT_EQ(ghosts.size(), 2u);
@@ -162,15 +174,8 @@ TEST(RenderOnion, GhostsOfTheMovedFootAreTintedWhereItWasAndWillBe) {
         SceneRenderer renderer;
         DocumentBuffers buffers;
         OnionSkin onion;
-        OnionSettings settings;
-        settings.on = true;
-        settings.before = settings.after = 1;
-        settings.step = 10;
-        DrawOptions draw;
-        draw.xray = false;
-        draw.show_grid = false;
-        draw.show_widgets = false;
-        draw.skin_matrices = &doc.skin_matrices();
+        const OnionSettings settings = one_ghost_each_side();
+        DrawOptions draw = opaque_skinned(doc);
         buffers.sync(doc, renderer);
         const std::vector<GhostDraw> ghosts = ghost_draws(onion.ghosts(doc, settings), settings);
         ASSERT_EQ(ghosts.size(), 2u);
