@@ -252,14 +252,14 @@ void spring_target(const Rig& rig, const RigPose& pose, RigState& s, const TwoBo
     const float w = std::clamp(attribute(pose, st.spring, 0.0f) / 100.0f, 0.0f, 1.0f);
     if (w == 0.0f) return;
     // The mid joint's angle from the rest bone lengths a, b and the root-target distance x.
-    const glm::vec3 r0 = origin_of(rig.nodes[st.upper].rest), m0 = origin_of(rig.nodes[st.lower].rest), e0 = origin_of(rig.nodes[st.end].rest);
-    const float a = glm::length(m0 - r0), b = glm::length(e0 - m0);
+    const glm::vec3 m0 = origin_of(rig.nodes[st.lower].rest);
+    const float a = glm::length(m0 - origin_of(rig.nodes[st.upper].rest)), b = glm::length(origin_of(rig.nodes[st.end].rest) - m0);
     if (a <= 0.0f || b <= 0.0f) return;
     const auto mid_angle = [&](float x) {
         x = std::clamp(x, std::abs(a - b), a + b);
         return std::acos(std::clamp((a * a + b * b - x * x) / (2.0f * a * b), -1.0f, 1.0f));
     };
-    const float rest_angle = mid_angle(glm::length(e0 - r0));
+    const float rest_angle = st.spring_rest_angle;
     const glm::vec3 root = origin_of(parent_world(rig, s, st.upper) * rig.nodes[st.upper].offset);
     const glm::mat4& pivot = s.world[st.spring_pivot];
     const glm::vec3 p = origin_of(pivot), axis = st.spring_sign * glm::normalize(glm::vec3(pivot[0]));

@@ -107,6 +107,7 @@ struct TwoBoneIkStep {
     // in spirit). spring_sign picks the way that carries the target away from the root.
     int spring = -1, spring_pivot = -1;  // attribute (percent), node; -1 for none
     float spring_sign = 1.0f;
+    float spring_rest_angle = 0.0f;      // the mid joint's rest angle (radians), from the build
 };
 // world[out] = blend(world[a], world[b], attribute / 100)  (a at 0, b at 100)
 struct BlendStep { int a, b, out; int attribute; };

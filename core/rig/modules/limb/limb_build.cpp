@@ -13,8 +13,10 @@
 #include "core/rig/modules/chain/chain_module.h"
 #include "core/rig/rig_builder.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 
 namespace rs {
 
@@ -284,6 +286,8 @@ struct LimbBuild {
             const glm::vec3 axis(b.rig().nodes[foot.hock_pivot].rest[0]);
             const glm::vec3 away = glm::cross(axis, P(j.end) - P(j.ball));
             ik.spring_sign = glm::dot(away, P(j.end) - P(j.upper)) >= 0.0f ? 1.0f : -1.0f;
+            const glm::vec3 up = glm::normalize(P(j.upper) - P(j.lower)), down = glm::normalize(P(j.end) - P(j.lower));
+            ik.spring_rest_angle = std::acos(std::clamp(glm::dot(up, down), -1.0f, 1.0f));
         }
         b.add_step(ik);
         int ik_ball = -1;
