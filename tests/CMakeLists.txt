@@ -21,7 +21,7 @@ function(rs_test name library)
 endfunction()
 
 # Unit tests of core, one file per module.
-rs_test(core rs_core GLOBS core/*.cpp SUPPORT support/weight_meshes.cpp support/weight_references.cpp)
+rs_test(core rs_core GLOBS core/*.cpp SUPPORT support/weight_meshes.cpp support/weight_references.cpp support/blender_heat.cpp)
 # The document (what the editor edits: undo, saving, the rig, posing, the pose library, the
 # background weights, the export, revisions) with no display: it links rs_core only.
 rs_test(document rs_core GLOBS document/*.cpp SUPPORT support/document_support.cpp)

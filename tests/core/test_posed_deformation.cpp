@@ -6,8 +6,11 @@
 // it) no region may collapse or tear: a triangle is bad when its area grows or shrinks by more
 // than 10x, or when it flips (its normal turns against its rest normal carried by its first
 // vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
-// same joint motions: each artist bone moves with the RigStudio joint nearest its head. And no
-// limb joint twists about its own bone by 60 degrees or more. The figures are printed.
+// same joint motions: each artist bone moves with the RigStudio joint nearest its head. A
+// character without artist weights is held to Blender 3.4's automatic weights (bone heat) on
+// RigStudio's own bones, which the test computes with Blender (tools/blender/bone_heat.py), and
+// Blender's figures are printed for every character. And no limb joint twists about its own
+// bone by 60 degrees or more.
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "core/rig/evaluate.h"
@@ -18,6 +21,7 @@
 #include "core/skin/prune_weights.h"
 #include "core/skin/skinning.h"
 #include "core/skin/weights_files.h"
+#include "support/blender_heat.h"
 #include "support/test_support.h"
 
 #include <filesystem>
@@ -26,13 +30,16 @@
 #include <optional>
 
 using namespace rs;
+using rs::test::BlenderWeights;
+using rs::test::blender_bone_heat;
 
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions: spot's short thighs still fold hard as its hind paws lift (no artist weights,
-// so its bound is 1% of the triangles).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 181}};
+// regressions. Both characters are held to Blender's weights on RigStudio's bones: spot's short
+// legs fold hard as its paws lift (Blender's weights 164), and makehuman's turned head tears
+// and flips the skin where the jaw, the neck and the chest meet (Blender's 65).
+const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 181}, {"makehuman_body.obj, head turned", 130}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;
@@ -173,6 +180,10 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
         state.resize(rig);
         std::vector<glm::vec3> posed(scene.mesh.vertex_count());
         const std::optional<ArtistSkin> artist = artist_skin(ch.name, scene.mesh, rig);
+        // Blender's automatic weights on the same bones, the twist joints' share given as ours.
+        BlenderWeights blender = blender_bone_heat(scene.mesh, skeleton_bones(rig.skeleton));
+        ASSERT_EQ(blender.problem, "");
+        share_twist_weights(rig.skeleton, scene.mesh.positions, blender.weights);
         const RigPose rest = rest_pose(rig);
         for (const TestPose& p : fixed_poses(rig)) {
             bool posed_any = false;
@@ -188,17 +199,22 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
             for (size_t v = 0; v < posed.size(); ++v) moved = std::max(moved, glm::length(posed[v] - scene.mesh.positions[v]));
             std::cout << ch.name << ", " << p.name << " (moves the skin up to " << moved / rig.height << " of the height): ours "
                       << d.collapsed << " collapsed, " << d.torn << " torn, " << d.flipped << " flipped of " << d.triangles;
-            // The bound: the artist's own weights on the same joint motions, plus 0.2% of the
-            // triangles and 2; without artist weights, 1% of the triangles and 2.
-            double bound = 0.01 * double(d.triangles) + 2.0;
+            // The bound: the artist's own weights on the same joint motions, or where the
+            // character has none, Blender's bone heat on RigStudio's skeleton; plus 0.2% of the
+            // triangles and 2.
+            skin_linear(blender.weights, skin, scene.mesh.positions, {}, posed, {});
+            const Damage b = measure(scene.mesh, blender.weights, skin, posed);
+            std::cout << "; Blender's " << b.collapsed << ", " << b.torn << ", " << b.flipped;
+            double reference = double(b.bad());
             if (artist) {
                 std::vector<glm::mat4> moves;
                 for (int j : artist->joint_of_bone) moves.push_back(skin[size_t(j)]);
                 skin_linear(artist->weights, moves, scene.mesh.positions, {}, posed, {});
                 const Damage a = measure(scene.mesh, artist->weights, moves, posed);
                 std::cout << "; the artist's " << a.collapsed << ", " << a.torn << ", " << a.flipped;
-                bound = double(a.bad()) + 0.002 * double(d.triangles) + 2.0;
+                reference = double(a.bad());
             }
+            const double bound = reference + 0.002 * double(d.triangles) + 2.0;
             std::cout << "\n";
             EXPECT_GT(moved, 0.05f * rig.height) << p.name << ": the pose must move the skin";
             // No limb joint turns about its own bone by much (most_twisted_limb_joint).
