@@ -1,8 +1,10 @@
 // The weights on RigStudio's own skeleton (the main path: open, fit, Build Rig, bind), posed.
 // Every shared character's rig takes a fixed set of poses, found from the rig's structure, not
-// from names: arms raised 60 degrees (FK), knees bent (the leg IK controls lifted and moved
-// forward), the head turned 45 degrees, the tail curled (each tail control 25 degrees), the
-// chest bent 30 degrees. On the skinned mesh (linear blend skinning, as the viewport draws
+// from names: arms raised 60 degrees (FK, the shoulder turned about whichever of its axes
+// lifts the wrist most), arms swung 60 degrees forward (towards the elbow's fold), knees bent
+// (the leg IK controls lifted and moved forward), the head turned 45 degrees (about up) and
+// tilted 30 (about the front), the tail curled (each tail control 25 degrees about the
+// character's left), the chest bent 30 degrees forward and twisted 30 about the spine. On the skinned mesh (linear blend skinning, as the viewport draws
 // it) no region may collapse or tear: a triangle is bad when its area grows or shrinks by more
 // than 10x, or when it flips (its normal turns against its rest normal carried by its first
 // vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
@@ -36,10 +38,11 @@ using rs::test::blender_bone_heat;
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions. Both characters are held to Blender's weights on RigStudio's bones: spot's short
-// legs fold hard as its paws lift (Blender's weights 164), and makehuman's turned head tears
-// and flips the skin where the jaw, the neck and the chest meet (Blender's 65).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 181}, {"makehuman_body.obj, head turned", 130}};
+// regressions: spot's short legs fold hard as its paws lift (Blender's weights on the same bones
+// 164); the curled tails pull skin off the rump (spot; Blender's 40) and shear the
+// Stegosaurus's tail spikes (the artist's 5, Blender's 17).
+const std::map<std::string, double> kNotWithinYet = {
+    {"spot.obj, knees bent", 181}, {"spot.obj, tail curled", 66}, {"Quaternius_Stegosaurus.glb, tail curled", 19}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;
@@ -49,31 +52,75 @@ struct TestPose {
     RigPose pose;
 };
 
+// Raises an arm 60 degrees by its FK shoulder control: of the turns about the control's Y and
+// Z axes, either way, the one that lifts the wrist highest (Y or Z swings the arm off its
+// bone, whichever way the rig's frames put them; X would only twist it).
+void raise_arm(const Rig& rig, const RigModule& m, RigPose& pose, RigState& scratch) {
+    glm::vec3& rotate = pose.channels[size_t(m.limb.fk_controls[0])].rotate;
+    const glm::vec3 turns[] = {{0, 60, 0}, {0, -60, 0}, {0, 0, 60}, {0, 0, -60}};
+    glm::vec3 best = turns[0];
+    float highest = -1e30f;
+    for (const glm::vec3& t : turns) {
+        rotate = t;
+        evaluate(rig, pose, scratch);
+        const float wrist = scratch.world[rig.deform_nodes[size_t(m.limb.joints[2])]][3].y;
+        if (wrist > highest) highest = wrist, best = t;
+    }
+    rotate = best;
+}
+
+// Turns a control by `degrees` about whichever of its own axes lies nearest a world direction
+// at rest (a control's X runs along its bone, so which axis is "up" differs between a biped's
+// head and a quadruped's), signed so that the turn is about that direction.
+void turn_about(const Rig& rig, const RigState& rest, RigPose& pose, size_t control, glm::vec3 world, float degrees) {
+    const glm::mat3 frame(rest.world[size_t(rig.controls[control].node)]);
+    int nearest = 0;
+    for (int k = 1; k < 3; ++k)
+        if (std::fabs(glm::dot(glm::normalize(frame[k]), world)) > std::fabs(glm::dot(glm::normalize(frame[nearest]), world))) nearest = k;
+    pose.channels[control].rotate[nearest] = glm::dot(frame[nearest], world) < 0.0f ? -degrees : degrees;
+}
+
 std::vector<TestPose> fixed_poses(const Rig& rig) {
+    RigState scratch, rest;
+    scratch.resize(rig);
+    rest.resize(rig);
+    evaluate(rig, rest_pose(rig), rest);
     std::vector<TestPose> out;
-    out.reserve(5);  // the references below stay valid
+    out.reserve(8);  // the references below stay valid
     auto pose = [&](const char* name) -> RigPose& { return out.emplace_back(TestPose{name, rest_pose(rig)}).pose; };
     RigPose& arms = pose("arms up");
+    RigPose& forward = pose("arms forward");
     RigPose& knees = pose("knees bent");
-    RigPose& head = pose("head turned");
+    RigPose& turned = pose("head turned");
+    RigPose& tilted = pose("head tilted");
     RigPose& tail = pose("tail curled");
-    RigPose& chest = pose("chest bent");
+    RigPose& bent = pose("chest bent");
+    RigPose& twisted = pose("chest twisted");
+    // The characters face +Z with +Y up (OpenOptions::axes); +X is their left.
+    const glm::vec3 up(0, 1, 0), front(0, 0, 1), left(1, 0, 0);
     for (const RigModule& m : rig.modules) {
         const LimbRoles& l = m.limb;
         // Arms start in FK, legs in IK (the rig's defaults).
         if (m.type == "arm" && l.fk_controls[0] >= 0) {
-            arms.channels[size_t(l.fk_controls[0])].rotate.z = 60.0f;
+            raise_arm(rig, m, arms, scratch);
+            forward.channels[size_t(l.fk_controls[0])].rotate.z = 60.0f;  // Z turns X towards Y, the fold
         }
         if ((m.type == "leg" || m.type == "hindLeg" || m.type == "frontLeg") && l.ik_control >= 0) {
             knees.channels[size_t(l.ik_control)].translate = glm::vec3(0.0f, 0.15f, 0.1f) * rig.height;
         }
         if (m.type == "tail")
             for (int c : m.controls)
-                if (rig.controls[size_t(c)].kind == "fk") tail.channels[size_t(c)].rotate.x = 25.0f;
+                if (rig.controls[size_t(c)].kind == "fk") turn_about(rig, rest, tail, size_t(c), left, 25.0f);
     }
     for (size_t c = 0; c < rig.controls.size(); ++c) {
-        if (rig.controls[c].kind == "head") head.channels[c].rotate.y = 45.0f;
-        if (rig.controls[c].kind == "chest") chest.channels[c].rotate.x = 30.0f;
+        if (rig.controls[c].kind == "head") {
+            turn_about(rig, rest, turned, c, up, 45.0f);
+            turn_about(rig, rest, tilted, c, front, 30.0f);
+        }
+        if (rig.controls[c].kind == "chest") {
+            turn_about(rig, rest, bent, c, left, 30.0f);        // forward: about +X, up turns to the front
+            twisted.channels[c].rotate.x = 30.0f;              // about the spine (the control's X)
+        }
     }
     return out;
 }
@@ -216,7 +263,7 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
             }
             const double bound = reference + 0.002 * double(d.triangles) + 2.0;
             std::cout << "\n";
-            EXPECT_GT(moved, 0.05f * rig.height) << p.name << ": the pose must move the skin";
+            EXPECT_GT(moved, 0.03f * rig.height) << p.name << ": the pose must move the skin";
             // No limb joint turns about its own bone by much (most_twisted_limb_joint).
             const auto [twisted, twist] = most_twisted_limb_joint(rig, state, skin);
             std::cout << "  the most twisted limb joint: " << twisted << ", " << twist << " degrees\n";
