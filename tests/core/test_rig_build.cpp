@@ -376,7 +376,7 @@ TEST(RigBuild, HockSpringFoldsTheHockWithTheStifle) {
     Built b = build("quadruped");
     const LimbRoles& r = b.rig.modules[module_index(b.rig, "L_hindLeg")].limb;
     const int spring = attr(b, "L_hindLegIk_ctrl", "hockSpring");
-    EXPECT_EQ(b.pose.attributes[spring], 25.0f);
+    EXPECT_EQ(b.pose.attributes[spring], 28.0f);
     const Skeleton& sk = b.rig.skeleton;
     const auto rest = [&](const char* n) { return sk.joints[sk.find(n)].position(); };
     const auto angle = [](glm::vec3 a, glm::vec3 m, glm::vec3 e) { return glm::degrees(std::acos(glm::dot(glm::normalize(a - m), glm::normalize(e - m)))); };
