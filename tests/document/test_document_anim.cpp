@@ -15,8 +15,6 @@ using namespace rs;
 
 namespace {
 
-std::unique_ptr<Document> rigged_biped() { return test::rigged_sample("biped"); }
-
 int control(const Document& d, const std::string& name) {
     const int c = d.rig()->find_control(name);
     EXPECT_GE(c, 0) << name;
@@ -35,7 +33,7 @@ void drag_translate(Document& d, int c, glm::vec3 t) {
 }  // namespace
 
 TEST(DocumentAnim, KeyMoveKeyPlaysThroughTheMidpointAndUndoRemovesTheKey) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = control(*d, "L_legIk_ctrl");
     d->set_key_interpolation(Interpolation::Linear);
     d->select_control(foot);
@@ -73,7 +71,7 @@ TEST(DocumentAnim, KeyMoveKeyPlaysThroughTheMidpointAndUndoRemovesTheKey) {
 }
 
 TEST(DocumentAnim, AutoKeyKeysTheChangedControlOnlyAsOneStep) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = control(*d, "L_legIk_ctrl");
     d->set_auto_key(true);
     d->set_frame(10.0f);
@@ -92,7 +90,7 @@ TEST(DocumentAnim, AutoKeyKeysTheChangedControlOnlyAsOneStep) {
 }
 
 TEST(DocumentAnim, ChannelKeysDeleteMoveAndPasteMirrored) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int lf = control(*d, "L_legIk_ctrl"), rf = control(*d, "R_legIk_ctrl");
     d->set_frame(5.0f);
     drag_translate(*d, lf, {0.1f, 0.2f, 0.0f});
@@ -132,7 +130,7 @@ TEST(DocumentAnim, ChannelKeysDeleteMoveAndPasteMirrored) {
 
 TEST(DocumentAnim, ClipsSaveReopenAndRebuildWithTheSameKeys) {
     const std::string dir = test::temp_dir();
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     ASSERT_TRUE(d->add_clip("walk", 30, 0, 29));
     ASSERT_TRUE(d->add_clip("idle", 24, 1, 48));
     EXPECT_FALSE(d->add_clip("idle"));  // names are unique
@@ -190,7 +188,7 @@ TEST(DocumentAnim, ClipsSaveReopenAndRebuildWithTheSameKeys) {
 
 TEST(DocumentAnim, FileExportWithTheClipsBakesEachClip) {
     const std::string dir = test::temp_dir();
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = control(*d, "L_legIk_ctrl");
     d->select_control(foot);
     d->set_frame(1.0f);

@@ -12,8 +12,6 @@ using namespace rs;
 
 namespace {
 
-std::unique_ptr<Document> rigged_biped() { return test::rigged_sample("biped"); }
-
 // Linear keys on the left foot (all its channels): rest on frame 1, translate Y 0.3 on 24.
 int keyed_foot(Document& d) {
     const int foot = d.rig()->find_control("L_legIk_ctrl");
@@ -37,7 +35,7 @@ const AnimCurve& foot_ty(const Document& d) { return d.clip()->controls.at("L_le
 }  // namespace
 
 TEST(DocumentKeyEdit, SetKeyMovesValueAndFrameThePoseFollowsAndUndoIsBitExact) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = keyed_foot(*d);
     d->set_frame(12.0f);
     const std::vector<Clip> clips_before = d->clips();
@@ -66,7 +64,7 @@ TEST(DocumentKeyEdit, SetKeyMovesValueAndFrameThePoseFollowsAndUndoIsBitExact) {
 }
 
 TEST(DocumentKeyEdit, SetKeyRefusesAnotherKeysFrameOutsideTheClipAndHalfFrames) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = keyed_foot(*d);
     const std::vector<Clip> before = d->clips();
     EXPECT_FALSE(d->set_key(foot, 1, 24.0f, 1.0f, 0.2f));  // frame 1 holds the other key
@@ -86,7 +84,7 @@ TEST(DocumentKeyEdit, SetKeyRefusesAnotherKeysFrameOutsideTheClipAndHalfFrames) 
 }
 
 TEST(DocumentKeyEdit, ADragOfLiveEditsIsOneUndoStep) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int foot = keyed_foot(*d);
     d->set_frame(20.0f);
     const std::vector<Clip> before = d->clips();
@@ -114,7 +112,7 @@ TEST(DocumentKeyEdit, ADragOfLiveEditsIsOneUndoStep) {
 }
 
 TEST(DocumentKeyEdit, DopeSheetMovesOneControlsKeysOnly) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const int lf = d->rig()->find_control("L_legIk_ctrl"), rf = d->rig()->find_control("R_legIk_ctrl");
     d->select_control(lf);
     d->select_control(rf, SelectMode::Add);

@@ -18,8 +18,6 @@ using namespace rs;
 
 namespace {
 
-std::unique_ptr<Document> rigged_biped() { return test::rigged_sample("biped"); }
-
 int control(const Document& d, const std::string& name) {
     const int c = d.rig()->find_control(name);
     EXPECT_GE(c, 0) << name;
@@ -70,7 +68,7 @@ void save_lift_pose(Document& d) {
 }  // namespace
 
 TEST(DocumentPoseKeys, ApplyAsKeyKeysThePosesControlsAtTheFrameAsOneStep) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     save_lift_pose(*d);
     const int foot = control(*d, "L_legIk_ctrl");
     d->set_frame(10.0f);
@@ -128,7 +126,7 @@ TEST(DocumentPoseKeys, ApplyAsKeyKeysThePosesControlsAtTheFrameAsOneStep) {
 }
 
 TEST(DocumentPoseKeys, ApplyAsKeyWithSelectedOnlyKeysTheSelection) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     save_lift_pose(*d);
     d->select_control(control(*d, "L_shoulderFk_ctrl"));
     d->set_frame(5.0f);
@@ -150,7 +148,7 @@ TEST(DocumentPoseKeys, IkFkSwitchKeyedAtAFrameDoesNotPop) {
     for (const Case& c : {Case{"L_arm", {"L_shoulderFk_ctrl", "L_elbowFk_ctrl"}, false},
                           Case{"L_leg", {"L_legIk_ctrl", "L_legIk_ctrl"}, true}}) {
         SCOPED_TRACE(c.limb);
-        auto d = rigged_biped();
+        auto d = test::rigged_sample();
         const float height = d->rig()->height;
         const RigModule& limb = module(*d, c.limb);
         const LimbMode mode = limb_mode(d->pose(), limb);
@@ -212,7 +210,7 @@ TEST(DocumentPoseKeys, IkFkSwitchKeyedAtAFrameDoesNotPop) {
 }
 
 TEST(DocumentPoseKeys, KWithAutoKeyOnIsTheKeyedSwitch) {
-    auto d = rigged_biped();
+    auto d = test::rigged_sample();
     const RigModule& arm = module(*d, "L_arm");
     d->select_control(arm.limb.fk_controls[0]);
     d->set_auto_key(true);
