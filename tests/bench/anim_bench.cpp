@@ -33,37 +33,40 @@ Clip ten_seconds(const Rig& rig) {
     return clip;
 }
 
+// A bundled sample's rig, its export skeleton and the ten-second clip.
+struct Baking {
+    Rig rig;
+    ExportSkeleton skeleton;
+    Clip clip;
+    RigPose base;
+    explicit Baking(const char* sample)
+        : rig(build_scene_rig(open_scene(bundled_sample(sample))).result.rig), skeleton(export_skeleton(rig.skeleton)),
+          clip(ten_seconds(rig)), base(rest_pose(rig)) {}
+};
+
 void BM_BakeTenSecondsAt60(benchmark::State& bench, const char* sample) {
-    const Scene scene = open_scene(bundled_sample(sample));
-    const Rig rig = build_scene_rig(scene).result.rig;
-    const ExportSkeleton skeleton = export_skeleton(rig.skeleton);
-    const Clip clip = ten_seconds(rig);
-    const RigPose base = rest_pose(rig);
+    const Baking b(sample);
     for (auto _ : bench) {
-        BakedClip baked = bake_clip(rig, skeleton, clip, base);
+        BakedClip baked = bake_clip(b.rig, b.skeleton, b.clip, b.base);
         benchmark::DoNotOptimize(baked.frames.data());
     }
-    bench.counters["frames"] = double(clip.frame_count());
-    bench.counters["curves"] = double(bind_clip(rig, clip).curves.size());
-    bench.counters["joints"] = double(skeleton.joints.size());
+    bench.counters["frames"] = double(b.clip.frame_count());
+    bench.counters["curves"] = double(bind_clip(b.rig, b.clip).curves.size());
+    bench.counters["joints"] = double(b.skeleton.joints.size());
 }
 
 void BM_BakeAndKeepKeysTenSecondsAt60(benchmark::State& bench, const char* sample) {
-    const Scene scene = open_scene(bundled_sample(sample));
-    const Rig rig = build_scene_rig(scene).result.rig;
-    const ExportSkeleton skeleton = export_skeleton(rig.skeleton);
-    const Clip clip = ten_seconds(rig);
-    const RigPose base = rest_pose(rig);
+    const Baking b(sample);
     size_t kept = 0;
     for (auto _ : bench) {
-        BakedClip baked = bake_clip(rig, skeleton, clip, base);
-        keep_keys(rig, skeleton, clip, base, baked);
+        BakedClip baked = bake_clip(b.rig, b.skeleton, b.clip, b.base);
+        keep_keys(b.rig, b.skeleton, b.clip, b.base, baked);
         kept = 0;
         for (size_t e = 0; e < baked.rotation_keys.size(); ++e) kept += !baked.translation_keys[e].empty() + !baked.rotation_keys[e].empty();
         benchmark::DoNotOptimize(baked.frames.data());
     }
     bench.counters["kept_channels"] = double(kept);
-    bench.counters["channels"] = double(2 * skeleton.joints.size());
+    bench.counters["channels"] = double(2 * b.skeleton.joints.size());
 }
 
 }  // namespace
