@@ -63,13 +63,7 @@ TEST(GuiAnim, KeyTheFootPlayThroughTheMidpointAndUndoTheKey) {
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
-    const glm::vec2 grab(handles[2], handles[3]);
-    s.move(grab);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int i = 1; i <= 9; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
+    s.drag({handles[2], handles[3]}, {handles[2], handles[3] - 90.0f}, 9);
     const float top = s.hook("anim")[2];
     ASSERT_GT(top, 0.02f) << "the drag did not lift the foot";
     s.move({640.0f, 60.0f});

@@ -108,12 +108,7 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
 
     auto drag = [&](const std::string& name, glm::vec2 by) {
         const glm::vec2 from = screen.at(name);
-        s.move(from);
-        test::xdotool("mousedown 1");
-        s.app.wait_frames();
-        for (int step = 1; step <= 4; ++step) s.move(from + by * (step / 4.0f));
-        test::xdotool("mouseup 1");
-        s.app.wait_frames();
+        s.drag(from, from + by, 4);
     };
     // Each widget moves alone (Children follow unticked): a group drag would lock the widgets
     // below it as well (DocumentFit.GroupMovesLockEveryMovedWidget).
@@ -192,12 +187,7 @@ TEST(GuiMarkers, DraggedWristMarkerCarriesTheHand) {
     s.press("ctrl+l");
     ASSERT_TRUE(s.app.seen_or_wait("hook button:ApplyMarkers").has_value()) << "the Markers mode did not open";
     const glm::vec2 from = screen.at("L_wrist_wdg"), to = from + glm::vec2(20.0f, 40.0f);
-    s.move(from);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int step = 1; step <= 4; ++step) s.move(from + (to - from) * (step / 4.0f));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
+    s.drag(from, to, 4);
     s.press("Return");
     const auto applied = s.app.seen_or_wait("rigstudio: Markers applied: ");
     ASSERT_TRUE(applied.has_value());

@@ -30,16 +30,6 @@ void rig_and_pick_foot(test::GuiSession& s) {
     ASSERT_TRUE(s.pick("L_legIk_ctrl"));
 }
 
-// Presses and drags the left button from `a` to `b` in `steps` moves.
-void drag(test::GuiSession& s, glm::vec2 a, glm::vec2 b, int steps) {
-    s.move(a);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int i = 1; i <= steps; ++i) s.move(a + (b - a) * (float(i) / float(steps)));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
-}
-
 void save(test::GuiSession& s, const std::string& path) {
     s.move({640.0f, 60.0f});
     s.press("ctrl+s");
@@ -71,7 +61,7 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
-    drag(s, {handles[2], handles[3]}, {handles[2], handles[3] - 60.0f}, 6);
+    s.drag({handles[2], handles[3]}, {handles[2], handles[3] - 60.0f}, 6);
     s.move({640.0f, 60.0f});
     s.press("s");
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Keyed 1 control(s) at frame 24").has_value());
@@ -98,7 +88,7 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
 
     // The frame-24 dot up by 60 pixels: the value rises by 60 x the scale, the frame stays.
     const glm::vec2 dot(std::round(dots[2]), std::round(dots[3]));
-    drag(s, dot, dot - glm::vec2(0.0f, 60.0f), 6);
+    s.drag(dot, dot - glm::vec2(0.0f, 60.0f), 6);
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Key L_legIk_ctrl.translateY at frame 24").has_value());
     const float expected = keyed + 60.0f * per_px;
     EXPECT_NEAR(s.hook("anim")[2], expected, 2e-5f);  // the pose at frame 24, live
@@ -195,7 +185,7 @@ TEST(GuiCurve, DopeSheetRowsMoveOneControlsKeysAndTheViewEndsAboveThem) {
     const auto x_of = [&](float f) { return ruler[0] + (f - 1.0f) * (ruler[2] - ruler[0]) / 23.0f; };
 
     // The left foot's frame-24 tick to frame 12.
-    drag(s, {std::round(x_of(24.0f)), left[0]}, {std::round(x_of(12.0f)), left[0]}, 8);
+    s.drag({std::round(x_of(24.0f)), left[0]}, {std::round(x_of(12.0f)), left[0]}, 8);
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Moved ").has_value());
     EXPECT_EQ(s.hook("keys"), (std::vector<float>{1.0f, 12.0f, 24.0f}));
     EXPECT_EQ(s.hook("dope-key"), (std::vector<float>{12.0f}));

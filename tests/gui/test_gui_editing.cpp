@@ -28,16 +28,6 @@ namespace {
 
 constexpr int kW = 1280, kH = 800;
 
-// A drag with the left button in `steps` moves, each waited for.
-void drag(test::GuiSession& s, glm::vec2 from, glm::vec2 to, int steps = 10) {
-    s.move(from);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int i = 1; i <= steps; ++i) s.move(from + (to - from) * (float(i) / steps));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
-}
-
 void save_new_project(test::GuiSession& s, const std::string& path) {
     s.move({kW / 2.0f, 40.0f});
     s.press("ctrl+s");  // a new project: Save As offers MESH_STEM.rig.json; Enter accepts
@@ -90,7 +80,7 @@ TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
     const glm::vec2 centre(std::round(handles[6]), std::round(handles[7]));
-    drag(s, centre, centre + glm::vec2(0.0f, 120.0f), 12);
+    s.drag(centre, centre + glm::vec2(0.0f, 120.0f), 12);
 
     // Foot roll: 58 px to the right over its field, then one wheel notch up over it.
     ASSERT_TRUE(s.click_hook("picker:L_legIk_ctrl"));
@@ -98,7 +88,7 @@ TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
     const std::vector<float> roll = s.hook("field:footRoll");
     ASSERT_EQ(roll.size(), 2u);
     const glm::vec2 field(std::round(roll[0]), std::round(roll[1]));
-    drag(s, field, field + glm::vec2(58.0f, 0.0f));
+    s.drag(field, field + glm::vec2(58.0f, 0.0f), 10);
     s.move(field);
     test::xdotool("click 4");  // the wheel, one notch up
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: footRoll = ").has_value());
@@ -151,11 +141,11 @@ TEST(GuiEditing, ChildrenFollowGroupMoveAndDeleteAPart) {
     s.press("1");
     // The elbow dragged 30 px right and 20 px down: the wrist and its fingers come along.
     const glm::vec2 e0 = screen(set0.widgets[elbow].position);
-    drag(s, e0, e0 + glm::vec2(30.0f, 20.0f));
+    s.drag(e0, e0 + glm::vec2(30.0f, 20.0f), 10);
     // Shift+click adds the knee; dragging the knee 25 px up moves both groups.
     const glm::vec2 k0 = screen(set0.widgets[knee].position);
     s.click(k0, "shift");
-    drag(s, k0, k0 + glm::vec2(0.0f, -25.0f));
+    s.drag(k0, k0 + glm::vec2(0.0f, -25.0f), 10);
     // A plain click on the right ankle (up 25 px with the left knee's group, mirrored), Delete:
     // it and what hangs below it go, on both sides.
     const int r_ankle = set0.find("R_ankle_wdg");

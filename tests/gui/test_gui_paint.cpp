@@ -74,12 +74,7 @@ TEST(GuiPaint, PickAJointPaintAStrokeUndoSaveAndReopen) {
     ASSERT_TRUE(picked.has_value()) << "Shift+click did not pick a joint";
     const std::string joint_name = picked->substr(std::string("rigstudio: Painting the weights of ").size());
 
-    s.move(from);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int i = 1; i <= 12; ++i) s.move(from + (to - from) * (float(i) / 12.0f));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
+    s.drag(from, to, 12);
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Paint stroke: ").has_value());
 
     s.move({kW / 2.0f, 60.0f});

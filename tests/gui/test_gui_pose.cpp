@@ -50,13 +50,7 @@ TEST(GuiPose, PickDragFootRollAndSave) {
     s.press("w");
     const std::vector<float> handles = s.hook("manipulator translate");
     ASSERT_EQ(handles.size(), 8u) << "no translate manipulator";
-    const glm::vec2 grab(handles[2], handles[3]);
-    s.move(grab);
-    test::xdotool("mousedown 1");
-    s.app.wait_frames();
-    for (int i = 1; i <= 9; ++i) s.move(grab - glm::vec2(0.0f, 10.0f * i));
-    test::xdotool("mouseup 1");
-    s.app.wait_frames();
+    s.drag({handles[2], handles[3]}, {handles[2], handles[3] - 90.0f}, 9);
 
     // Foot roll in the channel box: Ctrl+click the slider to type a value.
     const std::vector<float> roll = s.hook("field:footRoll");

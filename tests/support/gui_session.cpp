@@ -41,6 +41,15 @@ void GuiSession::click(glm::vec2 p, const std::string& modifier) {
     app.wait_frames();
 }
 
+void GuiSession::drag(glm::vec2 from, glm::vec2 to, int steps) {
+    move(from);
+    xdotool("mousedown 1");
+    app.wait_frames();
+    for (int i = 1; i <= steps; ++i) move(from + (to - from) * (float(i) / float(steps)));
+    xdotool("mouseup 1");
+    app.wait_frames();
+}
+
 std::vector<float> GuiSession::hook(const std::string& key) {
     app.wait_frames();
     const std::string prefix = "hook " + key + " ";

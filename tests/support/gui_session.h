@@ -24,6 +24,7 @@ public:
     void press(const std::string& keys);
     void move(glm::vec2 p);
     void click(glm::vec2 p, const std::string& modifier = "");
+    void drag(glm::vec2 from, glm::vec2 to, int steps);  // the left button, in `steps` moves
     bool click_hook(const std::string& key, const std::string& modifier = "");  // false if never reported
     std::vector<float> hook(const std::string& key);  // the latest report's numbers
     bool build_rig();                                  // B, then waits for "Built the rig"
