@@ -4,10 +4,10 @@
 // lifts the wrist most), arms swung 60 degrees forward (towards the elbow's fold), knees bent
 // (the leg IK controls lifted and moved forward), the head turned 45 degrees (about up) and
 // tilted 30 (about the front), the tail curled (each tail control 25 degrees about the
-// character's left), the chest bent 30 degrees forward and twisted 30 about the spine. On the skinned mesh (linear blend skinning, as the viewport draws
-// it) no region may collapse or tear: a triangle is bad when its area grows or shrinks by more
-// than 10x, or when it flips (its normal turns against its rest normal carried by its first
-// vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
+// character's left), the chest bent 30 degrees forward and twisted 30 about the spine. On the
+// skinned mesh (linear blend skinning, as the viewport draws it) no region may collapse or
+// tear: a triangle is bad when its area grows or shrinks by more than 10x, or when it flips
+// (its normal turns against its rest normal carried by its first vertex's heaviest joint). The bound is the artist's own weights (NAME.artist.json) on the
 // same joint motions: each artist bone moves with the RigStudio joint nearest its head. A
 // character without artist weights is held to Blender 3.4's automatic weights (bone heat) on
 // RigStudio's own bones, which the test computes with Blender (tools/blender/bone_heat.py), and
