@@ -51,23 +51,29 @@ inline std::vector<glm::vec3> from_blender(const nlohmann::json& flat) {
     return out;
 }
 
+// Runs tools/blender/SCRIPT headless with `args` (each quoted), its output to DIR/out. Returns
+// the problem, or "" when Blender exited with 0.
+inline std::string run_blender(const std::string& script, const std::vector<std::string>& args, const std::string& dir) {
+    std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python '" + bundled_asset("../tools/blender/" + script) + "' --";
+    for (const std::string& a : args) cmd += " '" + a + "'";
+    cmd += " >'" + dir + "/out' 2>&1 </dev/null";
+    const int status = std::system(cmd.c_str());
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 0) return "";
+    return code == 127 ? "blender is not installed (scripts/setup.sh installs it)"
+                       : "blender exited with " + std::to_string(code) + ": " + read_file(dir + "/out");
+}
+
 }  // namespace detail
 
 // One Blender run over every file (starting Blender is most of the time).
 inline BlenderResult import_with_blender(const std::vector<std::string>& fbx_files) {
     BlenderResult r;
     const std::string dir = temp_dir();
-    const std::string script = bundled_asset("../tools/blender/fbx_check.py");
-    std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python '" + script + "' --";
-    for (size_t i = 0; i < fbx_files.size(); ++i) cmd += " '" + fbx_files[i] + "' '" + dir + "/" + std::to_string(i) + ".json'";
-    cmd += " >'" + dir + "/out' 2>&1 </dev/null";
-    const int status = std::system(cmd.c_str());
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code != 0) {
-        r.problem = code == 127 ? "blender is not installed (scripts/setup.sh installs it)"
-                                : "blender exited with " + std::to_string(code) + ": " + read_file(dir + "/out");
-        return r;
-    }
+    std::vector<std::string> args;
+    for (size_t i = 0; i < fbx_files.size(); ++i) args.insert(args.end(), {fbx_files[i], dir + "/" + std::to_string(i) + ".json"});
+    r.problem = detail::run_blender("fbx_check.py", args, dir);
+    if (!r.problem.empty()) return r;
     for (size_t i = 0; i < fbx_files.size(); ++i) {
         const nlohmann::json j = nlohmann::json::parse(read_file(dir + "/" + std::to_string(i) + ".json"), nullptr, false);
         if (!j.is_object()) {

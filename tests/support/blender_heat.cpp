@@ -1,12 +1,9 @@
 #include "support/blender_heat.h"
 
 #include "core/skin/prune_weights.h"
-#include "support/test_support.h"
+#include "support/blender_client.h"
 
 #include <nlohmann/json.hpp>
-
-#include <cstdlib>
-#include <sys/wait.h>
 
 namespace rs::test {
 
@@ -27,16 +24,8 @@ BlenderWeights blender_bone_heat(const Mesh& mesh, const std::vector<Bone>& bone
     BlenderWeights r;
     const std::string dir = temp_dir(), in = dir + "/scene.json", out = dir + "/weights.json";
     write_file(in, scene_json(mesh, bones).dump());
-    const std::string script = bundled_asset("../tools/blender/bone_heat.py");
-    const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python '" + script + "' -- '" + in + "' '" + out +
-                            "' >'" + dir + "/log' 2>&1 </dev/null";
-    const int status = std::system(cmd.c_str());
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code != 0) {
-        r.problem = code == 127 ? "blender is not installed (scripts/setup.sh installs it)"
-                                : "blender exited with " + std::to_string(code) + ": " + read_file(dir + "/log");
-        return r;
-    }
+    r.problem = detail::run_blender("bone_heat.py", {in, out}, dir);
+    if (!r.problem.empty()) return r;
     const nlohmann::json j = nlohmann::json::parse(read_file(out), nullptr, false);
     if (!j.is_object() || !j.contains("weights") || j["weights"].size() != mesh.vertex_count()) {
         r.problem = "bone_heat.py wrote no weights for every vertex";
