@@ -214,21 +214,37 @@ std::pair<std::string, float> most_twisted_limb_joint(const Rig& rig, const RigS
 TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
     const std::vector<test::SharedCharacter> characters = test::shared_characters();
     if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    // Every character opened and rigged first, for one Blender run over all of them.
+    struct Rigged {
+        Scene scene;
+        Rig rig;
+    };
+    std::vector<Rigged> rigged;
+    std::vector<test::BlenderInput> inputs;
+    rigged.reserve(characters.size());  // the meshes' addresses stay valid
     for (const test::SharedCharacter& ch : characters) {
-        SCOPED_TRACE(ch.name);
         OpenOptions options;
         options.axes = Axes{ch.front, "+Y"};
-        Scene scene = open_scene(ch.path, options);
-        const Rig rig = build_scene_rig(scene).result.rig;
+        Rigged& r = rigged.emplace_back(Rigged{open_scene(ch.path, options), {}});
+        r.rig = build_scene_rig(r.scene).result.rig;
+        inputs.push_back({&r.scene.mesh, skeleton_bones(r.rig.skeleton)});
+    }
+    // Blender's automatic weights on the same bones.
+    BlenderWeights blender_all = blender_bone_heat(inputs);
+    ASSERT_EQ(blender_all.problem, "");
+    for (size_t i = 0; i < characters.size(); ++i) {
+        const test::SharedCharacter& ch = characters[i];
+        SCOPED_TRACE(ch.name);
+        const Scene& scene = rigged[i].scene;
+        const Rig& rig = rigged[i].rig;
         const SkinWeights w = bind_skin(scene.mesh, rig.skeleton);
         RigState state;
         state.resize(rig);
         std::vector<glm::vec3> posed(scene.mesh.vertex_count());
         const std::optional<ArtistSkin> artist = artist_skin(ch.name, scene.mesh, rig);
-        // Blender's automatic weights on the same bones, the twist joints' share given as ours.
-        BlenderWeights blender = blender_bone_heat(scene.mesh, skeleton_bones(rig.skeleton));
-        ASSERT_EQ(blender.problem, "");
-        share_twist_weights(rig.skeleton, scene.mesh.positions, blender.weights);
+        // The twist joints get their share of Blender's weights as of ours.
+        SkinWeights& blender = blender_all.weights[i];
+        share_twist_weights(rig.skeleton, scene.mesh.positions, blender);
         const RigPose rest = rest_pose(rig);
         for (const TestPose& p : fixed_poses(rig)) {
             bool posed_any = false;
@@ -247,8 +263,8 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
             // The bound: the artist's own weights on the same joint motions, or where the
             // character has none, Blender's bone heat on RigStudio's skeleton; plus 0.2% of the
             // triangles and 2.
-            skin_linear(blender.weights, skin, scene.mesh.positions, {}, posed, {});
-            const Damage b = measure(scene.mesh, blender.weights, skin, posed);
+            skin_linear(blender, skin, scene.mesh.positions, {}, posed, {});
+            const Damage b = measure(scene.mesh, blender, skin, posed);
             std::cout << "; Blender's " << b.collapsed << ", " << b.torn << ", " << b.flipped;
             double reference = double(b.bad());
             if (artist) {

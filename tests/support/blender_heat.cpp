@@ -18,28 +18,40 @@ nlohmann::json scene_json(const Mesh& mesh, const std::vector<Bone>& bones) {
     return {{"positions", positions}, {"triangles", mesh.indices}, {"bones", list}};
 }
 
+// Blender's per-vertex lists as our weights, pruned as compute_skin_weights prunes.
+SkinWeights pruned(const nlohmann::json& lists) {
+    SkinWeights w;
+    const int slots = w.slots;
+    w.bones.assign(lists.size() * size_t(slots), 0);
+    w.weights.assign(lists.size() * size_t(slots), 0.0f);
+    std::vector<std::pair<int, float>> dense;
+    for (size_t v = 0; v < lists.size(); ++v) {
+        dense.clear();
+        for (const auto& bw : lists[v]) dense.emplace_back(bw[0].get<int>(), bw[1].get<float>());
+        if (dense.empty()) dense.emplace_back(0, 1.0f);
+        prune_and_normalize(dense, slots, &w.bones[v * size_t(slots)], &w.weights[v * size_t(slots)], WeightParams{}.prune);
+    }
+    return w;
+}
+
 }  // namespace
 
-BlenderWeights blender_bone_heat(const Mesh& mesh, const std::vector<Bone>& bones, int slots) {
+BlenderWeights blender_bone_heat(const std::vector<BlenderInput>& inputs) {
     BlenderWeights r;
-    const std::string dir = temp_dir(), in = dir + "/scene.json", out = dir + "/weights.json";
-    write_file(in, scene_json(mesh, bones).dump());
-    r.problem = detail::run_blender("bone_heat.py", {in, out}, dir);
-    if (!r.problem.empty()) return r;
-    const nlohmann::json j = nlohmann::json::parse(read_file(out), nullptr, false);
-    if (!j.is_object() || !j.contains("weights") || j["weights"].size() != mesh.vertex_count()) {
-        r.problem = "bone_heat.py wrote no weights for every vertex";
-        return r;
+    const std::string dir = temp_dir();
+    std::vector<std::string> args;
+    for (size_t i = 0; i < inputs.size(); ++i) {
+        const std::string in = dir + "/" + std::to_string(i) + ".in.json";
+        write_file(in, scene_json(*inputs[i].mesh, inputs[i].bones).dump());
+        args.insert(args.end(), {in, dir + "/" + std::to_string(i) + ".json"});
     }
-    r.weights.slots = slots;
-    r.weights.bones.assign(mesh.vertex_count() * size_t(slots), 0);
-    r.weights.weights.assign(mesh.vertex_count() * size_t(slots), 0.0f);
-    std::vector<std::pair<int, float>> dense;
-    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-        dense.clear();
-        for (const auto& bw : j["weights"][v]) dense.emplace_back(bw[0].get<int>(), bw[1].get<float>());
-        if (dense.empty()) dense.emplace_back(0, 1.0f);
-        prune_and_normalize(dense, slots, &r.weights.bones[v * size_t(slots)], &r.weights.weights[v * size_t(slots)]);
+    r.problem = detail::run_blender("bone_heat.py", args, dir);
+    for (size_t i = 0; i < inputs.size() && r.problem.empty(); ++i) {
+        const nlohmann::json j = nlohmann::json::parse(read_file(dir + "/" + std::to_string(i) + ".json"), nullptr, false);
+        if (!j.is_object() || !j.contains("weights") || j["weights"].size() != inputs[i].mesh->vertex_count())
+            r.problem = "bone_heat.py wrote no weights for every vertex of input " + std::to_string(i);
+        else
+            r.weights.push_back(pruned(j["weights"]));
     }
     return r;
 }

@@ -11,12 +11,19 @@
 
 namespace rs::test {
 
-struct BlenderWeights {
-    std::string problem;  // empty when Blender ran
-    SkinWeights weights;  // bone index = index in the bone list, pruned to `slots` as ours are
+struct BlenderInput {
+    const Mesh* mesh;
+    std::vector<Bone> bones;
 };
 
-// One Blender run. Vertices Blender leaves unweighted go to bone 0.
-BlenderWeights blender_bone_heat(const Mesh& mesh, const std::vector<Bone>& bones, int slots = 4);
+struct BlenderWeights {
+    std::string problem;               // empty when Blender ran
+    std::vector<SkinWeights> weights;  // per input; bone index = index in its bone list
+};
+
+// One Blender run over every input (starting Blender is most of the time). The weights are
+// pruned as ours are (4 influences, WeightParams::prune); vertices Blender leaves unweighted
+// go to bone 0.
+BlenderWeights blender_bone_heat(const std::vector<BlenderInput>& inputs);
 
 }  // namespace rs::test
