@@ -50,10 +50,13 @@ void switch_to_ik(const Rig& rig, RigPose& pose, RigState& s, int module) {
     // IK control: where it must be for its (pivot-carried) target to sit on the end joint. A
     // hind leg's hock spring turns the target by an angle that depends on where it lands, so
     // the placement repeats with the turn the last one gave (a fixed point: the turn depends
-    // only on the end's distance from the root, which the placement makes FK's).
+    // only on the end's distance from the root, which the placement makes FK's). The nearer the
+    // spring is to 100%, the slower it converges: 7 passes at 25%, 21 at 100% with the stifle
+    // 20 degrees further bent in FK (RigBuild.HockSpringFoldsTheHockWithTheStifle); 64 at most,
+    // one evaluation each.
     const int ik_node = rig.controls[r.ik_control].node;
     const glm::mat4 target = end * glm::inverse(r.end_offset);
-    for (int pass = 0; pass < 8; ++pass) {
+    for (int pass = 0; pass < 64; ++pass) {
         const glm::mat4 carried = glm::inverse(s.world[ik_node]) * s.world[r.ik_target];
         set_channels(rig, pose, r.ik_control, parent_rest_space(rig, s, ik_node), target * glm::inverse(carried));
         evaluate(rig, pose, s);

@@ -376,7 +376,7 @@ TEST(RigBuild, HockSpringFoldsTheHockWithTheStifle) {
     Built b = build("quadruped");
     const LimbRoles& r = b.rig.modules[module_index(b.rig, "L_hindLeg")].limb;
     const int spring = attr(b, "L_hindLegIk_ctrl", "hockSpring");
-    EXPECT_EQ(b.pose.attributes[spring], 28.0f);
+    EXPECT_EQ(b.pose.attributes[spring], 100.0f);
     const Skeleton& sk = b.rig.skeleton;
     const auto rest = [&](const char* n) { return sk.joints[sk.find(n)].position(); };
     const auto angle = [](glm::vec3 a, glm::vec3 m, glm::vec3 e) { return glm::degrees(std::acos(glm::dot(glm::normalize(a - m), glm::normalize(e - m)))); };
@@ -396,27 +396,33 @@ TEST(RigBuild, HockSpringFoldsTheHockWithTheStifle) {
         EXPECT_GT(fold, 20.0f) << w;
         EXPECT_NEAR(turn, 0.01f * w * fold, 0.2f) << w;
     }
-    // FK to IK and back with the spring on: the joints stay.
-    b.pose.attributes[spring] = 25.0f;
-    evaluate(b.rig, b.pose, b.state);
-    const std::vector<glm::mat4> ik = b.state.world;
-    const int m = module_index(b.rig, "L_hindLeg");
-    switch_to_fk(b.rig, b.pose, b.state, m);
-    evaluate(b.rig, b.pose, b.state);
-    for (int k = 0; k < 4; ++k) {
-        const int n = b.rig.deform_nodes[r.joints[k]];
-        EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - ik[n][3])), 1e-4f * b.h) << k;
-    }
-    // The stifle bent further in FK: the spring's turn changes with the new fold, and the
-    // switch must still land every joint where FK has it.
-    b.pose.channels[r.fk_controls[1]].rotate.z += 20.0f;
-    evaluate(b.rig, b.pose, b.state);
-    const std::vector<glm::mat4> fk = b.state.world;
-    switch_to_ik(b.rig, b.pose, b.state, m);
-    evaluate(b.rig, b.pose, b.state);
-    for (int k = 0; k < 4; ++k) {
-        const int n = b.rig.deform_nodes[r.joints[k]];
-        EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - fk[n][3])), 1e-4f * b.h) << k;
+    // FK to IK and back with the spring on (part way, and the default's whole fold): the joints
+    // stay.
+    const RigPose lifted = b.pose;
+    for (float w : {25.0f, 100.0f}) {
+        SCOPED_TRACE(w);
+        b.pose = lifted;
+        b.pose.attributes[spring] = w;
+        evaluate(b.rig, b.pose, b.state);
+        const std::vector<glm::mat4> ik = b.state.world;
+        const int m = module_index(b.rig, "L_hindLeg");
+        switch_to_fk(b.rig, b.pose, b.state, m);
+        evaluate(b.rig, b.pose, b.state);
+        for (int k = 0; k < 4; ++k) {
+            const int n = b.rig.deform_nodes[r.joints[k]];
+            EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - ik[n][3])), 1e-4f * b.h) << k;
+        }
+        // The stifle bent further in FK: the spring's turn changes with the new fold, and the
+        // switch must still land every joint where FK has it.
+        b.pose.channels[r.fk_controls[1]].rotate.z += 20.0f;
+        evaluate(b.rig, b.pose, b.state);
+        const std::vector<glm::mat4> fk = b.state.world;
+        switch_to_ik(b.rig, b.pose, b.state, m);
+        evaluate(b.rig, b.pose, b.state);
+        for (int k = 0; k < 4; ++k) {
+            const int n = b.rig.deform_nodes[r.joints[k]];
+            EXPECT_LT(glm::length(glm::vec3(b.state.world[n][3] - fk[n][3])), 1e-4f * b.h) << k;
+        }
     }
 }
 
