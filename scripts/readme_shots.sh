@@ -291,8 +291,8 @@ EOF
   render assets/samples/biped.glb --pose "$TMP/pose.json" --size 700x700 --view persp --out "$OUT/biped_posed.png"
 }
 
-hock_spring() {  # the quadruped's left hind paw lifted, the hock rigid on the paw (0%) and sprung (the default 28%)
-  for w in 0 28; do
+hock_spring() {  # the quadruped's left hind paw lifted, the hock rigid on the paw (0%) and sprung (the default 100%)
+  for w in 0 100; do
     cat >"$TMP/hock.json" <<EOF
 {"controls": {"L_hindLegIk_ctrl": {"translate": [0, 0.22, 0.08], "attributes": {"hockSpring": $w}}}}
 EOF

@@ -21,8 +21,8 @@ struct FitParams {
     float stifle_height = 0.7f;
     float hock_height = 0.4f;
     // A joint pulled back inside the skin (pull_inside.h) moves at most this many of its
-    // bone's lengths.
-    float pull_reach = 5.0f;
+    // bone's lengths (4 and 5 score the same; the grid keeps the first, the shorter move).
+    float pull_reach = 4.0f;
     // ... and a left joint keeps at least this fraction of its distance from the mirror plane.
     // A guard, not a fit: not in the leave-one-out grid, because the joints' mean distance to
     // the artist's always prefers less (0.1 of five tried), towards a left and right pair on

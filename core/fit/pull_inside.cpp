@@ -50,6 +50,13 @@ bool middle_of_first_inside(const InsideMesh& inside, const glm::vec3& a, const 
     return true;
 }
 
+// A widget no joint hangs from (foot pivots aside): a chain's end, which only aims its parent.
+bool is_chain_end(const WidgetSet& set, const Widget& w) {
+    for (const Widget& other : set.widgets)
+        if (other.def.parent == w.def.name && !other.def.pivot_only) return false;
+    return true;
+}
+
 }  // namespace
 
 int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, float tolerance, float link) {
@@ -63,6 +70,7 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         // A centre on the parent would make a zero-length bone: keep at least half the
         // template's bone length from it.
         const int parent = t.set.find(w.def.parent);
+        const bool end = parent >= 0 && is_chain_end(t.set, w);
         const glm::vec3 from = parent >= 0 ? t.set.widgets[parent].position : p;
         const float min_len = parent >= 0 ? 0.5f * glm::length(t.template_at(w.def.name) - t.template_at(w.def.parent)) : 0.0f;
         // A left widget keeps to its side: the body's centre would put it on its mirror image,
@@ -82,7 +90,11 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
                 if (glm::length(centre - p) > reach) continue;
                 if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
                 const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
-                if (d < best_d && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
+                // An end widget only aims its parent's bone: it may not turn that bone back on
+                // itself (a tail tip off the end pulled to the middle of a horizontal section,
+                // in front of the joints before it).
+                const bool keeps_way = !end || glm::dot(centre - from, p - from) > 0.0f;
+                if (d < best_d && keeps_way && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
             }
         // With no such centre, it comes back along its bone to the first point inside.
         if (best_d == std::numeric_limits<float>::max() && !(parent >= 0 && first_inside(inside, p, from, min_x, best))) continue;

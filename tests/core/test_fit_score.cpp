@@ -244,7 +244,7 @@ TEST(FitScore, LeaveOneOut) {
     std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
                 100.0f * worst);
     EXPECT_LE(held_out / n, in_sample / n + 0.001);
-    EXPECT_NEAR(held_out / n, 0.0225, 0.0005);  // the figure the README gives
+    EXPECT_NEAR(held_out / n, 0.0227, 0.0005);  // the figure the README gives
     EXPECT_LE(held_out / n, kTargetAverage);
 }
 

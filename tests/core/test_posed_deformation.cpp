@@ -38,9 +38,10 @@ using rs::test::blender_bone_heat;
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions: the curled tails pull skin off the rump (spot; Blender's weights on the same
-// bones 40) and shear the Stegosaurus's tail spikes (the artist's 5, Blender's 17).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 66}, {"Quaternius_Stegosaurus.glb, tail curled", 19}};
+// regressions: spot's curled tail pulls skin off the rump (Blender's weights on the same bones
+// 40), and the Fox's front elbows fold through themselves as its front paws lift (the artist's
+// 11, Blender's 11).
+const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 66}, {"Fox.glb, knees bent", 19}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;

@@ -25,11 +25,12 @@ namespace {
 const glm::mat3 kMirror(glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
 
 // The hind legs' hockSpring default (percent): the hock folds by this much of the stifle's
-// fold since rest (and straightens with it). Chosen on the 16 shared characters' lifted hind
-// legs (PosedDeformation, 0 to 100 tried): the most within their bound (all 16 from 26 to 28:
-// Fox exceeds its bound above, spot below), then the least excess, then the fewest bad
-// triangles in all.
-constexpr float kHockSpring = 28.0f;
+// fold since rest (and straightens with it); at 100 the metatarsus stays parallel to the
+// thigh, as in a pantograph paw. Chosen on the 16 shared characters' lifted hind legs
+// (PosedDeformation, 0 to 100 tried): the most within their bound (15 at 20, 35 to 60, 90 and
+// 100; Fox's front elbows exceed from 25 up, spot's hind legs below 35), then the least
+// excess, then the fewest bad triangles in all.
+constexpr float kHockSpring = 100.0f;
 
 struct LimbJoints {
     int girdle = -1, upper = -1, lower = -1, end = -1, ball = -1, tip = -1;
