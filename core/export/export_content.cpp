@@ -131,7 +131,7 @@ ExportContent prepare_export(const ExportInput& in, const ExportOptions& options
     if (options.poses_as_animations) {
         for (const LibraryPose& saved : in.library) {
             try {
-                BakedClip clip{saved.name, 30, {local_pose(c.skeleton, posed_world(rig, resolve_pose(rig, saved.pose, path)))}};
+                BakedClip clip{saved.name, 30, {local_pose(c.skeleton, posed_world(rig, resolve_pose(rig, saved.pose, path)))}, {}, {}};
                 flag_scale(clip.frames[0], "pose '" + saved.name + "'", r.flags);
                 c.clips.push_back(std::move(clip));
                 r.clips.push_back(saved.name);

@@ -222,13 +222,13 @@ const FbxRecord* child(const FbxRecord& r, const std::string& name) {
 
 TEST(FbxTakes, AMultiFrameClipIsKeyedAtItsFramesWithUnwoundAngles) {
     // One joint turning about Z through 180 degrees (170, 190, 210) while it moves along X.
-    BakedClip clip{"turn", 30, {}};
+    BakedClip clip{"turn", 30, {}, {}, {}};
     for (int f = 0; f < 3; ++f) {
         LocalPose frame;
         frame.local.push_back({glm::dvec3(f, 0, 0), glm::angleAxis(glm::radians(170.0 + 20.0 * f), glm::dvec3(0, 0, 1))});
         clip.frames.push_back(frame);
     }
-    BakedClip held{"held", 30, {clip.frames[0]}};
+    BakedClip held{"held", 30, {clip.frames[0]}, {}, {}};
     FbxObjects objects;
     const int64_t joint = 42;
     EXPECT_EQ(add_fbx_takes(objects, {clip, held}, {joint}), 2 * kFbxSecond / 30);

@@ -586,7 +586,9 @@ TEST(SkinWeights, ArtistWeightsAreCloserThanBlenders) {
             const double l1 = mean_l1_distance(weights_by_name(c.bones, w), c.artist);
             std::cout << c.name << " (" << c.mesh.vertex_count() << " vertices, " << report.pieces.size() << " pieces, " << influences
                       << " influences): L1 to the artist " << l1 << " (Blender " << c.blender_l1 << ")\n";
-            if (influences == 4) EXPECT_LT(l1, c.blender_l1);
+            if (influences == 4) {
+                EXPECT_LT(l1, c.blender_l1);
+            }
             for (const PieceReport& p : report.pieces) EXPECT_EQ(p.method, "heat") << p.reason;
         }
     }
