@@ -16,24 +16,47 @@
 using namespace rs;
 namespace fs = std::filesystem;
 
-TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
-    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
-    const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
-    test::GuiSession ui(mesh, dir);
-    ASSERT_TRUE(ui.start());
-    test::AppProcess& app = ui.app;
-    ui.press("b");
-    ASSERT_TRUE(app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
+namespace {
 
-    // The left foot up by 0.1 m, typed into the channel box.
+// The bundled biped copied to `path` (the app's exports then go beside it).
+std::string copy_sample(const std::string& path) {
+    fs::copy_file(bundled_sample("biped"), path);
+    return path;
+}
+
+// The app started, the rig built (B), and the left foot up by 0.1 m, typed into the channel box.
+void rig_and_lift_the_left_foot(test::GuiSession& ui) {
+    ASSERT_TRUE(ui.start());
+    ui.press("b");
+    ASSERT_TRUE(ui.app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
     ASSERT_TRUE(ui.click_hook("picker:L_legIk_ctrl"));
-    ASSERT_TRUE(app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
+    ASSERT_TRUE(ui.app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
     ASSERT_TRUE(ui.click_hook("field:TranslateY", "ctrl"));
     test::xdotool("type --delay 50 0.1");
-    app.wait_frames();
+    ui.app.wait_frames();
     ui.press("Return");
+}
+
+// The exported file's left ankle sits 0.1 m above the rest one (the foot's translate Y is up).
+void expect_left_ankle_lifted(const GltfSkin& skin, const std::string& mesh) {
+    const Rig rig = build_scene_rig(open_scene(mesh)).result.rig;
+    const auto world = gltf_joint_world(skin, skin.nodes);
+    const int ankle = int(std::find(skin.names.begin(), skin.names.end(), "L_ankle_jnt") - skin.names.begin());
+    ASSERT_LT(ankle, int(skin.names.size()));
+    const glm::vec3 rest = rig.skeleton.joints[rig.skeleton.find("L_ankle_jnt")].position();
+    const glm::vec3 posed(world[ankle][3]);
+    EXPECT_NEAR(posed.y - rest.y, 0.1f, 1e-4f);
+    EXPECT_NEAR(posed.x, rest.x, 1e-4f);
+}
+
+}  // namespace
+
+TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
+    const std::string dir = test::temp_dir(), mesh = dir + "/hero.glb";
+    test::GuiSession ui(copy_sample(mesh), dir);
+    ASSERT_NO_FATAL_FAILURE(rig_and_lift_the_left_foot(ui));
+    test::AppProcess& app = ui.app;
 
     ASSERT_TRUE(ui.click_hook("menu:File"));
     ASSERT_TRUE(ui.click_hook("menu:ExportglTF")) << "no Export item in the File menu";
@@ -48,34 +71,15 @@ TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
     ASSERT_TRUE(v.ran) << v.problem;
     EXPECT_EQ(v.errors, 0) << v.messages;
     EXPECT_EQ(v.warnings, 0) << v.messages;
-    // The file's left ankle sits 0.1 m above the rest one (the foot's translate Y is up).
-    const GltfSkin skin = read_gltf_skin(out);
-    const Rig rig = build_scene_rig(open_scene(mesh)).result.rig;
-    const auto world = gltf_joint_world(skin, skin.nodes);
-    const int ankle = int(std::find(skin.names.begin(), skin.names.end(), "L_ankle_jnt") - skin.names.begin());
-    ASSERT_LT(ankle, int(skin.names.size()));
-    const glm::vec3 rest = rig.skeleton.joints[rig.skeleton.find("L_ankle_jnt")].position();
-    const glm::vec3 posed(world[ankle][3]);
-    EXPECT_NEAR(posed.y - rest.y, 0.1f, 1e-4f);
-    EXPECT_NEAR(posed.x, rest.x, 1e-4f);
+    expect_left_ankle_lifted(read_gltf_skin(out), mesh);
 }
 
 TEST(GuiExport, ChoosingFbxInTheWindowWritesAPosedFbx) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
-    const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
-    test::GuiSession ui(mesh, dir);
-    ASSERT_TRUE(ui.start());
+    const std::string dir = test::temp_dir(), mesh = dir + "/hero.glb";
+    test::GuiSession ui(copy_sample(mesh), dir);
+    ASSERT_NO_FATAL_FAILURE(rig_and_lift_the_left_foot(ui));
     test::AppProcess& app = ui.app;
-    ui.press("b");
-    ASSERT_TRUE(app.seen_or_wait("rigstudio: Skin weights ready", 120.0).has_value());
-    ASSERT_TRUE(ui.click_hook("picker:L_legIk_ctrl"));
-    ASSERT_TRUE(app.seen_or_wait("rigstudio: selected L_legIk_ctrl").has_value());
-    ASSERT_TRUE(ui.click_hook("field:TranslateY", "ctrl"));
-    test::xdotool("type --delay 50 0.1");
-    app.wait_frames();
-    ui.press("Return");
 
     ASSERT_TRUE(ui.click_hook("menu:File"));
     ASSERT_TRUE(ui.click_hook("menu:ExportglTF")) << "no Export item in the File menu";
@@ -98,12 +102,5 @@ TEST(GuiExport, ChoosingFbxInTheWindowWritesAPosedFbx) {
     EXPECT_EQ(test::read_file(out).substr(0, 20), "Kaydara FBX Binary  ");
     const GltfSkin skin = read_assimp_skin(out);
     EXPECT_EQ(skin.names.size(), 59u);  // Assimp's bones are the weighted joints: all 60 but the root
-    const Rig rig = build_scene_rig(open_scene(mesh)).result.rig;
-    const auto world = gltf_joint_world(skin, skin.nodes);
-    const int ankle = int(std::find(skin.names.begin(), skin.names.end(), "L_ankle_jnt") - skin.names.begin());
-    ASSERT_LT(ankle, int(skin.names.size()));
-    const glm::vec3 rest = rig.skeleton.joints[rig.skeleton.find("L_ankle_jnt")].position();
-    const glm::vec3 posed(world[ankle][3]);
-    EXPECT_NEAR(posed.y - rest.y, 0.1f, 1e-4f);
-    EXPECT_NEAR(posed.x, rest.x, 1e-4f);
+    expect_left_ankle_lifted(skin, mesh);
 }
