@@ -6,52 +6,19 @@
 // Prints {"times": [...], "joints": {"NAME": [x0, y0, z0, x1, ...], ...}} (one triple per time)
 // for the bones of the first skinned mesh. Exit status: 0 done, 1 unreadable, no skinned mesh
 // or no such clip, 2 three not installed.
-import { readFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { firstSkinnedMesh, withGltf } from './three_gltf.mjs';
 
 const args = process.argv.slice(2);
 const file = args[0];
 const option = (name) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : null; };
 const clipName = option('--clip');
 const times = (option('--times') || '0').split(',').map(Number);
-const here = dirname(fileURLToPath(import.meta.url));
-const modules = join(here, '..', '..', 'tools', 'three', 'node_modules');
 
-let THREE, GLTFLoader;
-try {
-    THREE = await import(pathToFileURL(join(modules, 'three', 'build', 'three.module.js')).href);
-    ({ GLTFLoader } = await import(pathToFileURL(join(modules, 'three', 'examples', 'jsm', 'loaders', 'GLTFLoader.js')).href));
-} catch (e) {
-    console.error(`joints_with_three: three is not installed in ${modules} (run scripts/setup.sh): ${e.message}`);
-    process.exit(2);
-}
-
-class BlankTextures {  // textures do not move joints, and decoding images needs a browser
-    constructor() { this.name = 'rigstudio_blank_textures'; }
-    loadTexture() { return Promise.resolve(new THREE.Texture()); }
-}
-
-function fail(message) {
-    console.error(`joints_with_three: ${file}: ${message}`);
-    process.exit(1);
-}
-
-let bytes;
-try {
-    bytes = readFileSync(file);
-} catch (e) {
-    fail(e.message);
-}
-const data = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
-const loader = new GLTFLoader();
-loader.register(() => new BlankTextures());
-loader.parse(data, '', (gltf) => {
+await withGltf('joints_with_three', file, (THREE, gltf, fail) => {
     const root = gltf.scene;
     const clip = gltf.animations.find((a) => a.name === clipName);
     if (!clip) fail(`no animation named '${clipName}'`);
-    let mesh = null;
-    root.traverse((o) => { if (!mesh && o.isSkinnedMesh) mesh = o; });
+    const mesh = firstSkinnedMesh(root);
     if (!mesh) fail('no skinned mesh');
     // Played once and held at its end (a looping action at its duration would wrap to time 0).
     const mixer = new THREE.AnimationMixer(root);
@@ -71,4 +38,4 @@ loader.parse(data, '', (gltf) => {
         }
     }
     process.stdout.write(JSON.stringify({ times, joints }) + '\n');
-}, (e) => fail(e.message || String(e)));
+});
