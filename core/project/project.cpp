@@ -4,6 +4,7 @@
 #include "core/base/base64.h"
 #include "core/base/input_error.h"
 #include "core/base/json_util.h"
+#include "core/project/project_upgrade.h"
 
 #include <filesystem>
 
@@ -13,7 +14,8 @@ namespace rs {
 
 namespace {
 
-constexpr int kFormatVersion = 1;
+// 2: a hind leg's hockSpring defaults to 100% (project_upgrade.h).
+constexpr int kFormatVersion = 2;
 
 Side parse_side(const std::string& s, const std::string& file) {
     if (s == "L") return Side::Left;
@@ -158,6 +160,7 @@ Project project_from_json(const std::string& text, const std::string& file) {
         if (!w.def.mirror.empty() && p.widgets.find(w.def.mirror) < 0)
             throw InputError(file, "widget '" + w.def.name + "' has mirror '" + w.def.mirror + "', which does not exist");
     }
+    upgrade_project(p, version);
     return p;
 }
 

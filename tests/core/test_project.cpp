@@ -1,6 +1,9 @@
 // Project files: save -> load -> save is byte-identical; bad files are reported.
 #include "core/base/input_error.h"
+#include "core/pose/named_pose.h"
 #include "core/project/scene.h"
+#include "core/project/scene_rig.h"
+#include "core/rig/evaluate.h"
 #include "core/widgets/widgets_file.h"
 #include "support/test_support.h"
 
@@ -70,6 +73,55 @@ TEST(Project, StoresModuleTypesAndLoadsOldProjectsWithout) {
     for (size_t i = 0; i < old.widgets.size(); ++i) EXPECT_EQ(old.widgets.widgets[i].def.type, typed.widgets.widgets[i].def.type);
     ASSERT_GE(old.widgets.find("L_scapula_wdg"), 0);
     EXPECT_EQ(old.widgets.widgets[old.widgets.find("L_scapula_wdg")].def.type, "frontLeg");
+}
+
+// A format-1 project was saved when a hind leg's hockSpring defaulted to 28% (now 100%), and a
+// pose keeps only what differs from the default: opened, its poses and the clips that animate
+// a hind leg's IK control keep 28, so the hock lands where it was saved; a format-2 file is
+// read as it is.
+TEST(Project, FormatOneProjectsKeepTheirHockSpring) {
+    Scene scene = open_scene(bundled_sample("quadruped"));
+    const Rig rig = build_scene_rig(scene).result.rig;
+    const float lift = 0.15f * rig.height;
+    scene.project.pose.controls["L_hindLegIk_ctrl"].translate = {0.0f, lift, 0.0f};
+    scene.project.library.push_back({"lifted", scene.project.pose, ""});
+    Clip clip;
+    clip.controls["L_hindLegIk_ctrl"].channels[1].set_key(1.0f, lift, Interpolation::Linear);
+    scene.project.clips.push_back(clip);
+    const std::string dir = test::temp_dir();
+    save_project(scene.project, dir + "/new.rig.json");
+    nlohmann::json file = nlohmann::json::parse(test::read_file(dir + "/new.rig.json"));
+    EXPECT_EQ(file["version"], 2);
+    file["version"] = 1;
+    test::write_file(dir + "/old.rig.json", file.dump(2));
+
+    const Project old = load_project(dir + "/old.rig.json"), current = load_project(dir + "/new.rig.json");
+    for (const char* leg : {"L_hindLegIk_ctrl", "R_hindLegIk_ctrl"}) {
+        SCOPED_TRACE(leg);
+        ASSERT_TRUE(old.pose.controls.count(leg));
+        EXPECT_EQ(old.pose.controls.at(leg).attributes.at("hockSpring"), 28.0f);
+        EXPECT_EQ(old.library[0].pose.controls.at(leg).attributes.at("hockSpring"), 28.0f);
+        EXPECT_EQ(current.pose.controls.count(leg) ? current.pose.controls.at(leg).attributes.count("hockSpring") : 0u, 0u);
+    }
+    // Only the hind leg the clip animates gets the key, stepped at the clip's start.
+    const AnimCurve& key = old.clips[0].controls.at("L_hindLegIk_ctrl").attributes.at("hockSpring");
+    ASSERT_EQ(key.keys.size(), 1u);
+    EXPECT_EQ(key.keys[0].frame, 1.0f);
+    EXPECT_EQ(key.keys[0].value, 28.0f);
+    EXPECT_FALSE(old.clips[0].controls.count("R_hindLegIk_ctrl"));
+    EXPECT_FALSE(current.clips[0].controls.at("L_hindLegIk_ctrl").attributes.count("hockSpring"));
+
+    // The hock where format 1 had it: 28%, not the new default's place.
+    RigState state;
+    state.resize(rig);
+    const auto hock = [&](const NamedPose& pose) {
+        evaluate(rig, resolve_pose(rig, pose, "test"), state);
+        return glm::vec3(state.world[rig.deform_nodes[size_t(rig.skeleton.find("L_hock_jnt"))]][3]);
+    };
+    NamedPose at28 = scene.project.pose;
+    at28.controls["L_hindLegIk_ctrl"].attributes["hockSpring"] = 28.0f;
+    EXPECT_LT(glm::length(hock(old.pose) - hock(at28)), 1e-6f * rig.height);
+    EXPECT_GT(glm::length(hock(current.pose) - hock(at28)), 0.01f * rig.height);  // the defaults differ there
 }
 
 TEST(Project, BadProjectFilesAreReported) {

@@ -91,8 +91,7 @@ int amber_in_viewport(const std::string& png_path) {
 TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/dog.glb";
-    fs::copy_file(bundled_sample("quadruped"), mesh);
+    const std::string mesh = test::sample_copy("quadruped", dir + "/dog.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start());
     const auto screen = widget_screen_positions(s.app);
@@ -178,8 +177,7 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
 TEST(GuiMarkers, DraggedWristMarkerCarriesTheHand) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/human.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/human.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start());
     const auto screen = widget_screen_positions(s.app);

@@ -43,8 +43,7 @@ void save(test::GuiSession& s, const std::string& path) {
 TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    fs::copy_file(bundled_sample("biped"), dir + "/hero.glb");
-    test::GuiSession s(dir + "/hero.glb", dir);
+    test::GuiSession s(test::sample_copy("biped", dir + "/hero.glb"), dir);
     ASSERT_NO_FATAL_FAILURE(rig_and_pick_foot(s));
     // The 3D view ends above the timeline and the status bar (26 + 100 pixels).
     EXPECT_EQ(s.hook("view"), (std::vector<float>{1280.0f, 800.0f - 126.0f}));
@@ -151,8 +150,7 @@ TEST(GuiCurve, DragAKeyDotUpByTheViewsScaleMovesTheFootAndUndoRestoresIt) {
 TEST(GuiCurve, DopeSheetRowsMoveOneControlsKeysAndTheViewEndsAboveThem) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    fs::copy_file(bundled_sample("biped"), dir + "/hero.glb");
-    test::GuiSession s(dir + "/hero.glb", dir);
+    test::GuiSession s(test::sample_copy("biped", dir + "/hero.glb"), dir);
     ASSERT_NO_FATAL_FAILURE(rig_and_pick_foot(s));
     const std::vector<float> other = s.hook("picker:R_legIk_ctrl");
     ASSERT_EQ(other.size(), 2u);

@@ -60,8 +60,7 @@ float clearance(const WidgetSet& set, const Camera& camera, int i) {
 TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
     s.press("b");
@@ -123,8 +122,7 @@ TEST(GuiEditing, IkGrabCentreSquareDragAndFineSliders) {
 TEST(GuiEditing, ChildrenFollowGroupMoveAndDeleteAPart) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     const Scene original = open_scene(mesh);
     const WidgetSet& set0 = original.project.widgets;
     const Camera camera = front_camera(original);
@@ -237,8 +235,7 @@ TEST(GuiEditing, EscapeClosesMenusOrbitIsSaneAndQuitAsks) {
 TEST(GuiEditing, JointsBeforePivotsAndClicksCycle) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/dog.glb";
-    fs::copy_file(bundled_sample("quadruped"), mesh);
+    const std::string mesh = test::sample_copy("quadruped", dir + "/dog.glb");
     Scene scene = open_scene(mesh);
     WidgetSet& set = scene.project.widgets;
     const int paw = set.find("L_hindPaw_wdg"), in = set.find("L_hindBankIn_wdg"), out = set.find("L_hindBankOut_wdg");
@@ -279,8 +276,7 @@ TEST(GuiEditing, JointsBeforePivotsAndClicksCycle) {
 TEST(GuiEditing, PoseNameSelectsAllAndExportStaysOnScreen) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start());
     s.press("b");
@@ -311,8 +307,7 @@ TEST(GuiEditing, PoseNameSelectsAllAndExportStaysOnScreen) {
 TEST(GuiEditing, RotateAboutTheParentAndScaleAChain) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     const Scene original = open_scene(mesh);
     const WidgetSet& set0 = original.project.widgets;
     const Camera camera = front_camera(original);

@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The bundled biped copied to `path` (the app's exports then go beside it).
-std::string copy_sample(const std::string& path) {
-    fs::copy_file(bundled_sample("biped"), path);
-    return path;
-}
-
 // The app started, the rig built (B), and the left foot up by 0.1 m, typed into the channel box.
 void rig_and_lift_the_left_foot(test::GuiSession& ui) {
     ASSERT_TRUE(ui.start());
@@ -54,7 +48,7 @@ void expect_left_ankle_lifted(const GltfSkin& skin, const std::string& mesh) {
 TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir(), mesh = dir + "/hero.glb";
-    test::GuiSession ui(copy_sample(mesh), dir);
+    test::GuiSession ui(test::sample_copy("biped", mesh), dir);
     ASSERT_NO_FATAL_FAILURE(rig_and_lift_the_left_foot(ui));
     test::AppProcess& app = ui.app;
 
@@ -77,7 +71,7 @@ TEST(GuiExport, FileExportWritesAValidPosedCharacter) {
 TEST(GuiExport, ChoosingFbxInTheWindowWritesAPosedFbx) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir(), mesh = dir + "/hero.glb";
-    test::GuiSession ui(copy_sample(mesh), dir);
+    test::GuiSession ui(test::sample_copy("biped", mesh), dir);
     ASSERT_NO_FATAL_FAILURE(rig_and_lift_the_left_foot(ui));
     test::AppProcess& app = ui.app;
 

@@ -53,8 +53,7 @@ std::string pick_target(const std::map<std::string, glm::vec2>& screen, int widt
 TEST(GuiFitWidgets, DragLeftWidgetSaveAndMirror) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/dog.glb";
-    fs::copy_file(bundled_sample("quadruped"), mesh);
+    const std::string mesh = test::sample_copy("quadruped", dir + "/dog.glb");
 
     test::AppProcess app({mesh, "--size", "1280x800"}, {"RIGSTUDIO_TEST_HOOKS=1", "XDG_STATE_HOME=" + dir + "/state"});
     const auto screen = read_widget_positions(app);

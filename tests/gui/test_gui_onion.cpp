@@ -60,8 +60,7 @@ Tint screenshot_tint(test::GuiSession& s, const std::string& copy_to) {
 TEST(GuiOnion, OShowsTintedGhostsOfTheMovingFootAndHidesThem) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb", project = dir + "/hero.rig.json";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb"), project = dir + "/hero.rig.json";
     test::write_file(dir + "/rest.json", R"({"controls": {"L_legIk_ctrl": {"translate": [0, 0, 0]}}})");
     test::write_file(dir + "/out.json", R"({"controls": {"L_legIk_ctrl": {"translate": [0.4, 0, 0]}}})");
     const auto key = test::run_rigstudio("key '" + mesh + "' --clip walk --frame 1 --pose '" + dir + "/rest.json' --frame 21 --pose '" +

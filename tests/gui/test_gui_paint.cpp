@@ -37,8 +37,7 @@ float weight(const SkinWeights& w, size_t v, int joint) {
 TEST(GuiPaint, PickAJointPaintAStrokeUndoSaveAndReopen) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb", project = dir + "/hero.rig.json", painted_copy = dir + "/painted.rig.json";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb"), project = dir + "/hero.rig.json", painted_copy = dir + "/painted.rig.json";
 
     // Where the stroke goes: across the front of the chest's left side, in the app's first view.
     const Scene scene = open_scene(mesh);

@@ -31,8 +31,7 @@ glm::vec3 joint(const Rig& rig, const RigState& s, const char* name) { return gl
 TEST(GuiPose, PickDragFootRollAndSave) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
 

@@ -16,8 +16,7 @@ namespace fs = std::filesystem;
 TEST(GuiPoseKeys, ApplyAsKeyThenSwitchAndKeyTheLeg) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb");
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start()) << "the app never said it was ready";
     ASSERT_TRUE(s.build_rig());

@@ -57,8 +57,7 @@ int pixels_of(const test::PngImage& png, glm::vec2 at, int radius, glm::vec4 col
 TEST(GuiTeach, ExplainFollowsTheFootDragAndSwitchesNeverReachTheProject) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     const std::string dir = test::temp_dir();
-    const std::string mesh = dir + "/hero.glb", project_path = dir + "/hero.rig.json";
-    fs::copy_file(bundled_sample("biped"), mesh);
+    const std::string mesh = test::sample_copy("biped", dir + "/hero.glb"), project_path = dir + "/hero.rig.json";
     {  // a posed character: the left foot forward and up a little, so the knee bends
         Scene scene = open_scene(mesh);
         const Rig rig = build_scene_rig(scene).result.rig;

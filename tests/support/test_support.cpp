@@ -1,5 +1,7 @@
 #include "support/test_support.h"
 
+#include "core/project/scene.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -53,6 +55,11 @@ std::string temp_dir() {
     fs::path dir = root.path / std::to_string(counter++);
     fs::create_directories(dir);
     return dir.string();
+}
+
+std::string sample_copy(const std::string& name, const std::string& path) {
+    fs::copy_file(bundled_sample(name), path);
+    return path;
 }
 
 std::string read_file(const std::string& path) {

@@ -26,6 +26,9 @@ struct SharedCharacter {
 std::vector<SharedCharacter> shared_characters();
 
 std::string temp_dir();  // a fresh directory under /tmp, removed at exit
+// The bundled sample NAME (assets/samples/NAME.glb) copied to `path`, which it returns: a test
+// works on its own copy, and what the app writes beside it goes into the test's directory.
+std::string sample_copy(const std::string& name, const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
 
