@@ -8,7 +8,7 @@ PACKAGES=(cmake g++ make pkg-config
   libglfw3-dev libimgui-dev libstb-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libopenmesh-dev libeigen3-dev libsuitesparse-dev libgtest-dev libbenchmark-dev
   libassimp-dev
-  blender
+  blender python3-numpy
   xvfb xauth libgl1-mesa-dri xdotool)
 
 missing=()
