@@ -20,6 +20,10 @@ struct FitParams {
     // (the template's own are 0.61 and 0.26).
     float stifle_height = 0.7f;
     float hock_height = 0.4f;
+    // Quadruped: the front elbow and carpus heights above the ground, as fractions of the
+    // chest's (the template's own are 0.56 and 0.19).
+    float elbow_height = 0.51f;
+    float carpus_height = 0.14f;
     // A joint pulled back inside the skin (pull_inside.h) moves at most this many of its
     // bone's lengths (4 and 5 score the same; the grid keeps the first, the shorter move).
     float pull_reach = 4.0f;

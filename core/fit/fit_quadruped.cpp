@@ -54,6 +54,8 @@ LegFit fit_leg(FitTarget& t, const MeshSlicer& s, const BodyParts& parts, int in
         float y = ground + scale * (t.template_at(name).y - ground);
         if (name == "L_stifle_wdg") y = ground + t.params.stifle_height * (fit.spine_y - ground);
         if (name == "L_hock_wdg") y = ground + t.params.hock_height * (fit.spine_y - ground);
+        if (name == "L_elbow_wdg") y = ground + t.params.elbow_height * (fit.spine_y - ground);
+        if (name == "L_carpus_wdg") y = ground + t.params.carpus_height * (fit.spine_y - ground);
         glm::vec3 p = symmetric(track_centre(l, y), track_centre(r, y));
         p.y = y;
         // Inside the body the leg's line runs from its top section to the spine's end.

@@ -29,17 +29,17 @@ struct Character {
 
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
-    {"Fox", "quadruped", 0.0235f},
-    {"Quaternius_Wolf", "quadruped", 0.0212f},
-    {"Quaternius_ShibaInu", "quadruped", 0.0238f},
+    {"Fox", "quadruped", 0.0209f},
+    {"Quaternius_Wolf", "quadruped", 0.0211f},
+    {"Quaternius_ShibaInu", "quadruped", 0.0245f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
     {"Quaternius_ModularMen_Casual", "biped", 0.0106f},
-    {"Quaternius_Bull", "quadruped", 0.0309f},
-    {"Quaternius_Husky", "quadruped", 0.0230f},
-    {"Quaternius_Donkey", "quadruped", 0.0231f},
-    {"Quaternius_Stegosaurus", "quadruped", 0.0310f},
-    {"Quaternius_Rat", "quadruped", 0.0290f},
+    {"Quaternius_Bull", "quadruped", 0.0307f},
+    {"Quaternius_Husky", "quadruped", 0.0229f},
+    {"Quaternius_Donkey", "quadruped", 0.0212f},
+    {"Quaternius_Stegosaurus", "quadruped", 0.0306f},
+    {"Quaternius_Rat", "quadruped", 0.0286f},
     {"Quaternius_Trex", "biped", 0.0270f},
     {"Quaternius_George", "biped", 0.0213f},
     {"Quaternius_platformer_game_Character", "biped", 0.0241f},
@@ -121,7 +121,7 @@ TEST(FitScore, SharedCharacters) {
     if (rs::test::shared_asset("Fox.glb").empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     float worst = 1.0f;
     const double average = score_table({}, true, &worst);
-    EXPECT_LE(average, 0.0223 + 0.001);
+    EXPECT_LE(average, 0.0220 + 0.001);
     EXPECT_LE(average, kTargetAverage);
     EXPECT_LE(worst, kTargetWorst);
 }
@@ -199,6 +199,8 @@ TEST(FitScore, LeaveOneOut) {
         {"pelvis_inset", &rs::FitParams::pelvis_inset, "quadruped", {0.06f, 0.12f, 0.18f, 0.24f, 0.3f}},
         {"stifle_height", &rs::FitParams::stifle_height, "quadruped", {0.65f, 0.7f, 0.75f, 0.8f, 0.85f}},
         {"hock_height", &rs::FitParams::hock_height, "quadruped", {0.3f, 0.35f, 0.4f, 0.45f, 0.5f}},
+        {"elbow_height", &rs::FitParams::elbow_height, "quadruped", {0.46f, 0.51f, 0.56f, 0.61f, 0.66f}},
+        {"carpus_height", &rs::FitParams::carpus_height, "quadruped", {0.09f, 0.14f, 0.19f, 0.24f, 0.29f}},
         {"pull_reach", &rs::FitParams::pull_reach, "", {3.0f, 4.0f, 5.0f, 6.0f, 8.0f}},
     };
     const size_t n = std::size(kCharacters);
@@ -244,7 +246,7 @@ TEST(FitScore, LeaveOneOut) {
     std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
                 100.0f * worst);
     EXPECT_LE(held_out / n, in_sample / n + 0.001);
-    EXPECT_NEAR(held_out / n, 0.0227, 0.0005);  // the figure the README gives
+    EXPECT_NEAR(held_out / n, 0.0225, 0.0005);  // the figure the README gives
     EXPECT_LE(held_out / n, kTargetAverage);
 }
 

@@ -39,9 +39,8 @@ namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
 // regressions: spot's curled tail pulls skin off the rump (Blender's weights on the same bones
-// 40), and the Fox's front elbows fold through themselves as its front paws lift (the artist's
-// 11, Blender's 11).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 66}, {"Fox.glb, knees bent", 19}};
+// 40).
+const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 66}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;
