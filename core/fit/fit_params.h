@@ -25,7 +25,7 @@ struct FitParams {
     float elbow_height = 0.51f;
     float carpus_height = 0.14f;
     // A joint pulled back inside the skin (pull_inside.h) moves at most this many of its
-    // bone's lengths (4 and 5 score the same; the grid keeps the first, the shorter move).
+    // bone's lengths (4 to 8 score the same; the grid keeps the first, the shorter move).
     float pull_reach = 4.0f;
     // ... and a left joint keeps at least this fraction of its distance from the mirror plane.
     // A guard, not a fit: not in the leave-one-out grid, because the joints' mean distance to

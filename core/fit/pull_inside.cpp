@@ -75,29 +75,40 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         const float min_len = parent >= 0 ? 0.5f * glm::length(t.template_at(w.def.name) - t.template_at(w.def.parent)) : 0.0f;
         // A left widget keeps to its side: the body's centre would put it on its mirror image,
         // a left and right pair on one spot (an ear tip outside a thin ear pulled into the
-        // skull, a scapula outside a narrow chest). No widget jumps further than five times its
-        // bone's length (an ear outside a small head into the middle of a long body; a thumb
-        // tip comes in by up to four).
+        // skull, a scapula outside a narrow chest). No widget jumps further than pull_reach times
+        // its bone's length (an ear outside a small head into the middle of a long body).
         const float min_x = w.def.side == Side::Left ? t.params.pull_keep_side * p.x : -std::numeric_limits<float>::max();
-        const float reach = parent >= 0 ? t.params.pull_reach * glm::length(p - from) : std::numeric_limits<float>::max();
+        const float bone = parent >= 0 ? glm::length(p - from) : std::numeric_limits<float>::max();
+        // The centre of the nearest section piece through p within `reach` that is inside and
+        // keeps min_len from the parent; an end widget only aims its parent's bone, so it may not
+        // turn that bone back on itself (a tail tip off the end pulled to the middle of a
+        // horizontal section, in front of the joints before it).
+        const auto nearest_centre = [&](float reach, glm::vec3& out) {
+            float best_d = std::numeric_limits<float>::max();
+            for (int axis = 0; axis < 3; ++axis)
+                for (const SliceCluster& c : s.slice(axis, p[axis], link)) {
+                    glm::vec3 centre = c.centre;
+                    centre[axis] = p[axis];
+                    if (w.def.side == Side::Center) centre.x = 0.0f;
+                    if (glm::length(centre - p) > reach) continue;
+                    if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
+                    const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
+                    const bool keeps_way = !end || glm::dot(centre - from, p - from) > 0.0f;
+                    if (d < best_d && keeps_way && glm::length(centre - from) >= min_len && inside.inside(centre)) out = centre, best_d = d;
+                }
+            return best_d < std::numeric_limits<float>::max();
+        };
+        // A joint with children moves to a centre within pull_reach bones, else back along its
+        // bone to the first point inside. A chain's end sets only its parent's bone, so it tries
+        // a centre within one bone's length first, then back along the bone, and only then
+        // further (a jaw's end under a human chin went to the centre of the body's side profile,
+        // in the chest, and the jaw bone heated the breasts).
         glm::vec3 best(0.0f);
-        float best_d = std::numeric_limits<float>::max();
-        for (int axis = 0; axis < 3; ++axis)
-            for (const SliceCluster& c : s.slice(axis, p[axis], link)) {
-                glm::vec3 centre = c.centre;
-                centre[axis] = p[axis];
-                if (w.def.side == Side::Center) centre.x = 0.0f;
-                if (glm::length(centre - p) > reach) continue;
-                if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
-                const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
-                // An end widget only aims its parent's bone: it may not turn that bone back on
-                // itself (a tail tip off the end pulled to the middle of a horizontal section,
-                // in front of the joints before it).
-                const bool keeps_way = !end || glm::dot(centre - from, p - from) > 0.0f;
-                if (d < best_d && keeps_way && glm::length(centre - from) >= min_len && inside.inside(centre)) best = centre, best_d = d;
-            }
-        // With no such centre, it comes back along its bone to the first point inside.
-        if (best_d == std::numeric_limits<float>::max() && !(parent >= 0 && first_inside(inside, p, from, min_x, best))) continue;
+        const auto back_along_bone = [&] { return parent >= 0 && first_inside(inside, p, from, min_x, best); };
+        const float reach = t.params.pull_reach * bone;
+        const bool found = end ? nearest_centre(bone, best) || back_along_bone() || nearest_centre(reach, best)
+                               : nearest_centre(reach, best) || back_along_bone();
+        if (!found) continue;
         const float c = t.report.confidence[w.def.name];
         t.put(w.def.name, best, c * kConfidenceOutside);
         ++moved;
