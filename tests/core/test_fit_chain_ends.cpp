@@ -60,3 +60,24 @@ TEST(FitChainEnds, NoTailTurnsBackOnItself) {
     }
     EXPECT_GE(tails, 10);  // the quadrupeds and the T-rex
 }
+
+// A jaw is shorter than the head it hangs from: its end, pulled inside from under the chin,
+// stays by the head. (makehuman's went to the centre of the body's side profile, in the chest,
+// a jaw bone 2.0 times the head's length that took a share of the breasts.)
+TEST(FitChainEnds, TheJawEndStaysByTheHead) {
+    const std::vector<test::SharedCharacter> characters = test::shared_characters();
+    if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    int jaws = 0;
+    for (const test::SharedCharacter& ch : characters) {
+        OpenOptions options;
+        options.axes = Axes{ch.front, "+Y"};
+        const WidgetSet& set = open_scene(ch.path, options).project.widgets;
+        const auto at = [&](const char* name) { return set.widgets[size_t(set.find(name))].position; };
+        if (set.find("C_jawEnd_wdg") < 0 || set.find("C_headEnd_wdg") < 0) continue;
+        ++jaws;
+        const float ratio = glm::length(at("C_jawEnd_wdg") - at("C_jaw_wdg")) / glm::length(at("C_headEnd_wdg") - at("C_head_wdg"));
+        std::printf("%-45s jaw %.2f of the head's length\n", ch.name.c_str(), ratio);
+        EXPECT_LT(ratio, 1.0f) << ch.name;
+    }
+    EXPECT_EQ(jaws, 16);
+}
