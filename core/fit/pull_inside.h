@@ -15,12 +15,11 @@ namespace rs {
 // and, for a left widget, at least pull_keep_side of its distance from the mirror plane x = 0. A left widget whose
 // section centre lies nearer the plane than that stops halfway through the first stretch of
 // skin on its way to the centre (a hip just outside a flank stays by the flank, not down in
-// the leg's column). With none, the widget
-// comes back along its bone to the first point inside (from the widget), on the same terms,
-// or stays. A chain's end (no joint hangs from it) tries a centre within one bone's length
-// first, then the way back along its bone, then the further centres. Right partners follow as mirror images. Confidence is
-// multiplied by kConfidenceOutside for a widget moved, and one note counts them. Returns how many
-// moved.
+// the leg's column). With none, the widget comes back along its bone to the first point
+// inside (from the widget), on the same terms, or stays. A chain's end (no joint hangs from
+// it) tries a centre within one bone's length first, then the way back along its bone, then
+// the further centres. Right partners follow as mirror images. Confidence is multiplied by
+// kConfidenceOutside for a widget moved, and one note counts them. Returns how many moved.
 int pull_inside(FitTarget& t, const MeshSlicer& slicer, const InsideMesh& inside, float tolerance, float link);
 
 }  // namespace rs
