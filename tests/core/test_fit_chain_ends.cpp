@@ -42,13 +42,6 @@ Turn sharpest_tail_turn(const WidgetSet& set) {
     return sharpest;
 }
 
-// The widgets as opening the character fits them.
-WidgetSet fitted(const test::SharedCharacter& ch) {
-    OpenOptions options;
-    options.axes = Axes{ch.front, "+Y"};
-    return open_scene(ch.path, options).project.widgets;
-}
-
 }  // namespace
 
 TEST(FitChainEnds, NoTailTurnsBackOnItself) {
@@ -56,7 +49,7 @@ TEST(FitChainEnds, NoTailTurnsBackOnItself) {
     if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     int tails = 0;
     for (const test::SharedCharacter& ch : characters) {
-        const Turn t = sharpest_tail_turn(fitted(ch));
+        const Turn t = sharpest_tail_turn(test::open_character(ch).project.widgets);
         if (t.bones < 2) continue;  // no tail
         ++tails;
         std::printf("%-45s tail of %d bones, sharpest turn %.1f degrees at %s\n", ch.name.c_str(), t.bones, t.degrees, t.at.c_str());
@@ -73,7 +66,7 @@ TEST(FitChainEnds, TheJawEndStaysByTheHead) {
     if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     int jaws = 0;
     for (const test::SharedCharacter& ch : characters) {
-        const WidgetSet set = fitted(ch);
+        const WidgetSet set = test::open_character(ch).project.widgets;
         const auto at = [&](const char* name) { return set.widgets[size_t(set.find(name))].position; };
         if (set.find("C_jawEnd_wdg") < 0 || set.find("C_headEnd_wdg") < 0) continue;
         ++jaws;

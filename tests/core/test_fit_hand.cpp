@@ -218,9 +218,7 @@ TEST(FitHand, NoFingerWidgetOutsideTheMeshOnSharedCharacters) {
     if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     int mittens = 0;
     for (const test::SharedCharacter& c : characters) {
-        OpenOptions o;
-        o.axes = Axes{c.front, "+Y"};
-        const Scene scene = open_scene(c.path, o);
+        const Scene scene = test::open_character(c);
         if (scene.project.widgets.find("L_index1_wdg") < 0 || !scene.fit.fitted) continue;
         const InsideMesh inside(scene.mesh);
         const float tolerance = kOutsideTolerance * scene.bounds.size().y;

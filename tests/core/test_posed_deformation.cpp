@@ -223,9 +223,7 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
     std::vector<test::BlenderInput> inputs;
     rigged.reserve(characters.size());  // the meshes' addresses stay valid
     for (const test::SharedCharacter& ch : characters) {
-        OpenOptions options;
-        options.axes = Axes{ch.front, "+Y"};
-        Rigged& r = rigged.emplace_back(Rigged{open_scene(ch.path, options), {}});
+        Rigged& r = rigged.emplace_back(Rigged{test::open_character(ch), {}});
         r.rig = build_scene_rig(r.scene).result.rig;
         inputs.push_back({&r.scene.mesh, skeleton_bones(r.rig.skeleton)});
     }

@@ -251,9 +251,7 @@ TEST(CliFbx, EverySharedCharacterImportsInBlenderAsInRigStudio) {
     std::vector<Expected> expected;
     std::vector<std::string> files;
     for (const test::SharedCharacter& c : characters) {
-        OpenOptions open;
-        open.axes = Axes{c.front, "+Y"};
-        Scene scene = open_scene(c.path, open);  // the auto-fit places the widgets
+        Scene scene = test::open_character(c);  // the auto-fit places the widgets
         const Rig rig = build_scene_rig(scene).result.rig;
         const RigPose pose = every_control_turned(rig, {8.0f, -6.0f, 12.0f});
         const SkinWeights weights = bind_skin(scene.mesh, rig.skeleton);

@@ -35,6 +35,12 @@ std::vector<SharedCharacter> shared_characters() {
     return out;
 }
 
+Scene open_character(const SharedCharacter& character) {
+    OpenOptions options;
+    options.axes = Axes{character.front, "+Y"};
+    return open_scene(character.path, options);
+}
+
 namespace {
 struct TempRoot {
     fs::path path;

@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace rs {
+struct Scene;
+}
+
 namespace rs::test {
 
 // ../shared/assets/NAME, or "" when ../shared is absent (a user's fresh clone).
@@ -24,6 +28,8 @@ struct SharedCharacter {
     std::string front = "+Z";
 };
 std::vector<SharedCharacter> shared_characters();
+// The character opened as the app opens it (fitted), facing its front axis with +Y up.
+Scene open_character(const SharedCharacter& character);
 
 std::string temp_dir();  // a fresh directory under /tmp, removed at exit
 // The bundled sample NAME (assets/samples/NAME.glb) copied to `path`, which it returns: a test
