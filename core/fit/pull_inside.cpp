@@ -3,6 +3,7 @@
 #include "core/fit/track_limb.h"
 
 #include <limits>
+#include <vector>
 
 namespace rs {
 
@@ -79,23 +80,34 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         // its bone's length (an ear outside a small head into the middle of a long body).
         const float min_x = w.def.side == Side::Left ? t.params.pull_keep_side * p.x : -std::numeric_limits<float>::max();
         const float bone = parent >= 0 ? glm::length(p - from) : std::numeric_limits<float>::max();
-        // The centre of the nearest section piece through p within `reach` that is inside and
-        // keeps min_len from the parent; an end widget only aims its parent's bone, so it may not
-        // turn that bone back on itself (a tail tip off the end pulled to the middle of a
-        // horizontal section, in front of the joints before it).
-        const auto nearest_centre = [&](float reach, glm::vec3& out) {
+        const float reach = t.params.pull_reach * bone;
+        // The centres of the section pieces through p within `reach` that are inside and keep
+        // min_len from the parent, each with its distance and how far the piece's own centre
+        // is; an end widget only aims its parent's bone, so it may not turn that bone back on
+        // itself (a tail tip off the end pulled to the middle of a horizontal section, in front
+        // of the joints before it).
+        struct Centre {
+            glm::vec3 at;
+            float d, jump;
+        };
+        std::vector<Centre> centres;
+        for (int axis = 0; axis < 3; ++axis)
+            for (const SliceCluster& c : s.slice(axis, p[axis], link)) {
+                glm::vec3 centre = c.centre;
+                centre[axis] = p[axis];
+                if (w.def.side == Side::Center) centre.x = 0.0f;
+                const float jump = glm::length(centre - p);
+                if (jump > reach) continue;
+                if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
+                const bool keeps_way = !end || glm::dot(centre - from, p - from) > 0.0f;
+                if (keeps_way && glm::length(centre - from) >= min_len && inside.inside(centre))
+                    centres.push_back({centre, distance_to_section(c, p, axis) + glm::length(centre - p), jump});
+            }
+        // The nearest of them within `within` of the widget.
+        const auto nearest_centre = [&](float within, glm::vec3& out) {
             float best_d = std::numeric_limits<float>::max();
-            for (int axis = 0; axis < 3; ++axis)
-                for (const SliceCluster& c : s.slice(axis, p[axis], link)) {
-                    glm::vec3 centre = c.centre;
-                    centre[axis] = p[axis];
-                    if (w.def.side == Side::Center) centre.x = 0.0f;
-                    if (glm::length(centre - p) > reach) continue;
-                    if (centre.x < min_x && !middle_of_first_inside(inside, p, centre, min_x, centre)) continue;
-                    const float d = distance_to_section(c, p, axis) + glm::length(centre - p);
-                    const bool keeps_way = !end || glm::dot(centre - from, p - from) > 0.0f;
-                    if (d < best_d && keeps_way && glm::length(centre - from) >= min_len && inside.inside(centre)) out = centre, best_d = d;
-                }
+            for (const Centre& c : centres)
+                if (c.jump <= within && c.d < best_d) out = c.at, best_d = c.d;
             return best_d < std::numeric_limits<float>::max();
         };
         // A joint with children moves to a centre within pull_reach bones, else back along its
@@ -105,7 +117,6 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         // in the chest, and the jaw bone heated the breasts).
         glm::vec3 best(0.0f);
         const auto back_along_bone = [&] { return parent >= 0 && first_inside(inside, p, from, min_x, best); };
-        const float reach = t.params.pull_reach * bone;
         const bool found = end ? nearest_centre(bone, best) || back_along_bone() || nearest_centre(reach, best)
                                : nearest_centre(reach, best) || back_along_bone();
         if (!found) continue;
