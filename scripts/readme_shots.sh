@@ -85,12 +85,12 @@ click_hook() {  # KEY [MODIFIER]
   # shellcheck disable=SC2086
   click $at ${2:-}
 }
-drag() {  # X Y DX DY: the left button held over ten moves
-  local i
+drag() {  # X Y DX DY [BUTTON]: the button (the left one unless given) held over ten moves
+  local i button=${5:-1}
   move "$1" "$2"
-  xdotool mousedown 1; wait_frames
+  xdotool mousedown "$button"; wait_frames
   for ((i = 1; i <= 10; ++i)); do move $(($1 + $3 * i / 10)) $(($2 + $4 * i / 10)); done
-  xdotool mouseup 1; wait_frames
+  xdotool mouseup "$button"; wait_frames
 }
 type_text() { xdotool type --delay 60 -- "$1"; wait_frames; }
 shot() {  # NAME: F12 with the cursor on empty grid (no hover name), saved as OUT/NAME.png
@@ -250,6 +250,9 @@ app_textured() {  # CesiumMan from ../shared with its texture, x-ray off, both a
 app_teach() {  # the left foot's IK control raised 60 px with the W manipulator, T: Explain and its overlay
   start_app assets/samples/biped.glb
   build_rig
+  # The view panned right (middle drag), so the Explain window, which opens at the viewport's
+  # top left, does not cover the left leg.
+  drag 800 600 150 0 2
   click_hook picker:L_legIk_ctrl
   wait_for "rigstudio: selected L_legIk_ctrl"
   move 640 40
@@ -265,6 +268,11 @@ app_teach() {  # the left foot's IK control raised 60 px with the W manipulator,
 app_teach_graph() {  # the same, with the rig graph (G) showing the foot's path
   start_app assets/samples/biped.glb
   build_rig
+  # The view panned up and right, and one wheel step out, so the left leg shows between the
+  # Explain window and the rig graph.
+  drag 800 600 170 -200 2
+  move 840 300
+  xdotool click 5; wait_frames
   click_hook picker:L_legIk_ctrl
   wait_for "rigstudio: selected L_legIk_ctrl"
   move 640 40
