@@ -104,6 +104,7 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
                      {"xray", p.options.xray}}},
         {"widgets", widgets},
     };
+    if (p.mirror_x != 0.0f) j["axes"]["mirror_x"] = p.mirror_x;
     if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
     if (!p.library.empty()) j["poses"] = library_json(p.library);
     std::string text = j.dump(2);
@@ -133,6 +134,7 @@ Project project_from_json(const std::string& text, const std::string& file) {
     if (j.contains("axes")) {
         p.axes.front = json_string_or(j["axes"], "front", "+Z", {file, "\"axes\""});
         p.axes.up = json_string_or(j["axes"], "up", "+Y", {file, "\"axes\""});
+        if (j["axes"].contains("mirror_x")) p.mirror_x = float(json_number(j["axes"], "mirror_x", {file, "\"axes\""}));
     }
     p.template_name = json_string_or(j, "template", "", top);
     const json options = j.contains("options") ? j["options"] : json::object();

@@ -22,6 +22,10 @@ struct ProjectOptions {
 struct Project {
     std::string mesh_path;      // absolute (or as given); stored relative to the project file
     Axes axes;
+    // The x of the character's mirror plane once the file is turned to RigStudio's axes
+    // (core/geom/mirror_plane.h): the mesh is moved by -mirror_x on opening, so the plane is
+    // x = 0 in RigStudio's frame.
+    float mirror_x = 0.0f;
     std::string template_name;  // "biped", "quadruped", ...
     WidgetSet widgets;          // includes added parts; mirror options live here
     ProjectOptions options;

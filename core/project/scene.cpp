@@ -2,9 +2,12 @@
 
 #include "core/base/input_error.h"
 #include "core/fit/auto_fit.h"
+#include "core/geom/mirror_plane.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/widgets/widgets_file.h"
+
+#include <cstdio>
 
 namespace rs {
 
@@ -23,9 +26,12 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
     if (is_project_path(path)) {
         scene.project = load_project(path);
         scene.project_path = path;
+        const bool turned = options.axes && (options.axes->front != scene.project.axes.front || options.axes->up != scene.project.axes.up);
         if (options.axes) scene.project.axes = *options.axes;
         if (scene.project.mesh_path.empty()) throw InputError(path, "the project names no mesh");
         scene.mesh = load_mesh(scene.project.mesh_path, scene.project.axes);
+        if (turned) scene.project.mirror_x = find_mirror_plane(scene.mesh);  // the stored plane was for other axes
+        shift_x(scene.mesh, -scene.project.mirror_x);
         scene.bounds = compute_bounds(scene.mesh);
     } else if (const std::string extras = read_gltf_project_extras(path); !extras.empty()) {
         // A RigStudio export: the project rides in the file, whose mesh is the mesh it was made
@@ -39,11 +45,19 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.project.mesh_path = path;
         scene.project.axes = options.axes.value_or(Axes{});
         scene.mesh = load_mesh(path, scene.project.axes);
+        scene.project.mirror_x = find_mirror_plane(scene.mesh);
+        shift_x(scene.mesh, -scene.project.mirror_x);
         scene.bounds = compute_bounds(scene.mesh);
         const std::string guess = guess_template(scene.bounds);
         scene.project.template_name = options.template_name.value_or(options.fit ? choose_template(scene.mesh, guess) : guess);
         const WidgetTemplate t = load_template(template_path(scene.project.template_name));
         scene.project.widgets = place_and_fit(t, scene.mesh, scene.bounds, options.fit, scene.fit);
+        if (scene.project.mirror_x != 0.0f) {
+            char note[120];
+            std::snprintf(note, sizeof note, "the character's mirror plane was at x = %g (after the axes' turn): moved to x = 0",
+                          double(scene.project.mirror_x));
+            scene.fit.notes.insert(scene.fit.notes.begin(), note);
+        }
     }
     if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);
     return scene;

@@ -1,0 +1,88 @@
+#include "core/geom/mirror_plane.h"
+
+#include "core/geom/point_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace rs {
+
+namespace {
+
+constexpr size_t kSamples = 4000;
+constexpr float kTolerance = 0.01f;  // of the diagonal: a vertex's mirror image "has a vertex"
+
+// The vertices visited: every one on a small mesh, an even stride through a large one.
+size_t sample_stride(size_t n) { return std::max<size_t>(1, n / kSamples); }
+
+// The peak of the votes, in bins of `width`: the centre of the fullest bin.
+float peak(const std::vector<float>& votes, float width) {
+    std::map<long long, int> bins;
+    for (float v : votes) ++bins[static_cast<long long>(std::floor(v / width))];
+    long long best = 0;
+    int most = -1;
+    for (const auto& [bin, count] : bins)
+        if (count > most) best = bin, most = count;
+    return (float(best) + 0.5f) * width;
+}
+
+// The plane most vertex pairs agree on: two vertices in the same place in Y and Z (within the
+// tolerance) vote for the plane halfway between them in X. True mirror pairs all vote for the
+// plane; other pairs spread their votes. The peak is found in bins of a quarter of the
+// tolerance, then again within that bin in bins 64 times finer.
+float voted_plane(const Mesh& mesh, float tolerance) {
+    std::vector<glm::vec3> yz;
+    yz.reserve(mesh.positions.size());
+    for (const glm::vec3& p : mesh.positions) yz.push_back({0.0f, p.y, p.z});
+    const PointGrid grid(yz, tolerance);
+    std::vector<float> votes;
+    for (size_t v = 0; v < yz.size(); v += sample_stride(yz.size()))
+        grid.near(yz[v], [&](uint32_t q) {
+            if (q != v) votes.push_back(0.5f * (mesh.positions[v].x + mesh.positions[q].x));
+        });
+    if (votes.empty()) return 0.0f;
+    const float coarse = 0.25f * tolerance, c = peak(votes, coarse);
+    std::vector<float> near;
+    for (float v : votes)
+        if (std::abs(v - c) <= coarse) near.push_back(v);
+    return peak(near, coarse / 64.0f);
+}
+
+}  // namespace
+
+float mirror_match(const Mesh& mesh, float c) {
+    const size_t n = mesh.positions.size();
+    if (n == 0) return 0.0f;
+    const float tolerance = kTolerance * glm::length(compute_bounds(mesh).size());
+    if (!(tolerance > 0.0f)) return 1.0f;  // a single point is its own image
+    const PointGrid grid(mesh.positions, tolerance);
+    size_t samples = 0, matched = 0;
+    for (size_t v = 0; v < n; v += sample_stride(n), ++samples) {
+        const glm::vec3& p = mesh.positions[v];
+        bool found = false;
+        grid.near({2.0f * c - p.x, p.y, p.z}, [&](uint32_t) { found = true; });
+        matched += found;
+    }
+    return float(matched) / float(samples);
+}
+
+float find_mirror_plane(const Mesh& mesh) {
+    if (mesh.positions.empty()) return 0.0f;
+    const Bounds b = compute_bounds(mesh);
+    const float tolerance = kTolerance * glm::length(b.size());
+    if (!(tolerance > 0.0f)) return 0.0f;
+    const float at_zero = mirror_match(mesh, 0.0f);
+    float best = 0.0f, best_match = at_zero;
+    for (float c : {0.5f * (b.min.x + b.max.x), voted_plane(mesh, tolerance)}) {
+        const float m = mirror_match(mesh, c);
+        if (m > best_match) best = c, best_match = m;
+    }
+    return best_match > 2.0f * at_zero ? best : 0.0f;
+}
+
+void shift_x(Mesh& mesh, float dx) {
+    for (glm::vec3& p : mesh.positions) p.x += dx;
+}
+
+}  // namespace rs
