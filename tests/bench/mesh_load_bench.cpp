@@ -1,6 +1,8 @@
 // load_mesh's cost per format on the same character: CesiumMan as .glb (tinygltf) and as the
 // Blender-written .fbx and .dae of ../shared/assets/exchange/ (Assimp), and the other exchange
-// characters' FBX.
+// characters' FBX; and finding the mirror plane on opening (core/geom/mirror_plane.h), on the
+// makehuman body (13,380 vertices) moved 0.5 off centre.
+#include "core/geom/mirror_plane.h"
 #include "core/io/mesh_load.h"
 
 #include <benchmark/benchmark.h>
@@ -27,6 +29,20 @@ void BM_LoadMesh(benchmark::State& state, const char* file) {
     }
     state.counters["vertices"] = double(vertices);
 }
+void BM_FindMirrorPlane(benchmark::State& state) {
+    const std::string path = kShared + "/makehuman_body.obj";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("../shared/assets is absent");
+        return;
+    }
+    Mesh mesh = load_mesh(path);
+    shift_x(mesh, 0.5f);
+    float plane = 0.0f;
+    for (auto _ : state) benchmark::DoNotOptimize(plane = find_mirror_plane(mesh));
+    state.counters["vertices"] = double(mesh.vertex_count());
+    state.counters["plane"] = double(plane);
+}
+BENCHMARK(BM_FindMirrorPlane)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_glb, "CesiumMan.glb")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_fbx, "exchange/CesiumMan.fbx")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_dae, "exchange/CesiumMan.dae")->Unit(benchmark::kMillisecond);
