@@ -8,31 +8,11 @@
 #include "support/test_support.h"
 #include "support/weight_meshes.h"
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 using namespace rs;
 
 namespace {
-
-// The OBJ at `path` with every vertex moved by dx along X, written to a temporary file.
-std::string shifted_obj(const std::string& path, float dx) {
-    const std::string out = test::temp_dir() + "/" + std::filesystem::path(path).stem().string() + "_shifted.obj";
-    std::ifstream in(path);
-    std::ofstream o(out);
-    std::string line;
-    while (std::getline(in, line)) {
-        float x, y, z;
-        if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z) == 3) {
-            char text[96];
-            std::snprintf(text, sizeof text, "v %.9g %.9g %.9g", double(x + dx), double(y), double(z));
-            line = text;
-        }
-        o << line << "\n";
-    }
-    return out;
-}
 
 float diagonal(const Mesh& m) { return glm::length(compute_bounds(m).size()); }
 
@@ -79,7 +59,7 @@ TEST(MirrorPlane, AnOffCentreCharacterFitsAsItDoesCentredAndItsProjectRemembers)
     const Scene centred = open_scene(spot, o);
     // 0.3 along the file's +X: spot faces -Z, so RigStudio's frame (turned to face +Z) has it
     // at x = -0.3.
-    const Scene off = open_scene(shifted_obj(spot, 0.3f), o);
+    const Scene off = open_scene(test::shifted_obj(spot, 0.3f), o);
     EXPECT_NEAR(off.project.mirror_x, -0.3f, 1e-4f);
     ASSERT_EQ(off.mesh.vertex_count(), centred.mesh.vertex_count());
     for (size_t v = 0; v < off.mesh.vertex_count(); ++v) EXPECT_NEAR(off.mesh.positions[v].x, centred.mesh.positions[v].x, 1e-5f);

@@ -60,6 +60,28 @@ TEST(Cli, WidgetsCommandWritesPlacedWidgets) {
     }
 }
 
+TEST(Cli, AnOffCentreCharacterIsMovedOntoItsMirrorPlaneAndFitsAsCentred) {
+    RS_REQUIRE_SHARED_ASSET(spot, "spot.obj");
+    const std::string dir = test::temp_dir();
+    const auto centred = test::run_rigstudio("widgets '" + spot + "' --front -Z --out '" + dir + "/centred.json'");
+    ASSERT_EQ(centred.exit_code, 0) << centred.err;
+    EXPECT_EQ(centred.err.find("mirror plane"), std::string::npos) << centred.err;
+    // 0.3 along the file's +X; spot faces -Z, so in RigStudio's frame the plane is at x = -0.3.
+    const std::string off = test::shifted_obj(spot, 0.3f);
+    const auto r = test::run_rigstudio("build '" + off + "' --front -Z --save '" + dir + "/off.rig.json'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE((r.out + r.err).find("mirror plane was at x = -0.3"), std::string::npos) << r.out << r.err;
+    const json project = parse_json(test::read_file(dir + "/off.rig.json"), "off.rig.json");
+    EXPECT_NEAR(project["axes"]["mirror_x"].get<float>(), -0.3f, 1e-4f);
+    const json a = parse_json(test::read_file(dir + "/centred.json"), "centred.json");
+    ASSERT_EQ(a["widgets"].size(), project["widgets"].size());
+    float worst = 0.0f;
+    for (size_t i = 0; i < a["widgets"].size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            worst = std::max(worst, std::abs(a["widgets"][i]["position"][k].get<float>() - project["widgets"][i]["position"][k].get<float>()));
+    EXPECT_LT(worst, 1e-4f);  // spot is 2.2 across: every widget where it is on the centred spot
+}
+
 TEST(Cli, WidgetsFileTakesPositionsAndBipedTemplateOnSharedCharacter) {
     RS_REQUIRE_SHARED_ASSET(cesium, "CesiumMan.glb");
     const std::string dir = test::temp_dir();

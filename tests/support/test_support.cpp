@@ -75,6 +75,23 @@ std::string read_file(const std::string& path) {
     return ss.str();
 }
 
+std::string shifted_obj(const std::string& path, float dx) {
+    const std::string out = temp_dir() + "/" + fs::path(path).stem().string() + "_shifted.obj";
+    std::istringstream in(read_file(path));
+    std::string text, line;
+    while (std::getline(in, line)) {
+        float x, y, z;
+        if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z) == 3) {
+            char v[96];
+            std::snprintf(v, sizeof v, "v %.9g %.9g %.9g", double(x + dx), double(y), double(z));
+            line = v;
+        }
+        text += line + "\n";
+    }
+    write_file(out, text);
+    return out;
+}
+
 void write_file(const std::string& path, const std::string& bytes) {
     std::ofstream out(path, std::ios::binary);
     out << bytes;

@@ -37,6 +37,8 @@ std::string temp_dir();  // a fresh directory under /tmp, removed at exit
 std::string sample_copy(const std::string& name, const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
+// The OBJ at `path` with every vertex moved by dx along the file's X, in a temporary file.
+std::string shifted_obj(const std::string& path, float dx);
 
 struct RunResult {
     int exit_code = -1;
