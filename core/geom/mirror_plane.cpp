@@ -37,7 +37,8 @@ float voted_plane(const Mesh& mesh, float tolerance) {
     for (const glm::vec3& p : mesh.positions) yz.push_back({0.0f, p.y, p.z});
     const PointGrid grid(yz, tolerance);
     std::vector<float> votes;
-    for (size_t v = 0; v < yz.size(); v += sample_stride(yz.size()))
+    const size_t stride = sample_stride(yz.size());
+    for (size_t v = 0; v < yz.size(); v += stride)
         grid.near(yz[v], [&](uint32_t q) {
             if (q != v) votes.push_back(0.5f * (mesh.positions[v].x + mesh.positions[q].x));
         });
@@ -49,16 +50,12 @@ float voted_plane(const Mesh& mesh, float tolerance) {
     return peak(near, coarse / 64.0f);
 }
 
-}  // namespace
-
-float mirror_match(const Mesh& mesh, float c) {
-    const size_t n = mesh.positions.size();
-    if (n == 0) return 0.0f;
-    const float tolerance = kTolerance * glm::length(compute_bounds(mesh).size());
-    if (!(tolerance > 0.0f)) return 1.0f;  // a single point is its own image
-    const PointGrid grid(mesh.positions, tolerance);
+// The share of sampled vertices whose image across x = c has a vertex in `grid` (built over
+// the positions with the tolerance): one grid serves every candidate plane.
+float match_in(const Mesh& mesh, const PointGrid& grid, float c) {
+    const size_t n = mesh.positions.size(), stride = sample_stride(n);
     size_t samples = 0, matched = 0;
-    for (size_t v = 0; v < n; v += sample_stride(n), ++samples) {
+    for (size_t v = 0; v < n; v += stride, ++samples) {
         const glm::vec3& p = mesh.positions[v];
         bool found = false;
         grid.near({2.0f * c - p.x, p.y, p.z}, [&](uint32_t) { found = true; });
@@ -67,15 +64,25 @@ float mirror_match(const Mesh& mesh, float c) {
     return float(matched) / float(samples);
 }
 
+}  // namespace
+
+float mirror_match(const Mesh& mesh, float c) {
+    if (mesh.positions.empty()) return 0.0f;
+    const float tolerance = kTolerance * glm::length(compute_bounds(mesh).size());
+    if (!(tolerance > 0.0f)) return 1.0f;  // a single point is its own image
+    return match_in(mesh, PointGrid(mesh.positions, tolerance), c);
+}
+
 float find_mirror_plane(const Mesh& mesh) {
     if (mesh.positions.empty()) return 0.0f;
     const Bounds b = compute_bounds(mesh);
     const float tolerance = kTolerance * glm::length(b.size());
     if (!(tolerance > 0.0f)) return 0.0f;
-    const float at_zero = mirror_match(mesh, 0.0f);
+    const PointGrid grid(mesh.positions, tolerance);
+    const float at_zero = match_in(mesh, grid, 0.0f);
     float best = 0.0f, best_match = at_zero;
-    for (float c : {0.5f * (b.min.x + b.max.x), voted_plane(mesh, tolerance)}) {
-        const float m = mirror_match(mesh, c);
+    for (float c : {b.center().x, voted_plane(mesh, tolerance)}) {
+        const float m = match_in(mesh, grid, c);
         if (m > best_match) best = c, best_match = m;
     }
     return best_match > 2.0f * at_zero ? best : 0.0f;
