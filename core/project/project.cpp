@@ -105,6 +105,7 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
         {"widgets", widgets},
     };
     if (p.mirror_x != 0.0f) j["axes"]["mirror_x"] = p.mirror_x;
+    if (p.turn != 0) j["axes"]["turn"] = 90 * p.turn;
     if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
     if (!p.library.empty()) j["poses"] = library_json(p.library);
     std::string text = j.dump(2);
@@ -135,6 +136,9 @@ Project project_from_json(const std::string& text, const std::string& file) {
         p.axes.front = json_string_or(j["axes"], "front", "+Z", {file, "\"axes\""});
         p.axes.up = json_string_or(j["axes"], "up", "+Y", {file, "\"axes\""});
         if (j["axes"].contains("mirror_x")) p.mirror_x = float(json_number(j["axes"], "mirror_x", {file, "\"axes\""}));
+        const int degrees = json_int_or(j["axes"], "turn", 0, 0, 270, {file, "\"axes\""});
+        if (degrees % 90 != 0) throw InputError(file, "\"axes\": \"turn\" is " + std::to_string(degrees) + " (use 0, 90, 180 or 270)");
+        p.turn = degrees / 90;
     }
     p.template_name = json_string_or(j, "template", "", top);
     const json options = j.contains("options") ? j["options"] : json::object();

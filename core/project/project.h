@@ -26,6 +26,10 @@ struct Project {
     // (core/geom/mirror_plane.h): the mesh is moved by -mirror_x on opening, so the plane is
     // x = 0 in RigStudio's frame.
     float mirror_x = 0.0f;
+    // Quarter turns about up (0..3, each 90 degrees counter-clockwise seen from above) once the
+    // file is in RigStudio's axes, that make the character face +Z (core/fit/facing.h): the
+    // mesh is turned on opening, before the mirror plane is found.
+    int turn = 0;
     std::string template_name;  // "biped", "quadruped", ...
     WidgetSet widgets;          // includes added parts; mirror options live here
     ProjectOptions options;

@@ -2,6 +2,7 @@
 
 #include "core/base/input_error.h"
 #include "core/fit/auto_fit.h"
+#include "core/fit/facing.h"
 #include "core/geom/mirror_plane.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
@@ -21,6 +22,23 @@ std::string bundled_sample(const std::string& name) {
     return std::string(env && *env ? env : RIGSTUDIO_ASSET_DIR) + "/samples/" + name + ".glb";
 }
 
+namespace {
+
+// Turns a mesh opened without given axes to face +Z when its shape says it faces elsewhere
+// (core/fit/facing.h), and keeps the turn and the mirror plane found on the way in the
+// project. The fit's note, or "".
+std::string face_front(Scene& scene) {
+    const Facing facing = find_facing(scene.mesh);
+    scene.project.turn = facing.quarter_turns % 4;
+    scene.project.mirror_x = facing.mirror_x;
+    if (scene.project.turn == 0) return "";
+    turn_about_up(scene.mesh, scene.project.turn);
+    return "turned " + std::to_string(90 * scene.project.turn) +
+           " degrees about up to face +Z (--front, or Turn in the Fit panel, sets it): " + facing.why;
+}
+
+}  // namespace
+
 Scene open_scene(const std::string& path, const OpenOptions& options) {
     Scene scene;
     if (is_project_path(path)) {
@@ -30,7 +48,8 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         if (options.axes) scene.project.axes = *options.axes;
         if (scene.project.mesh_path.empty()) throw InputError(path, "the project names no mesh");
         scene.mesh = load_mesh(scene.project.mesh_path, scene.project.axes);
-        if (turned) scene.project.mirror_x = find_mirror_plane(scene.mesh);  // the stored plane was for other axes
+        if (turned) scene.project.turn = 0, scene.project.mirror_x = find_mirror_plane(scene.mesh);  // both were for other axes
+        else turn_about_up(scene.mesh, scene.project.turn);
         shift_x(scene.mesh, -scene.project.mirror_x);
         scene.bounds = compute_bounds(scene.mesh);
     } else if (const std::string extras = read_gltf_project_extras(path); !extras.empty()) {
@@ -45,7 +64,9 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.project.mesh_path = path;
         scene.project.axes = options.axes.value_or(Axes{});
         scene.mesh = load_mesh(path, scene.project.axes);
-        scene.project.mirror_x = find_mirror_plane(scene.mesh);
+        const bool find_front = !options.axes && options.fit;
+        const std::string facing = find_front ? face_front(scene) : "";
+        if (!find_front) scene.project.mirror_x = find_mirror_plane(scene.mesh);
         shift_x(scene.mesh, -scene.project.mirror_x);
         scene.bounds = compute_bounds(scene.mesh);
         const std::string guess = guess_template(scene.bounds);
@@ -58,6 +79,7 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
                           double(scene.project.mirror_x));
             scene.fit.notes.insert(scene.fit.notes.begin(), note);
         }
+        if (!facing.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), facing);
     }
     if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);
     return scene;

@@ -2,6 +2,7 @@
 // Blender-written .fbx and .dae of ../shared/assets/exchange/ (Assimp), and the other exchange
 // characters' FBX; and finding the mirror plane on opening (core/geom/mirror_plane.h), on the
 // makehuman body (13,380 vertices) moved 0.5 off centre.
+#include "core/fit/facing.h"
 #include "core/geom/mirror_plane.h"
 #include "core/io/mesh_load.h"
 
@@ -43,6 +44,22 @@ void BM_FindMirrorPlane(benchmark::State& state) {
     state.counters["plane"] = double(plane);
 }
 BENCHMARK(BM_FindMirrorPlane)->Unit(benchmark::kMillisecond);
+// Which way the makehuman body faces, turned a quarter (sideways): the two mirror planes, the
+// legs and their feet (core/fit/facing.h), as opening a mesh without axes does.
+void BM_FindFacing(benchmark::State& state) {
+    const std::string path = kShared + "/makehuman_body.obj";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("../shared/assets is absent");
+        return;
+    }
+    Mesh mesh = load_mesh(path);
+    turn_about_up(mesh, 1);
+    int turns = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(turns = find_facing(mesh).quarter_turns);
+    state.counters["vertices"] = double(mesh.vertex_count());
+    state.counters["turns"] = double(turns);
+}
+BENCHMARK(BM_FindFacing)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_glb, "CesiumMan.glb")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_fbx, "exchange/CesiumMan.fbx")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_dae, "exchange/CesiumMan.dae")->Unit(benchmark::kMillisecond);
