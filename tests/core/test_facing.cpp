@@ -34,7 +34,9 @@ TEST(Facing, EverySharedCharacterTurnedAnyQuarterIsTurnedBackToFaceFront) {
             const Facing f = find_facing(mesh);
             if (k == 0) std::cout << ch.name << ": " << f.why << "\n";
             EXPECT_EQ((f.quarter_turns + k) % 2, 0);  // square: its mirror plane across X
-            if (has_cue(f)) EXPECT_EQ((f.quarter_turns + k) % 4, 0);
+            if (has_cue(f)) {
+                EXPECT_EQ((f.quarter_turns + k) % 4, 0);
+            }
             cue = cue && has_cue(f);
         }
         without_cue += !cue;
