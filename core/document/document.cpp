@@ -42,24 +42,14 @@ void Document::log(const std::string& message) { messages_.push_back(message); }
 
 // ---- the scene and its files -------------------------------------------------------------------
 
-bool Document::open(const std::string& path, const OpenOptions& options) {
-    try {
-        Scene next = open_scene(path, options);
-        weights_job_.reset();  // the job reads the old mesh: stop it before it goes
-        weights_.reset();
-        paint_ = PaintSession{};
-        scene_ = std::move(next);
-    } catch (const std::exception& e) {
-        report(e.what(), true);  // the current scene stays as it was
-        return false;
-    }
-    dirty_ = false;
+void Document::adopt(Scene next) {
+    weights_job_.reset();  // the job reads the old mesh: stop it before it goes
+    weights_.reset();
+    paint_ = PaintSession{};
+    scene_ = std::move(next);
     ++revisions_.mesh;
     ++revisions_.weights;
     history_.clear();
-    anim_ = AnimSession{};
-    anim_.clip = scene_.project.clips.empty() ? -1 : 0;
-    if (anim_.clip >= 0) anim_.frame = float(scene_.project.clips[0].start);
     rig_.reset();
     rig_mode_ = false;
     control_selection_.clear();
@@ -67,12 +57,39 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
     defaults_ = default_widgets(scene_);
     checks_dirty_ = true;
     update_checks();
+}
+
+bool Document::open(const std::string& path, const OpenOptions& options) {
+    try {
+        adopt(open_scene(path, options));
+    } catch (const std::exception& e) {
+        report(e.what(), true);  // the current scene stays as it was
+        return false;
+    }
+    dirty_ = false;
+    anim_ = AnimSession{};
+    anim_.clip = scene_.project.clips.empty() ? -1 : 0;
+    if (anim_.clip >= 0) anim_.frame = float(scene_.project.clips[0].start);
     std::string fit_note;  // why the fit was skipped (a sphere, a robe), when it was
     for (const std::string& n : scene_.fit.notes)
         if (n.rfind("fit skipped", 0) == 0) fit_note = "; " + n;
     report("Opened " + path + " (" + std::to_string(scene_.mesh.vertex_count()) + " vertices, template " +
            scene_.project.template_name + ")" + fit_note);
     if (!scene_.project.pose.controls.empty() && build_rig()) dirty_ = false;
+    return true;
+}
+
+bool Document::turn_character(int quarter_turns) {
+    try {
+        adopt(turn_scene(scene_, quarter_turns));
+    } catch (const std::exception& e) {
+        report(e.what(), true);
+        return false;
+    }
+    dirty_ = true;
+    std::string note = scene_.fit.notes.front();
+    note[0] = 'T';
+    report(note + "; earlier widget edits cannot be undone");
     return true;
 }
 

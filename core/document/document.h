@@ -48,6 +48,10 @@ public:
     // Opens a mesh or project; on failure keeps the current scene and reports the error. A
     // project saved while posing reopens posed (the rig is rebuilt and given its pose).
     bool open(const std::string& path, const OpenOptions& options = {});
+    // Turns the character by quarter turns about up, to its left (turn_scene): for a mesh whose
+    // facing was read wrongly. The widgets are placed and fitted again, the rig and weights go,
+    // and the widgets' undo history is cleared (its positions were for the other facing).
+    bool turn_character(int quarter_turns);
     bool save();                              // to the project path; false if it has none
     bool save_as(const std::string& path);    // ".rig.json" is added when missing
     std::string suggested_save_path() const;  // the project, or MESH_STEM.rig.json, in start_folder()
@@ -264,6 +268,8 @@ private:
     void weights_changed();          // revisions, CPU skin, the project's painted record
     void capture_project_weights();  // the painted record from weights_ against the automatic ones
     void arrive_weights(SkinWeights automatic);  // the job's result, with the project's painting over it
+
+    void adopt(Scene next);  // a new scene (opened or turned): weights, rig and widget history go
 
     Scene scene_;
     bool dirty_ = false, autosaved_ = true;

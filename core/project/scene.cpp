@@ -34,10 +34,34 @@ std::string face_front(Scene& scene) {
     if (scene.project.turn == 0) return "";
     turn_about_up(scene.mesh, scene.project.turn);
     return "turned " + std::to_string(90 * scene.project.turn) +
-           " degrees about up to face +Z (--front, or Turn in the Fit panel, sets it): " + facing.why;
+           " degrees about up to face +Z (--front, or the Fit panel's Turn buttons, set it): " + facing.why;
+}
+
+void place_widgets(Scene& scene, bool fit) {
+    const WidgetTemplate t = load_template(template_path(scene.project.template_name));
+    scene.project.widgets = place_and_fit(t, scene.mesh, scene.bounds, fit, scene.fit);
 }
 
 }  // namespace
+
+Scene turn_scene(const Scene& scene, int quarter_turns) {
+    Scene next = scene;
+    Project& p = next.project;
+    p.turn = ((p.turn + quarter_turns) % 4 + 4) % 4;
+    next.mesh = load_mesh(p.mesh_path, p.axes);
+    turn_about_up(next.mesh, p.turn);
+    p.mirror_x = find_mirror_plane(next.mesh);
+    shift_x(next.mesh, -p.mirror_x);
+    next.bounds = compute_bounds(next.mesh);
+    const WidgetSet before = p.widgets;
+    place_widgets(next, true);
+    int dropped = 0;  // parts added by hand: the template and the fit's own parts come back
+    for (const Widget& w : before.widgets) dropped += p.widgets.find(w.def.name) < 0;
+    std::string note = "turned " + std::to_string(90 * ((quarter_turns % 4 + 4) % 4)) + " degrees about up by hand: the template placed and fitted again";
+    if (dropped) note += " (" + std::to_string(dropped) + " widgets of parts added by hand dropped: Add part brings them back)";
+    next.fit.notes.insert(next.fit.notes.begin(), note);
+    return next;
+}
 
 Scene open_scene(const std::string& path, const OpenOptions& options) {
     Scene scene;
@@ -71,8 +95,7 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.bounds = compute_bounds(scene.mesh);
         const std::string guess = guess_template(scene.bounds);
         scene.project.template_name = options.template_name.value_or(options.fit ? choose_template(scene.mesh, guess) : guess);
-        const WidgetTemplate t = load_template(template_path(scene.project.template_name));
-        scene.project.widgets = place_and_fit(t, scene.mesh, scene.bounds, options.fit, scene.fit);
+        place_widgets(scene, options.fit);
         if (scene.project.mirror_x != 0.0f) {
             char note[120];
             std::snprintf(note, sizeof note, "the character's mirror plane was at x = %g (after the axes' turn): moved to x = 0",

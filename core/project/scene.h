@@ -30,6 +30,13 @@ struct OpenOptions {
 // Opens a mesh (placing a template over it and fitting it) or a .rig.json project (its mesh and widgets).
 Scene open_scene(const std::string& path, const OpenOptions& options = {});
 
+// The scene with its character turned by quarter turns about up (each 90 degrees
+// counter-clockwise seen from above: to the character's left) on top of the project's turn:
+// the mesh read again and turned, its mirror plane found again, and the project's template
+// placed and fitted again (the widgets' old positions were for the other facing). The pose,
+// poses, clips and painted weights stay. Throws InputError as open_scene does.
+Scene turn_scene(const Scene& scene, int quarter_turns);
+
 // "quadruped" when the mesh is longer (front to back) than 0.9 of its height, else "biped".
 std::string guess_template(const Bounds& bounds);
 

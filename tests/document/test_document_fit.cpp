@@ -261,3 +261,43 @@ TEST(DocumentFit, UndoOfAutoFitBringsBackTheConfidence) {
     d->undo();  // the cleared report
     EXPECT_EQ(d->scene().fit.confidence, opened);
 }
+
+// Turn (the Fit panel's Facing buttons): spot opens turned 180 degrees by its shape; turned
+// around by hand it faces as its file does, with the widgets fitted as opening it with +Z
+// front fits them, and turned around again it is back exactly where the shape put it. The rig
+// goes, the widget history is cleared, the edit is unsaved, and the project keeps the turn.
+TEST(DocumentFit, TurnAroundRefitsTheTurnedMeshAndTurningBackRestoresIt) {
+    const std::string spot = test::shared_asset("spot.obj");
+    if (spot.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    Document d;
+    ASSERT_TRUE(d.open(spot));
+    ASSERT_EQ(d.scene().project.turn, 2);
+    const Scene opened = d.scene();
+    drag(d, "L_elbow_wdg", {0.0f, 0.05f, 0.0f});
+    ASSERT_TRUE(d.build_rig());
+    ASSERT_TRUE(d.turn_character(2));
+    EXPECT_FALSE(d.rig_mode());
+    EXPECT_TRUE(d.dirty());
+    EXPECT_EQ(d.scene().project.turn, 0);
+    EXPECT_EQ(d.status().rfind("Turned 180 degrees about up by hand", 0), 0u) << d.status();
+    OpenOptions as_file;
+    as_file.axes = Axes{};
+    const Scene file = open_scene(spot, as_file);
+    for (size_t v = 0; v < file.mesh.vertex_count(); v += 7) ASSERT_LT(glm::length(d.scene().mesh.positions[v] - file.mesh.positions[v]), 1e-5f);
+    ASSERT_EQ(d.widgets().widgets.size(), file.project.widgets.widgets.size());
+    for (size_t w = 0; w < file.project.widgets.widgets.size(); ++w)
+        EXPECT_LT(glm::length(d.widgets().widgets[w].position - file.project.widgets.widgets[w].position), 1e-5f);
+    d.undo();  // nothing to undo: the drag was for the other facing
+    EXPECT_LT(glm::length(pos(d, "L_elbow_wdg") - file.project.widgets.widgets[size_t(index(d, "L_elbow_wdg"))].position), 1e-6f);
+    ASSERT_TRUE(d.turn_character(2));
+    EXPECT_EQ(d.scene().project.turn, 2);
+    for (size_t w = 0; w < opened.project.widgets.widgets.size(); ++w)
+        EXPECT_LT(glm::length(d.widgets().widgets[w].position - opened.project.widgets.widgets[w].position), 1e-5f);
+    // A quarter turn to its left: the mesh's +Z (its front) goes to +X.
+    ASSERT_TRUE(d.turn_character(1));
+    EXPECT_EQ(d.scene().project.turn, 3);
+    EXPECT_NEAR(d.scene().bounds.size().x, opened.bounds.size().z, 1e-4f);
+    const std::string project = test::temp_dir() + "/spot.rig.json";
+    ASSERT_TRUE(d.save_as(project));
+    EXPECT_NE(test::read_file(project).find("\"turn\": 270"), std::string::npos);
+}
