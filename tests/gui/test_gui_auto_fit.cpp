@@ -64,17 +64,6 @@ std::set<std::string> depending_on(const WidgetSet& set, const std::string& name
     return out;
 }
 
-// Waits until the app has printed `n` lines starting with `prefix` (counting those read already);
-// returns the n-th.
-std::optional<std::string> nth_line(test::AppProcess& app, const std::string& prefix, size_t n) {
-    for (;;) {
-        size_t seen = 0;
-        for (const std::string& line : app.lines())
-            if (line.rfind(prefix, 0) == 0 && ++seen == n) return line;
-        if (!app.next_line()) return std::nullopt;
-    }
-}
-
 bool amber(glm::ivec3 c) { return c.r > 220 && c.g > 120 && c.g < 185 && c.b < 60; }
 
 int amber_in_viewport(const std::string& png_path) {
@@ -122,7 +111,7 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
     }();
     s.press("ctrl+s");
     s.press("Return");
-    ASSERT_TRUE(nth_line(s.app, "rigstudio: Saved ", 1).has_value());
+    ASSERT_TRUE(s.app.nth_line("rigstudio: Saved ", 1).has_value());
     const std::string project = dir + "/dog.rig.json";
     fs::copy_file(project, dir + "/before.rig.json");
 
@@ -132,14 +121,14 @@ TEST(GuiAutoFit, DraggedWidgetStaysUnlockedOneRefitsAndRingsAreDrawn) {
     EXPECT_NE(fit->find(" kept (locked)"), std::string::npos) << *fit;
     EXPECT_NE(fit->find(", 2 kept"), std::string::npos) << *fit;  // the kept widget and its partner
     s.press("F12");
-    const auto shot = nth_line(s.app, "rigstudio: screenshot ", 1);
+    const auto shot = s.app.nth_line("rigstudio: screenshot ", 1);
     ASSERT_TRUE(shot.has_value());
     ASSERT_TRUE(s.click_hook("checkbox:Rings"));
     s.press("F12");
-    const auto shot_off = nth_line(s.app, "rigstudio: screenshot ", 2);
+    const auto shot_off = s.app.nth_line("rigstudio: screenshot ", 2);
     ASSERT_TRUE(shot_off.has_value());
     s.press("ctrl+s");
-    ASSERT_TRUE(nth_line(s.app, "rigstudio: Saved ", 2).has_value());
+    ASSERT_TRUE(s.app.nth_line("rigstudio: Saved ", 2).has_value());
     s.quit();
 
     const Project before = load_project(dir + "/before.rig.json"), after = load_project(project);

@@ -77,6 +77,15 @@ std::optional<std::string> AppProcess::seen_or_wait(const std::string& prefix, d
     return wait_for(prefix, timeout_s);
 }
 
+std::optional<std::string> AppProcess::nth_line(const std::string& prefix, size_t n, double timeout_s) {
+    size_t seen = 0;
+    for (const std::string& line : lines_)
+        if (line.rfind(prefix, 0) == 0 && ++seen == n) return line;
+    for (; seen < n; ++seen)
+        if (!wait_for(prefix, timeout_s)) return std::nullopt;
+    return lines_.back();
+}
+
 bool AppProcess::wait_frames(int frames, double timeout_s) {
     // Lines already in the pipe were printed before the input was sent: skip them. Of the
     // frames after that, the first may have started before the input; the second did not.

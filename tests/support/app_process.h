@@ -21,6 +21,9 @@ public:
     std::optional<std::string> wait_for(const std::string& prefix, double timeout_s = 30.0);
     // The first line read so far that starts with `prefix`, else waits for one.
     std::optional<std::string> seen_or_wait(const std::string& prefix, double timeout_s = 30.0);
+    // The n-th line (from 1, counting those read already) that starts with `prefix`, waiting
+    // for it when fewer have come (nullopt on timeout).
+    std::optional<std::string> nth_line(const std::string& prefix, size_t n, double timeout_s = 30.0);
     // Waits until the app has drawn `frames` more frames (it prints "frame N" with test hooks):
     // every input sent before the call has then been handled.
     bool wait_frames(int frames = 2, double timeout_s = 30.0);
