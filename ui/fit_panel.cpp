@@ -72,6 +72,30 @@ void draw_confidence(const Document& doc, ViewState& view) {
     }
 }
 
+// Turning the character about up, for a mesh whose facing was read wrongly (the template is
+// placed and fitted again). Says how far it is turned from the file, and why when the shape
+// said so.
+void draw_turn(Document& doc) {
+    ImGui::TextUnformatted("Turn:");
+    struct Turn {
+        const char *label, *hook, *tip;
+        int quarters;  // to the character's left
+    };
+    for (const Turn& t : {Turn{"Left", "button:TurnLeft", "Turn the character 90 degrees to its left and fit the template again", 1},
+                          Turn{"Right", "button:TurnRight", "Turn the character 90 degrees to its right and fit the template again", 3},
+                          Turn{"Around", "button:TurnAround", "Turn the character 180 degrees and fit the template again", 2}}) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton(t.label)) doc.turn_character(t.quarters);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
+        test_hook_item(t.hook);
+    }
+    const int turn = doc.scene().project.turn;
+    if (turn == 0) return;
+    ImGui::TextDisabled("turned %d degrees from the file", 90 * turn);
+    for (const std::string& n : doc.scene().fit.notes)
+        if (n.rfind("turned ", 0) == 0 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.c_str());
+}
+
 }  // namespace
 
 void draw_fit_panel(Document& doc, ViewState& view) {
@@ -86,6 +110,7 @@ void draw_fit_panel(Document& doc, ViewState& view) {
     if (!selected) ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Markers")) toggle_markers(doc, view);
+    draw_turn(doc);
     draw_locks(doc, view);
     draw_confidence(doc, view);
 }

@@ -9,7 +9,10 @@ void ViewState::follow(const Document& doc) {
         framed_mesh = doc.revisions().mesh;
         selected_widget = -1;
         selected_widgets.clear();
-        set_view(View::Persp, doc);
+        const std::string& path = doc.scene().project.mesh_path;
+        if (path == framed_mesh_path) frame_all(doc);
+        else set_view(View::Persp, doc);
+        framed_mesh_path = path;
     }
     if (selected_widget >= int(doc.widgets().size())) selected_widget = -1;
 }

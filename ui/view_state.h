@@ -48,10 +48,11 @@ struct ViewState {
 
     uint64_t picker_rig = 0;  // the rig revision the picker layout was made for
     PickerLayout picker_layout;
-    uint64_t framed_mesh = 0;  // the mesh revision the camera was framed on
+    uint64_t framed_mesh = 0;      // the mesh revision the camera was framed on
+    std::string framed_mesh_path;  // and the mesh file it was read from
 
     // Once a frame: a newly opened mesh gets the perspective view framed on it and no
-    // selection; a widget selection past the widgets' end (after an undo) is dropped.
+    // selection (the same mesh turned or opened again keeps the direction it is seen from); a widget selection past the widgets' end (after an undo) is dropped.
     void follow(const Document& doc);
     void frame_all(const Document& doc);
     void frame_selected(const Document& doc);  // the active control in rig mode, else the widget
