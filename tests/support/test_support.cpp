@@ -75,21 +75,27 @@ std::string read_file(const std::string& path) {
     return ss.str();
 }
 
-std::string shifted_obj(const std::string& path, float dx) {
-    const std::string out = temp_dir() + "/" + fs::path(path).stem().string() + "_shifted.obj";
+std::string moved_obj(const std::string& path, const std::function<glm::vec3(glm::vec3)>& move, const std::string& suffix) {
+    const std::string out = temp_dir() + "/" + fs::path(path).stem().string() + "_" + suffix + ".obj";
     std::istringstream in(read_file(path));
     std::string text, line;
     while (std::getline(in, line)) {
-        float x, y, z;
-        if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z) == 3) {
+        glm::vec3 p;
+        const bool vertex = line.rfind("v ", 0) == 0, normal = line.rfind("vn ", 0) == 0;
+        if ((vertex || normal) && std::sscanf(line.c_str() + (vertex ? 2 : 3), "%f %f %f", &p.x, &p.y, &p.z) == 3) {
+            const glm::vec3 q = vertex ? move(p) : move(p) - move(glm::vec3(0.0f));  // normals: the linear part
             char v[96];
-            std::snprintf(v, sizeof v, "v %.9g %.9g %.9g", double(x + dx), double(y), double(z));
+            std::snprintf(v, sizeof v, "%s %.9g %.9g %.9g", vertex ? "v" : "vn", double(q.x), double(q.y), double(q.z));
             line = v;
         }
         text += line + "\n";
     }
     write_file(out, text);
     return out;
+}
+
+std::string shifted_obj(const std::string& path, float dx) {
+    return moved_obj(path, [dx](glm::vec3 p) { return p + glm::vec3(dx, 0.0f, 0.0f); }, "shifted");
 }
 
 void write_file(const std::string& path, const std::string& bytes) {

@@ -3,6 +3,9 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <glm/glm.hpp>
+
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +40,9 @@ std::string temp_dir();  // a fresh directory under /tmp, removed at exit
 std::string sample_copy(const std::string& name, const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& bytes);
+// The OBJ at `path` with every vertex (and vertex normal) mapped by `move`, in a temporary
+// file named STEM_SUFFIX.obj.
+std::string moved_obj(const std::string& path, const std::function<glm::vec3(glm::vec3)>& move, const std::string& suffix);
 // The OBJ at `path` with every vertex moved by dx along the file's X, in a temporary file.
 std::string shifted_obj(const std::string& path, float dx);
 
