@@ -59,6 +59,11 @@ bool is_mesh_extension(const std::string& path) {
            is_assimp_extension(ext);
 }
 
+bool lacks_up_axis(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+}
+
 void validate_mesh(const Mesh& mesh, const std::string& path) {
     if (mesh.positions.empty()) throw InputError(path, "the file has no vertices");
     if (mesh.indices.size() < 3) throw InputError(path, "the file has no triangles");

@@ -20,5 +20,8 @@ Mesh load_mesh(const std::string& path, const Axes& axes = {});
 void validate_mesh(const Mesh& mesh, const std::string& path);
 
 bool is_mesh_extension(const std::string& path);  // .gltf .glb .obj .ply .off .stl .fbx .dae .3ds .x .blend
+// .obj .ply .off .stl: formats with no up axis of their own (glTF is +Y up by definition, FBX
+// and Collada say theirs in the header).
+bool lacks_up_axis(const std::string& path);
 
 }  // namespace rs

@@ -3,6 +3,7 @@
 #include "core/base/input_error.h"
 #include "core/fit/auto_fit.h"
 #include "core/fit/facing.h"
+#include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
@@ -35,6 +36,17 @@ std::string face_front(Scene& scene) {
     turn_about_up(scene.mesh, scene.project.turn);
     return "turned " + std::to_string(90 * scene.project.turn) +
            " degrees about up to face +Z (--front, or the Fit panel's Turn buttons, set it): " + facing.why;
+}
+
+// Stands a mesh from a file with no up axis of its own upright when it lies read +Y up
+// (core/fit/upright.h): the project keeps the axes that read it so. The fit's note, or "".
+std::string stand_upright(Scene& scene) {
+    if (!lacks_up_axis(scene.project.mesh_path)) return "";
+    const Upright upright = find_upright(scene.mesh);
+    if (!upright.z_up) return "";
+    scene.project.axes = z_up_axes();
+    stand_up(scene.mesh);
+    return "read +Z up, front -Y (--up and --front, or axes in the project, set them): " + upright.why;
 }
 
 void place_widgets(Scene& scene, bool fit) {
@@ -89,6 +101,7 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.project.axes = options.axes.value_or(Axes{});
         scene.mesh = load_mesh(path, scene.project.axes);
         const bool find_front = !options.axes && options.fit;
+        const std::string up = find_front ? stand_upright(scene) : "";
         const std::string facing = find_front ? face_front(scene) : "";
         if (!find_front) scene.project.mirror_x = find_mirror_plane(scene.mesh);
         shift_x(scene.mesh, -scene.project.mirror_x);
@@ -103,6 +116,7 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
             scene.fit.notes.insert(scene.fit.notes.begin(), note);
         }
         if (!facing.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), facing);
+        if (!up.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), up);
     }
     if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);
     return scene;

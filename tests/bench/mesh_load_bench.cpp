@@ -1,8 +1,9 @@
 // load_mesh's cost per format on the same character: CesiumMan as .glb (tinygltf) and as the
 // Blender-written .fbx and .dae of ../shared/assets/exchange/ (Assimp), and the other exchange
-// characters' FBX; and finding the mirror plane on opening (core/geom/mirror_plane.h), on the
-// makehuman body (13,380 vertices) moved 0.5 off centre.
+// characters' FBX; and on the makehuman body (13,380 vertices), what opening a mesh without
+// axes finds from its shape: its mirror plane (moved 0.5 off centre), its facing and its up.
 #include "core/fit/facing.h"
+#include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
 #include "core/io/mesh_load.h"
 
@@ -30,36 +31,49 @@ void BM_LoadMesh(benchmark::State& state, const char* file) {
     }
     state.counters["vertices"] = double(vertices);
 }
-void BM_FindMirrorPlane(benchmark::State& state) {
+// The makehuman body, or false (and the benchmark skipped) when ../shared is absent.
+bool load_makehuman(benchmark::State& state, Mesh& mesh) {
     const std::string path = kShared + "/makehuman_body.obj";
     if (!std::filesystem::exists(path)) {
         state.SkipWithError("../shared/assets is absent");
-        return;
+        return false;
     }
-    Mesh mesh = load_mesh(path);
+    mesh = load_mesh(path);
+    state.counters["vertices"] = double(mesh.vertex_count());
+    return true;
+}
+void BM_FindMirrorPlane(benchmark::State& state) {
+    Mesh mesh;
+    if (!load_makehuman(state, mesh)) return;
     shift_x(mesh, 0.5f);
     float plane = 0.0f;
     for (auto _ : state) benchmark::DoNotOptimize(plane = find_mirror_plane(mesh));
-    state.counters["vertices"] = double(mesh.vertex_count());
     state.counters["plane"] = double(plane);
 }
 BENCHMARK(BM_FindMirrorPlane)->Unit(benchmark::kMillisecond);
 // Which way the makehuman body faces, turned a quarter (sideways): the two mirror planes, the
 // legs and their feet (core/fit/facing.h), as opening a mesh without axes does.
 void BM_FindFacing(benchmark::State& state) {
-    const std::string path = kShared + "/makehuman_body.obj";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError("../shared/assets is absent");
-        return;
-    }
-    Mesh mesh = load_mesh(path);
+    Mesh mesh;
+    if (!load_makehuman(state, mesh)) return;
     turn_about_up(mesh, 1);
     int turns = 0;
     for (auto _ : state) benchmark::DoNotOptimize(turns = find_facing(mesh).quarter_turns);
-    state.counters["vertices"] = double(mesh.vertex_count());
     state.counters["turns"] = double(turns);
 }
 BENCHMARK(BM_FindFacing)->Unit(benchmark::kMillisecond);
+// Which axis is up on the makehuman body lying face down (as a +Z-up OBJ reads +Y up): its
+// legs found and measured read as it is and stood up (core/fit/upright.h).
+void BM_FindUpright(benchmark::State& state) {
+    Mesh mesh;
+    if (!load_makehuman(state, mesh)) return;
+    for (glm::vec3& p : mesh.positions) p = {p.x, -p.z, p.y};
+    for (glm::vec3& n : mesh.normals) n = {n.x, -n.z, n.y};
+    int z_up = 0;  // an int: DoNotOptimize may leave a bool's other bits as they were
+    for (auto _ : state) benchmark::DoNotOptimize(z_up = find_upright(mesh).z_up ? 1 : 0);
+    state.counters["z_up"] = double(z_up);
+}
+BENCHMARK(BM_FindUpright)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_glb, "CesiumMan.glb")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_fbx, "exchange/CesiumMan.fbx")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_dae, "exchange/CesiumMan.dae")->Unit(benchmark::kMillisecond);

@@ -1,0 +1,51 @@
+#include "core/fit/upright.h"
+
+#include "core/fit/body_parts.h"
+#include "core/fit/mesh_slicer.h"
+#include "core/geom/mirror_plane.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rs {
+
+float leg_reach(const Mesh& mesh) {
+    // The feet are looked for on both sides of x = 0: put there the better of the planes x = 0
+    // and the box's centre (find_mirror_plane's vote costs several times as much, and the
+    // facing finds it later once the mesh stands).
+    Mesh work = mesh;
+    const float centre = compute_bounds(work).center().x;
+    if (mirror_match(work, centre) > mirror_match(work, 0.0f)) shift_x(work, -centre);
+    const MeshSlicer slicer(work);
+    const BodyParts parts = find_body_parts(slicer);
+    float sum = 0.0f;
+    int legs = 0;
+    for (const auto* side : {&parts.left_legs, &parts.right_legs})
+        for (const LimbTrack& track : *side) sum += track.end_value - parts.ground, ++legs;
+    const glm::vec3 size = compute_bounds(work).size();
+    const float largest = std::max({size.x, size.y, size.z, 1e-12f});
+    return legs ? sum / float(legs) / largest : 0.0f;
+}
+
+void stand_up(Mesh& mesh) {
+    const glm::mat3 r = axes_to_canonical(z_up_axes());
+    for (glm::vec3& p : mesh.positions) p = r * p;
+    for (glm::vec3& n : mesh.normals) n = r * n;
+}
+
+Upright find_upright(const Mesh& mesh) {
+    Upright upright;
+    if (mesh.positions.size() < 8) return upright;
+    Mesh standing = mesh;
+    stand_up(standing);
+    const float as_read = leg_reach(mesh), z_up = leg_reach(standing);
+    upright.z_up = z_up > kUprightMargin * as_read;
+    if (upright.z_up) {
+        char why[160];
+        std::snprintf(why, sizeof why, "read +Z up its legs reach %.2f of its size, read +Y up %.2f", double(z_up), double(as_read));
+        upright.why = why;
+    }
+    return upright;
+}
+
+}  // namespace rs
