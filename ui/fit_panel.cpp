@@ -89,6 +89,8 @@ void draw_turn(Document& doc) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
         test_hook_item(t.hook);
     }
+    const Axes& axes = doc.scene().project.axes;
+    if (axes.up != "+Y" || axes.front != "+Z") ImGui::TextDisabled("read %s up, front %s", axes.up.c_str(), axes.front.c_str());
     const int turn = doc.scene().project.turn;
     if (turn == 0) return;
     ImGui::TextDisabled("turned %d degrees from the file", 90 * turn);

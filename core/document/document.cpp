@@ -70,9 +70,11 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
     anim_ = AnimSession{};
     anim_.clip = scene_.project.clips.empty() ? -1 : 0;
     if (anim_.clip >= 0) anim_.frame = float(scene_.project.clips[0].start);
-    std::string fit_note;  // why the fit was skipped (a sphere, a robe), when it was
-    for (const std::string& n : scene_.fit.notes)
-        if (n.rfind("fit skipped", 0) == 0) fit_note = "; " + n;
+    std::string fit_note;  // why the fit was skipped (a sphere, a robe), and how the mesh was turned
+    for (const std::string& n : scene_.fit.notes) {
+        if (n.rfind("fit skipped", 0) == 0) fit_note += "; " + n;
+        if (n.rfind("read +Z up", 0) == 0 || n.rfind("turned ", 0) == 0) fit_note += "; " + n.substr(0, n.find(" ("));
+    }
     report("Opened " + path + " (" + std::to_string(scene_.mesh.vertex_count()) + " vertices, template " +
            scene_.project.template_name + ")" + fit_note);
     if (!scene_.project.pose.controls.empty() && build_rig()) dirty_ = false;

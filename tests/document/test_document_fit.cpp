@@ -262,16 +262,18 @@ TEST(DocumentFit, UndoOfAutoFitBringsBackTheConfidence) {
     EXPECT_EQ(d->scene().fit.confidence, opened);
 }
 
-// Turn (the Fit panel's Facing buttons): spot opens turned 180 degrees by its shape; turned
-// around by hand it faces as its file does, with the widgets fitted as opening it with +Z
-// front fits them, and turned around again it is back exactly where the shape put it. The rig
-// goes, the widget history is cleared, the edit is unsaved, and the project keeps the turn.
+// Turn (the Fit panel's Turn buttons): spot opens turned 180 degrees by its shape, and the
+// status says so; turned around by hand it faces as its file does, with the widgets fitted as
+// opening it with +Z front fits them, and turned around again it is back exactly where the
+// shape put it. The rig goes, the widget history is cleared, the edit is unsaved, and the
+// project keeps the turn.
 TEST(DocumentFit, TurnAroundRefitsTheTurnedMeshAndTurningBackRestoresIt) {
     const std::string spot = test::shared_asset("spot.obj");
     if (spot.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     Document d;
     ASSERT_TRUE(d.open(spot));
     ASSERT_EQ(d.scene().project.turn, 2);
+    EXPECT_NE(d.status().find("template quadruped); turned 180 degrees about up to face +Z"), std::string::npos) << d.status();
     const Scene opened = d.scene();
     drag(d, "L_elbow_wdg", {0.0f, 0.05f, 0.0f});
     ASSERT_TRUE(d.build_rig());
