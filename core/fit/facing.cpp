@@ -15,12 +15,9 @@ namespace {
 // A quarter turn about +Y: +X goes to -Z, +Z to +X.
 glm::vec3 quarter(const glm::vec3& p) { return {p.z, p.y, -p.x}; }
 
-// How mirror-symmetric the mesh is across X: the better of the planes x = 0 and the bounding
-// box's centre (the vote of find_mirror_plane costs three times as much, and a character
-// standing square matches either one far better across X than across Z).
-float symmetry_across_x(const Mesh& mesh) {
-    return std::max(mirror_match(mesh, 0.0f), mirror_match(mesh, compute_bounds(mesh).center().x));
-}
+// How mirror-symmetric the mesh is across X (quick_mirror_plane: a character standing square
+// matches either plane far better across X than across Z).
+float symmetry_across_x(const Mesh& mesh) { return quick_mirror_plane(mesh).match; }
 
 // The feet's cue: for each leg found standing on the ground, how much further its sole (the
 // section at kFootSliceFraction) reaches in front of the leg's centre at 8% of the height than
@@ -60,8 +57,7 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 }  // namespace
 
 void turn_about_up(Mesh& mesh, int quarter_turns) {
-    const int q = ((quarter_turns % 4) + 4) % 4;
-    for (int k = 0; k < q; ++k) {
+    for (int k = 0; k < quarters_0_to_3(quarter_turns); ++k) {
         for (glm::vec3& p : mesh.positions) p = quarter(p);
         for (glm::vec3& n : mesh.normals) n = quarter(n);
     }

@@ -38,4 +38,7 @@ Facing find_facing(const Mesh& mesh);
 // Turns the mesh's positions and normals by quarter turns about +Y.
 void turn_about_up(Mesh& mesh, int quarter_turns);
 
+// Quarter turns as 0..3 (-1 is 3, 5 is 1).
+inline int quarters_0_to_3(int quarter_turns) { return (quarter_turns % 4 + 4) % 4; }
+
 }  // namespace rs

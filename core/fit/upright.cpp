@@ -10,12 +10,10 @@
 namespace rs {
 
 float leg_reach(const Mesh& mesh) {
-    // The feet are looked for on both sides of x = 0: put there the better of the planes x = 0
-    // and the box's centre (find_mirror_plane's vote costs several times as much, and the
-    // facing finds it later once the mesh stands).
+    // The feet are looked for on both sides of x = 0: put the quick plane there (the facing
+    // finds the plane by its vote later, once the mesh stands).
     Mesh work = mesh;
-    const float centre = compute_bounds(work).center().x;
-    if (mirror_match(work, centre) > mirror_match(work, 0.0f)) shift_x(work, -centre);
+    shift_x(work, -quick_mirror_plane(work).x);
     const MeshSlicer slicer(work);
     const BodyParts parts = find_body_parts(slicer);
     float sum = 0.0f;

@@ -73,6 +73,16 @@ float mirror_match(const Mesh& mesh, float c) {
     return match_in(mesh, PointGrid(mesh.positions, tolerance), c);
 }
 
+MirrorGuess quick_mirror_plane(const Mesh& mesh) {
+    if (mesh.positions.empty()) return {};
+    const Bounds b = compute_bounds(mesh);
+    const float tolerance = kTolerance * glm::length(b.size());
+    if (!(tolerance > 0.0f)) return {0.0f, 1.0f};  // a single point is its own image
+    const PointGrid grid(mesh.positions, tolerance);
+    const MirrorGuess zero{0.0f, match_in(mesh, grid, 0.0f)}, centre{b.center().x, match_in(mesh, grid, b.center().x)};
+    return centre.match > zero.match ? centre : zero;
+}
+
 float find_mirror_plane(const Mesh& mesh) {
     if (mesh.positions.empty()) return 0.0f;
     const Bounds b = compute_bounds(mesh);

@@ -12,6 +12,14 @@ namespace rs {
 // about that plane.
 float mirror_match(const Mesh& mesh, float c);
 
+// The better of the planes x = 0 and the bounding box's centre (x = 0 on a tie), with its
+// mirror_match: enough for a character standing square, and a fraction of
+// find_mirror_plane's cost (no vote; one point grid for both planes).
+struct MirrorGuess {
+    float x = 0.0f, match = 0.0f;
+};
+MirrorGuess quick_mirror_plane(const Mesh& mesh);
+
 // The plane x = c the mesh is most nearly mirror-symmetric about (mirror_match), among x = 0,
 // the bounding box's centre and the plane that most pairs of vertices level in Y and Z lie
 // either side of (a vote: true mirror pairs all agree). x = 0 is kept unless another matches

@@ -30,7 +30,7 @@ namespace {
 // project. The fit's note, or "".
 std::string face_front(Scene& scene) {
     const Facing facing = find_facing(scene.mesh);
-    scene.project.turn = facing.quarter_turns % 4;
+    scene.project.turn = facing.quarter_turns;
     scene.project.mirror_x = facing.mirror_x;
     if (scene.project.turn == 0) return "";
     turn_about_up(scene.mesh, scene.project.turn);
@@ -59,9 +59,10 @@ void place_widgets(Scene& scene, bool fit) {
 Scene turn_scene(const Scene& scene, int quarter_turns) {
     Scene next = scene;
     Project& p = next.project;
-    p.turn = ((p.turn + quarter_turns) % 4 + 4) % 4;
-    next.mesh = load_mesh(p.mesh_path, p.axes);
-    turn_about_up(next.mesh, p.turn);
+    const int q = quarters_0_to_3(quarter_turns);
+    p.turn = quarters_0_to_3(p.turn + q);
+    shift_x(next.mesh, p.mirror_x);  // back where the turn left it, then turned further
+    turn_about_up(next.mesh, q);
     p.mirror_x = find_mirror_plane(next.mesh);
     shift_x(next.mesh, -p.mirror_x);
     next.bounds = compute_bounds(next.mesh);
@@ -69,7 +70,7 @@ Scene turn_scene(const Scene& scene, int quarter_turns) {
     place_widgets(next, true);
     int dropped = 0;  // parts added by hand: the template and the fit's own parts come back
     for (const Widget& w : before.widgets) dropped += p.widgets.find(w.def.name) < 0;
-    std::string note = "turned " + std::to_string(90 * ((quarter_turns % 4 + 4) % 4)) + " degrees about up by hand: the template placed and fitted again";
+    std::string note = "turned " + std::to_string(90 * q) + " degrees about up by hand: the template placed and fitted again";
     if (dropped) note += " (" + std::to_string(dropped) + " widgets of parts added by hand dropped: Add part brings them back)";
     next.fit.notes.insert(next.fit.notes.begin(), note);
     return next;

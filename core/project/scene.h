@@ -32,9 +32,10 @@ Scene open_scene(const std::string& path, const OpenOptions& options = {});
 
 // The scene with its character turned by quarter turns about up (each 90 degrees
 // counter-clockwise seen from above: to the character's left) on top of the project's turn:
-// the mesh read again and turned, its mirror plane found again, and the project's template
-// placed and fitted again (the widgets' old positions were for the other facing). The pose,
-// poses, clips and painted weights stay. Throws InputError as open_scene does.
+// the mesh turned (as read, before its move onto x = 0) and its mirror plane found again, and
+// the project's template placed and fitted again (the widgets' old positions were for the
+// other facing). The pose, poses, clips and painted weights stay. Throws InputError when the
+// template cannot be read.
 Scene turn_scene(const Scene& scene, int quarter_turns);
 
 // "quadruped" when the mesh is longer (front to back) than 0.9 of its height, else "biped".

@@ -25,7 +25,7 @@ TEST(Facing, EverySharedCharacterTurnedAnyQuarterIsTurnedBackToFaceFront) {
     if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
     int without_cue = 0;
     for (const test::SharedCharacter& ch : characters) {
-        const Mesh facing_front = load_mesh(ch.path, Axes{ch.front, "+Y"});
+        const Mesh facing_front = test::character_mesh(ch);
         bool cue = true;
         for (int k = 0; k < 4; ++k) {
             SCOPED_TRACE(ch.name + " turned " + std::to_string(90 * k));

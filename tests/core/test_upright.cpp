@@ -25,7 +25,7 @@ TEST(Upright, EverySharedCharacterStandingStaysAndLyingFaceDownIsStoodUp) {
     int lying_left = 0;
     for (const test::SharedCharacter& ch : characters) {
         SCOPED_TRACE(ch.name);
-        const Mesh standing = load_mesh(ch.path, Axes{ch.front, "+Y"});
+        const Mesh standing = test::character_mesh(ch);
         Mesh lying = standing;
         for (glm::vec3& p : lying.positions) p = lay_down(p);
         for (glm::vec3& n : lying.normals) n = lay_down(n);

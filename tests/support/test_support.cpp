@@ -1,5 +1,6 @@
 #include "support/test_support.h"
 
+#include "core/io/mesh_load.h"
 #include "core/project/scene.h"
 
 #include <algorithm>
@@ -40,6 +41,8 @@ Scene open_character(const SharedCharacter& character) {
     options.axes = Axes{character.front, "+Y"};
     return open_scene(character.path, options);
 }
+
+Mesh character_mesh(const SharedCharacter& character) { return load_mesh(character.path, Axes{character.front, "+Y"}); }
 
 namespace {
 struct TempRoot {

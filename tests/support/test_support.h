@@ -10,6 +10,7 @@
 #include <vector>
 
 namespace rs {
+struct Mesh;
 struct Scene;
 }
 
@@ -33,6 +34,8 @@ struct SharedCharacter {
 std::vector<SharedCharacter> shared_characters();
 // The character opened as the app opens it (fitted), facing its front axis with +Y up.
 Scene open_character(const SharedCharacter& character);
+// The character's mesh only, read facing its front axis with +Y up (not turned, not centred).
+Mesh character_mesh(const SharedCharacter& character);
 
 std::string temp_dir();  // a fresh directory under /tmp, removed at exit
 // The bundled sample NAME (assets/samples/NAME.glb) copied to `path`, which it returns: a test
