@@ -1,6 +1,7 @@
 #include "core/fit/upright.h"
 
 #include "core/fit/body_parts.h"
+#include "core/fit/facing.h"
 #include "core/fit/mesh_slicer.h"
 #include "core/geom/mirror_plane.h"
 
@@ -9,11 +10,27 @@
 
 namespace rs {
 
+namespace {
+
+// The mesh put square, its mirror plane at x = 0 (find_body_parts looks for left legs at +X and
+// right legs at -X): as it is or turned a quarter about up, whichever mirrors better across X,
+// moved onto that quick plane. A character standing sideways has its feet side by side along
+// Z, where the plane x = 0 cuts through both (the facing turns it for good later, and finds its
+// plane by the full vote, once it stands).
+Mesh put_square(const Mesh& mesh) {
+    Mesh turned = mesh;
+    turn_about_up(turned, 1);
+    const MirrorGuess as_is = quick_mirror_plane(mesh), quarter = quick_mirror_plane(turned);
+    const bool turn = quarter.match > as_is.match;
+    Mesh work = turn ? std::move(turned) : mesh;
+    shift_x(work, -(turn ? quarter.x : as_is.x));
+    return work;
+}
+
+}  // namespace
+
 float leg_reach(const Mesh& mesh) {
-    // The feet are looked for on both sides of x = 0: put the quick plane there (the facing
-    // finds the plane by its vote later, once the mesh stands).
-    Mesh work = mesh;
-    shift_x(work, -quick_mirror_plane(work).x);
+    const Mesh work = put_square(mesh);
     const MeshSlicer slicer(work);
     const BodyParts parts = find_body_parts(slicer);
     float sum = 0.0f;

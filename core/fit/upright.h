@@ -10,14 +10,20 @@
 namespace rs {
 
 // Read +Z up (front -Y, as Blender has it), the legs must reach this many times as high as
-// read +Y up (leg_reach). On the 16 shared characters standing, reading them +Z up gives at
-// most 1.04 times (Quaternius George, whose legs are short: 0.18 either way); lying face down,
-// standing them up gives 3.5 times or more, except George.
+// read +Y up (leg_reach). On the 16 shared characters standing, facing each of the four ways,
+// reading them +Z up gives at most 1.04 times (Quaternius George, whose legs are short: 0.18
+// either way); laid down facing each way, standing them up gives 3.27 times or more, except
+// George face down (1.02 and 0.96) and the Stegosaurus laid with its front at +Y (1.84: read +Y
+// up it stands on its tail). A margin under 1.84 would stand that one up too, but it would be
+// chosen on that one case and lie nearer George standing; a character read rightly must not be
+// laid down, so 2 is kept.
 constexpr float kUprightMargin = 2.0f;
 
 // How high the legs found standing on the ground (find_body_parts) reach before they join the
 // body, on average, over the mesh's largest extent: a standing character's legs are a third to
-// a half of its height; lying, what touches the ground is a shoulder, a knee or nothing.
+// a half of its height; lying, what touches the ground is a shoulder, a knee or nothing. The
+// mesh is put square first (facing ±Z or ±X, whichever mirrors better across X), so that a
+// character standing sideways has its left and right feet either side of x = 0.
 float leg_reach(const Mesh& mesh);
 
 struct Upright {
