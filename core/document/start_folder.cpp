@@ -21,8 +21,9 @@ std::string home_folder() {
 
 std::string start_folder(const Scene& scene) {
     const std::string& base = scene.project_path.empty() ? scene.project.mesh_path : scene.project_path;
-    std::string dir = base.empty() ? std::string() : fs::path(base).parent_path().string();
-    if (dir.empty() && !base.empty()) dir = ".";
+    if (base.empty()) return home_folder();
+    const fs::path parent = fs::path(base).parent_path();  // "" for a bare file name: the working folder
+    const std::string dir = (parent.empty() ? fs::path(".") : parent).string();
     return folder_writable(dir) ? dir : home_folder();
 }
 
