@@ -1,6 +1,8 @@
 #include "ui/fit_panel.h"
 
 #include "core/document/document_fit.h"
+#include "core/fit/upright.h"
+#include "core/io/mesh_load.h"
 #include "ui/test_hooks.h"
 
 #include <GLFW/glfw3.h>
@@ -89,13 +91,41 @@ void draw_turn(Document& doc) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
         test_hook_item(t.hook);
     }
-    const Axes& axes = doc.scene().project.axes;
-    if (axes.up != "+Y" || axes.front != "+Z") ImGui::TextDisabled("read %s up, front %s", axes.up.c_str(), axes.front.c_str());
     const int turn = doc.scene().project.turn;
     if (turn == 0) return;
     ImGui::TextDisabled("turned %d degrees from the file", 90 * turn);
     for (const std::string& n : doc.scene().fit.notes)
         if (n.rfind("turned ", 0) == 0 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.c_str());
+}
+
+// Reading the file another way up, for a mesh from a file with no up axis of its own (OBJ,
+// PLY, OFF, STL), whose up RigStudio guessed from its shape (core/fit/upright.h): +Y, or +Z
+// with front -Y as Blender writes them. Says the axes read when they are not the default.
+void draw_up(Document& doc) {
+    const Axes& axes = doc.scene().project.axes;
+    if (lacks_up_axis(doc.scene().project.mesh_path)) {
+        ImGui::TextUnformatted("Up:");
+        struct Up {
+            const char *label, *hook, *tip;
+            Axes axes;
+        };
+        for (const Up& u : {Up{"+Y", "radio:UpY", "Read the file +Y up, find its front and fit the template again", Axes{}},
+                            Up{"+Z", "radio:UpZ", "Read the file +Z up (front -Y, as Blender writes it), find its front and fit the template again",
+                               z_up_axes()}}) {
+            ImGui::SameLine();
+            const bool current = axes.up == u.axes.up && axes.front == u.axes.front;
+            if (ImGui::RadioButton(u.label, current) && !current) doc.reread_character(u.axes);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", u.tip);
+            test_hook_item(u.hook);
+        }
+        for (const std::string& n : doc.scene().fit.notes)
+            if (n.rfind("read +Z up", 0) == 0 && n.find(" by hand") == std::string::npos) {
+                ImGui::SameLine();
+                ImGui::TextDisabled("(from its legs)");
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.c_str());
+            }
+    }
+    if (axes.up != "+Y" || axes.front != "+Z") ImGui::TextDisabled("read %s up, front %s", axes.up.c_str(), axes.front.c_str());
 }
 
 }  // namespace
@@ -113,6 +143,7 @@ void draw_fit_panel(Document& doc, ViewState& view) {
     ImGui::SameLine();
     if (ImGui::Button("Markers")) toggle_markers(doc, view);
     draw_turn(doc);
+    draw_up(doc);
     draw_locks(doc, view);
     draw_confidence(doc, view);
 }

@@ -18,6 +18,7 @@
 #include "core/widgets/widget_groups.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 
@@ -82,15 +83,25 @@ bool Document::open(const std::string& path, const OpenOptions& options) {
 }
 
 bool Document::turn_character(int quarter_turns) {
+    return refit_character([&] { return turn_scene(scene_, quarter_turns); });
+}
+
+bool Document::reread_character(const Axes& axes) {
+    return refit_character([&] { return reread_scene(scene_, axes); });
+}
+
+bool Document::refit_character(const std::function<Scene()>& refitted) {
     try {
-        adopt(turn_scene(scene_, quarter_turns));
+        adopt(refitted());
     } catch (const std::exception& e) {
         report(e.what(), true);
         return false;
     }
     dirty_ = true;
-    std::string note = scene_.fit.notes.front();
-    note[0] = 'T';
+    std::string note = scene_.fit.notes.front();  // what was done by hand, then how the shape turned it
+    note[0] = char(std::toupper(static_cast<unsigned char>(note[0])));
+    for (size_t i = 1; i < scene_.fit.notes.size(); ++i)
+        if (scene_.fit.notes[i].rfind("turned ", 0) == 0) note += "; " + scene_.fit.notes[i].substr(0, scene_.fit.notes[i].find(" ("));
     report(note + "; earlier widget edits cannot be undone");
     return true;
 }

@@ -18,6 +18,7 @@
 #include "core/teach/teach_switches.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,6 +53,10 @@ public:
     // facing was read wrongly. The widgets are placed and fitted again, the rig and weights go,
     // and the widgets' undo history is cleared (its positions were for the other facing).
     bool turn_character(int quarter_turns);
+    // Reads the mesh with other axes (reread_scene): for a mesh from a file with no up axis of
+    // its own (OBJ, PLY, OFF, STL) whose up was read wrongly; the facing is found again from
+    // the shape, and the template chosen, placed and fitted again, as turn_character does.
+    bool reread_character(const Axes& axes);
     bool save();                              // to the project path; false if it has none
     bool save_as(const std::string& path);    // ".rig.json" is added when missing
     std::string suggested_save_path() const;  // the project, or MESH_STEM.rig.json, in start_folder()
@@ -269,7 +274,8 @@ private:
     void capture_project_weights();  // the painted record from weights_ against the automatic ones
     void arrive_weights(SkinWeights automatic);  // the job's result, with the project's painting over it
 
-    void adopt(Scene next);  // a new scene (opened or turned): weights, rig and widget history go
+    void adopt(Scene next);  // a new scene (opened, turned or read again): weights, rig and widget history go
+    bool refit_character(const std::function<Scene()>& refitted);  // turn_character, reread_character
 
     Scene scene_;
     bool dirty_ = false, autosaved_ = true;

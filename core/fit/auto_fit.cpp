@@ -125,6 +125,7 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
         report.notes.push_back("fit skipped: asked for the bounds placement (--no-fit)");
         return set;
     }
+    const WidgetSet from_template = set;
     const MeshSlicer slicer(mesh);
     const BodyParts parts = find_body_parts(slicer);
     if (parts.kind == "biped" && parts.tail && set.find("C_hips_wdg") >= 0 && set.find("C_tail1_wdg") < 0) {
@@ -143,6 +144,8 @@ WidgetSet place_and_fit(const WidgetTemplate& t, const Mesh& mesh, const Bounds&
     const WidgetSet placed = set;
     FitReport fitted = fit_parts(set, placed, mesh, slicer, parts, {}, params);
     fitted.notes.insert(fitted.notes.begin(), report.notes.begin(), report.notes.end());
+    for (const Widget& w : set.widgets)
+        if (from_template.find(w.def.name) < 0) fitted.parts_added.push_back(w.def.name);
     report = fitted;
     return set;
 }

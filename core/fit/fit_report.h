@@ -11,6 +11,7 @@ struct FitReport {
     std::string kind;                         // the body read from the mesh ("biped", "quadruped", "")
     std::map<std::string, float> confidence;  // widget name -> 0..1 (absent: not fitted)
     std::vector<std::string> notes;           // fallbacks and skips, one line each
+    std::vector<std::string> parts_added;     // widgets of the parts the fit added to the template (a biped's tail, ears)
 };
 
 // Confidence levels, by how a widget was placed.

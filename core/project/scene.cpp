@@ -3,12 +3,14 @@
 #include "core/base/input_error.h"
 #include "core/fit/auto_fit.h"
 #include "core/fit/facing.h"
+#include "core/fit/place_template.h"
 #include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/widgets/widgets_file.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace rs {
@@ -54,6 +56,22 @@ void place_widgets(Scene& scene, bool fit) {
     scene.project.widgets = place_and_fit(t, scene.mesh, scene.bounds, fit, scene.fit);
 }
 
+// The widgets placed and fitted again on `next`'s mesh, with a note on top of the fit's saying
+// why and how many widgets of parts added by hand to `before` were dropped: not the old
+// template's nor the parts the fit had added (its report), which the fit makes again.
+void refit(Scene& next, const Scene& before, std::string note) {
+    place_widgets(next, true);
+    const WidgetSet old_template = place_template(load_template(template_path(before.project.template_name)), before.bounds);
+    const std::vector<std::string>& fit_parts = before.fit.parts_added;
+    int dropped = 0;
+    for (const Widget& w : before.project.widgets.widgets) {
+        const bool by_hand = old_template.find(w.def.name) < 0 && std::find(fit_parts.begin(), fit_parts.end(), w.def.name) == fit_parts.end();
+        dropped += by_hand && next.project.widgets.find(w.def.name) < 0;
+    }
+    if (dropped) note += " (" + std::to_string(dropped) + " widgets of parts added by hand dropped: Add part brings them back)";
+    next.fit.notes.insert(next.fit.notes.begin(), note);
+}
+
 }  // namespace
 
 Scene turn_scene(const Scene& scene, int quarter_turns) {
@@ -66,13 +84,32 @@ Scene turn_scene(const Scene& scene, int quarter_turns) {
     p.mirror_x = find_mirror_plane(next.mesh);
     shift_x(next.mesh, -p.mirror_x);
     next.bounds = compute_bounds(next.mesh);
-    const WidgetSet before = p.widgets;
-    place_widgets(next, true);
-    int dropped = 0;  // parts added by hand: the template and the fit's own parts come back
-    for (const Widget& w : before.widgets) dropped += p.widgets.find(w.def.name) < 0;
-    std::string note = "turned " + std::to_string(90 * q) + " degrees about up by hand: the template placed and fitted again";
-    if (dropped) note += " (" + std::to_string(dropped) + " widgets of parts added by hand dropped: Add part brings them back)";
-    next.fit.notes.insert(next.fit.notes.begin(), note);
+    refit(next, scene, "turned " + std::to_string(90 * q) + " degrees about up by hand: the template placed and fitted again");
+    return next;
+}
+
+Scene reread_scene(const Scene& scene, const Axes& axes) {
+    Scene next = scene;
+    Project& p = next.project;
+    glm::mat3 to_new;
+    try {
+        to_new = axes_to_canonical(axes) * glm::transpose(axes_to_canonical(p.axes));
+    } catch (const std::invalid_argument& e) {
+        throw InputError(p.mesh_path, e.what());
+    }
+    shift_x(next.mesh, p.mirror_x);  // back to the file's frame: off x = 0, unturned, the old axes undone
+    turn_about_up(next.mesh, -p.turn);
+    for (glm::vec3& v : next.mesh.positions) v = to_new * v;
+    for (glm::vec3& n : next.mesh.normals) n = to_new * n;
+    p.axes = axes;
+    const std::string facing = face_front(next);
+    shift_x(next.mesh, -p.mirror_x);
+    next.bounds = compute_bounds(next.mesh);
+    p.template_name = choose_template(next.mesh, guess_template(next.bounds));
+    const bool same_template = p.template_name == scene.project.template_name;
+    const std::string read = "read " + axes.up + " up, front " + axes.front + " by hand: the ";
+    refit(next, scene, read + (same_template ? "template" : p.template_name + " template (was " + scene.project.template_name + ")") + " placed and fitted again");
+    if (!facing.empty()) next.fit.notes.insert(next.fit.notes.begin() + 1, facing);
     return next;
 }
 

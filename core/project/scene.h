@@ -38,6 +38,14 @@ Scene open_scene(const std::string& path, const OpenOptions& options = {});
 // template cannot be read.
 Scene turn_scene(const Scene& scene, int quarter_turns);
 
+// The scene read with other axes, for a mesh from a file with no up axis of its own (OBJ, PLY,
+// OFF, STL) whose up was read wrongly (core/fit/upright.h): the mesh taken back to the file's
+// frame and read with `axes` (exactly: the axes' rotations are signed permutations), turned to
+// face +Z as its shape says (core/fit/facing.h), its mirror plane found again, and a template
+// chosen, placed and fitted again. The pose, poses, clips and painted weights stay. Throws
+// InputError when the axes are not valid or the template cannot be read.
+Scene reread_scene(const Scene& scene, const Axes& axes);
+
 // "quadruped" when the mesh is longer (front to back) than 0.9 of its height, else "biped".
 std::string guess_template(const Bounds& bounds);
 

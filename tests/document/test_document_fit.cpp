@@ -6,6 +6,7 @@
 #include "core/document/document.h"
 #include "core/document/document_fit.h"
 #include "core/document/undo_stack.h"
+#include "core/fit/upright.h"
 #include "core/project/project.h"
 #include "core/widgets/widget_groups.h"
 #include "support/test_support.h"
@@ -302,4 +303,76 @@ TEST(DocumentFit, TurnAroundRefitsTheTurnedMeshAndTurningBackRestoresIt) {
     const std::string project = test::temp_dir() + "/spot.rig.json";
     ASSERT_TRUE(d.save_as(project));
     EXPECT_NE(test::read_file(project).find("\"turn\": 270"), std::string::npos);
+}
+
+TEST(DocumentFit, ReadingAZUpObjPlusYUpLaysItDownAndPlusZUpStandsItAgainAsOpened) {
+    const std::string spot = test::shared_asset("spot.obj");
+    if (spot.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    // spot laid face down, as a +Z-up file has it: opened, it is read +Z up and turned 180.
+    const std::string z_up = test::moved_obj(spot, [](glm::vec3 p) { return glm::vec3(p.x, -p.z, p.y); }, "z_up");
+    Document d;
+    ASSERT_TRUE(d.open(z_up));
+    ASSERT_EQ(d.scene().project.axes.up, "+Z");
+    const Scene opened = d.scene();
+    drag(d, "L_elbow_wdg", {0.0f, 0.05f, 0.0f});
+    const size_t before_arm = d.widgets().size();
+    d.add_part("arm", "C_chest_wdg", "extra");  // a part added by hand: its widgets (both sides) go
+    const size_t arm = d.widgets().size() - before_arm;
+    ASSERT_GT(arm, 0u);
+    ASSERT_TRUE(d.build_rig());
+    // Read +Y up by hand: it lies, its length now up.
+    ASSERT_TRUE(d.reread_character(Axes{}));
+    EXPECT_NE(d.status().find("(" + std::to_string(arm) + " widgets of parts added by hand dropped"), std::string::npos) << d.status();
+    EXPECT_FALSE(d.rig_mode());
+    EXPECT_TRUE(d.dirty());
+    EXPECT_EQ(d.scene().project.axes.up, "+Y");
+    EXPECT_EQ(d.status().rfind("Read +Y up, front +Z by hand: the template placed and fitted again", 0), 0u) << d.status();
+    EXPECT_NEAR(d.scene().bounds.size().y, opened.bounds.size().z, 1e-4f);
+    EXPECT_NEAR(d.scene().bounds.size().z, opened.bounds.size().y, 1e-4f);
+    // Read +Z up again: the mesh, the facing, the template and every widget as opened.
+    ASSERT_TRUE(d.reread_character(z_up_axes()));
+    EXPECT_EQ(d.scene().project.axes.up, "+Z");
+    EXPECT_EQ(d.scene().project.axes.front, "-Y");
+    EXPECT_EQ(d.scene().project.turn, 2);
+    EXPECT_EQ(d.scene().project.template_name, "quadruped");
+    EXPECT_NE(d.status().find("by hand: the template placed and fitted again; turned 180 degrees about up to face +Z"), std::string::npos)
+        << d.status();
+    ASSERT_EQ(d.scene().mesh.vertex_count(), opened.mesh.vertex_count());
+    for (size_t v = 0; v < opened.mesh.vertex_count(); ++v) ASSERT_LT(glm::length(d.scene().mesh.positions[v] - opened.mesh.positions[v]), 1e-5f);
+    ASSERT_EQ(d.widgets().widgets.size(), opened.project.widgets.widgets.size());
+    for (size_t w = 0; w < opened.project.widgets.widgets.size(); ++w)
+        EXPECT_LT(glm::length(d.widgets().widgets[w].position - opened.project.widgets.widgets[w].position), 1e-5f);
+    const std::string project = test::temp_dir() + "/spot_z_up.rig.json";
+    ASSERT_TRUE(d.save_as(project));
+    const Scene reopened = open_scene(project);
+    EXPECT_EQ(reopened.project.axes.up, "+Z");
+    for (size_t v = 0; v < opened.mesh.vertex_count(); v += 13) EXPECT_LT(glm::length(reopened.mesh.positions[v] - opened.mesh.positions[v]), 1e-5f);
+}
+
+TEST(DocumentFit, AFaceDownCharacterTheLegsLeaveLyingIsStoodUpByReadingItPlusZUp) {
+    const std::string george = test::shared_asset("Quaternius_George.glb");
+    if (george.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    // George laid face down as a +Z-up OBJ has it: its short legs reach as high either way, so
+    // it opens lying (core/fit/upright.h); the user picks Up +Z.
+    const Scene standing = open_scene(george);
+    Mesh lying = standing.mesh;
+    for (glm::vec3& p : lying.positions) p = glm::vec3(p.x, -p.z, p.y);
+    const std::string obj = test::write_obj(lying, test::temp_dir() + "/george_z_up.obj");
+    Document d;
+    ASSERT_TRUE(d.open(obj));
+    ASSERT_EQ(d.scene().project.axes.up, "+Y");
+    const std::string template_lying = d.scene().project.template_name;
+    ASSERT_TRUE(d.reread_character(z_up_axes()));
+    EXPECT_EQ(d.scene().project.axes.up, "+Z");
+    EXPECT_EQ(d.scene().project.template_name, "biped");
+    const std::string read = "Read +Z up, front -Y by hand: the ";
+    const std::string said = template_lying == "biped" ? "template" : "biped template (was " + template_lying + ")";
+    EXPECT_EQ(d.status().rfind(read + said + " placed and fitted again", 0), 0u) << d.status();
+    EXPECT_EQ(d.status().find("dropped"), std::string::npos) << d.status();  // no parts were added by hand
+    // Standing as the glTF file stands (its own facing and plane found again), fitted as it.
+    ASSERT_EQ(d.scene().mesh.vertex_count(), standing.mesh.vertex_count());
+    const float diagonal = glm::length(standing.bounds.size());
+    for (size_t v = 0; v < standing.mesh.vertex_count(); v += 7)
+        ASSERT_LT(glm::length(d.scene().mesh.positions[v] - standing.mesh.positions[v]), 1e-5f * diagonal);
+    EXPECT_LT(test::worst_widget_gap(d.scene().project, standing.project), 1e-4f * diagonal);
 }

@@ -35,13 +35,6 @@ float head_across(const std::string& png_path) {
     return 2.0f * float(top_x - lo) / float(hi - lo) - 1.0f;
 }
 
-float worst_widget_gap(const Project& p, const Project& q) {
-    float worst = p.widgets.widgets.size() == q.widgets.widgets.size() ? 0.0f : 1e9f;
-    for (size_t w = 0; w < std::min(p.widgets.widgets.size(), q.widgets.widgets.size()); ++w)
-        worst = std::max(worst, glm::length(p.widgets.widgets[w].position - q.widgets.widgets[w].position));
-    return worst;
-}
-
 }  // namespace
 
 TEST(GuiTurn, TurnAroundAndTurnLeftRefitTheCharacterAndTheProjectKeepsTheTurn) {
@@ -85,8 +78,8 @@ TEST(GuiTurn, TurnAroundAndTurnLeftRefitTheCharacterAndTheProjectKeepsTheTurn) {
     const Scene as_file = open_scene(mesh, file_axes);
     const Project around = load_project(dir + "/around.rig.json");
     EXPECT_EQ(around.turn, 0);  // as the file has it: facing -Z
-    EXPECT_LT(worst_widget_gap(around, as_file.project), 1e-5f);
+    EXPECT_LT(test::worst_widget_gap(around, as_file.project), 1e-5f);
     const Project left = load_project(project);
     EXPECT_EQ(left.turn, 1);
-    EXPECT_LT(worst_widget_gap(left, turn_scene(as_file, 1).project), 1e-5f);
+    EXPECT_LT(test::worst_widget_gap(left, turn_scene(as_file, 1).project), 1e-5f);
 }

@@ -101,6 +101,25 @@ std::string shifted_obj(const std::string& path, float dx) {
     return moved_obj(path, [dx](glm::vec3 p) { return p + glm::vec3(dx, 0.0f, 0.0f); }, "shifted");
 }
 
+std::string write_obj(const Mesh& mesh, const std::string& path) {
+    std::ofstream out(path);
+    char line[120];
+    for (const glm::vec3& p : mesh.positions) {
+        std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", double(p.x), double(p.y), double(p.z));
+        out << line;
+    }
+    for (size_t f = 0; f + 2 < mesh.indices.size(); f += 3)
+        out << "f " << mesh.indices[f] + 1 << ' ' << mesh.indices[f + 1] + 1 << ' ' << mesh.indices[f + 2] + 1 << '\n';
+    return path;
+}
+
+float worst_widget_gap(const Project& p, const Project& q) {
+    float worst = p.widgets.widgets.size() == q.widgets.widgets.size() ? 0.0f : 1e9f;
+    for (size_t w = 0; w < std::min(p.widgets.widgets.size(), q.widgets.widgets.size()); ++w)
+        worst = std::max(worst, glm::length(p.widgets.widgets[w].position - q.widgets.widgets[w].position));
+    return worst;
+}
+
 void write_file(const std::string& path, const std::string& bytes) {
     std::ofstream out(path, std::ios::binary);
     out << bytes;

@@ -11,6 +11,7 @@
 
 namespace rs {
 struct Mesh;
+struct Project;
 struct Scene;
 }
 
@@ -48,6 +49,11 @@ void write_file(const std::string& path, const std::string& bytes);
 std::string moved_obj(const std::string& path, const std::function<glm::vec3(glm::vec3)>& move, const std::string& suffix);
 // The OBJ at `path` with every vertex moved by dx along the file's X, in a temporary file.
 std::string shifted_obj(const std::string& path, float dx);
+// Writes the mesh's positions and triangles (no normals, no materials) as an OBJ: a character
+// from another format as a file with no axes of its own. Returns `path`.
+std::string write_obj(const Mesh& mesh, const std::string& path);
+// The furthest any widget of `p` is from the same widget of `q` (1e9 when their counts differ).
+float worst_widget_gap(const Project& p, const Project& q);
 
 struct RunResult {
     int exit_code = -1;
