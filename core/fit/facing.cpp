@@ -80,6 +80,7 @@ Facing find_facing(const Mesh& mesh) {
     const MeshSlicer slicer(work);
     const BodyParts parts = find_body_parts(slicer);
     const float feet = feet_cue(parts), ends = ends_cue(work, compute_bounds(work));
+    facing.feet = feet, facing.ends = ends, facing.quadruped = parts.kind == "quadruped";
     std::string cue;
     int sign = 0;
     if (std::fabs(feet) >= kFeetCue) {

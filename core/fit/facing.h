@@ -18,13 +18,18 @@ constexpr float kSidewaysMargin = 0.1f;
 // (spot, Stegosaurus, platformer Character) at most 0.006 either way.
 constexpr float kFeetCue = 0.02f;
 // The ends' cue for a quadruped (fraction of the height): 0.39 and 0.51 on the two whose feet
-// say nothing.
+// say nothing; on the seven whose feet decide, -0.01 to 0.76, and where it clears 0.1 (five of
+// them) it agrees with the feet.
 constexpr float kEndsCue = 0.1f;
 
 struct Facing {
     int quarter_turns = 0;  // turns about +Y (each takes +X to -Z) that make it face +Z
     std::string why;        // the cues, in words (also when it is left as it is)
     float mirror_x = 0.0f;  // find_mirror_plane of the mesh once turned, found on the way
+    // The cues as measured with the mesh put square, before any half turn (fractions of the
+    // height, positive towards +Z); `quadruped` as find_body_parts read it.
+    float feet = 0.0f, ends = 0.0f;
+    bool quadruped = false;
 };
 
 // How far to turn `mesh` (in RigStudio's frame, +Y up) about up so that it faces +Z:

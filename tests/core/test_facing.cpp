@@ -10,6 +10,8 @@
 #include "core/project/scene.h"
 #include "support/test_support.h"
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 using namespace rs;
@@ -43,6 +45,31 @@ TEST(Facing, EverySharedCharacterTurnedAnyQuarterIsTurnedBackToFaceFront) {
     }
     // platformer Character's feet are round blobs and it is a biped: nothing tells its front.
     EXPECT_LE(without_cue, 1);
+}
+
+// The ends' cue (a quadruped's head carried higher than its tail) decides only where the feet
+// say nothing (spot, Stegosaurus); on the quadrupeds whose feet decide, it is measured here too:
+// where it clears kEndsCue it must agree with the feet, so that the order of the cues matters
+// on none of them.
+TEST(Facing, OnEveryQuadrupedTheEndsCueAgreesWithTheFeetWhereBothSpeak) {
+    const std::vector<test::SharedCharacter> characters = test::shared_characters();
+    if (characters.empty()) GTEST_SKIP() << "../shared/assets is absent (fresh clone): skipped";
+    int quadrupeds = 0, both = 0, ends_only = 0;
+    for (const test::SharedCharacter& ch : characters) {
+        const Facing f = find_facing(test::character_mesh(ch));
+        if (!f.quadruped) continue;
+        ++quadrupeds;
+        const bool feet_speak = std::fabs(f.feet) >= kFeetCue, ends_speak = std::fabs(f.ends) >= kEndsCue;
+        std::printf("%-28s feet %+.3f, ends %+.2f\n", ch.name.c_str(), double(f.feet), double(f.ends));
+        EXPECT_TRUE(feet_speak || ends_speak) << ch.name;
+        if (feet_speak && ends_speak) {
+            ++both;
+            EXPECT_EQ(f.feet > 0.0f, f.ends > 0.0f) << ch.name;
+        }
+        ends_only += !feet_speak && ends_speak;
+    }
+    std::printf("%d quadrupeds: both cues speak on %d, the ends alone on %d\n", quadrupeds, both, ends_only);
+    EXPECT_GE(quadrupeds, 9);
 }
 
 TEST(Facing, ASidewaysCharacterStandingOffCentreIsTurnedAndItsMirrorPlaneFound) {
