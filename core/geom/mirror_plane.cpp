@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace rs {
 
@@ -16,15 +15,18 @@ constexpr float kTolerance = 0.01f;  // of the diagonal: a vertex's mirror image
 // The vertices visited: every one on a small mesh, an even stride through a large one.
 size_t sample_stride(size_t n) { return std::max<size_t>(1, n / kSamples); }
 
-// The peak of the votes, in bins of `width`: the centre of the fullest bin.
+// The peak of the votes, in bins of `width`: the centre of the fullest bin (the lowest of
+// equals). The votes are midpoints between vertices, so the bins span at most the mesh's width
+// over `width` (a few hundred here): a flat histogram, not a map (millions of votes on a
+// large mesh).
 float peak(const std::vector<float>& votes, float width) {
-    std::map<long long, int> bins;
-    for (float v : votes) ++bins[static_cast<long long>(std::floor(v / width))];
-    long long best = 0;
-    int most = -1;
-    for (const auto& [bin, count] : bins)
-        if (count > most) best = bin, most = count;
-    return (float(best) + 0.5f) * width;
+    const auto bin = [width](float v) { return static_cast<long long>(std::floor(v / width)); };
+    const auto [lo, hi] = std::minmax_element(votes.begin(), votes.end());
+    const long long first = bin(*lo);
+    std::vector<int> counts(size_t(bin(*hi) - first + 1), 0);
+    for (float v : votes) ++counts[size_t(bin(v) - first)];
+    const size_t best = size_t(std::max_element(counts.begin(), counts.end()) - counts.begin());
+    return (float(first + static_cast<long long>(best)) + 0.5f) * width;
 }
 
 // The plane most vertex pairs agree on: two vertices in the same place in Y and Z (within the

@@ -10,9 +10,8 @@
 #include "core/skin/skin_weights.h"
 #include "core/skin/weights_files.h"
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include "subdivided_makehuman.h"
+
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -24,26 +23,7 @@ namespace {
 
 const std::string kShared = RIGSTUDIO_SHARED_ASSETS;
 
-// The makehuman body subdivided with OpenMesh's Catmull-Clark: once (53,514 vertices), or
-// twice with the quads split into triangles between the two (321,074 vertices), as OpenMesh
-// writes it; returned as an OBJ file's path (written once, in the temp folder).
-std::string subdivided_makehuman(int times) {
-    const std::string path = (std::filesystem::temp_directory_path() / ("rigstudio_makehuman_sub" + std::to_string(times) + ".obj")).string();
-    if (std::filesystem::exists(path)) return path;
-    using Poly = OpenMesh::PolyMesh_ArrayKernelT<>;
-    Poly poly;
-    OpenMesh::IO::read_mesh(poly, kShared + "/makehuman_body.obj");
-    for (int k = 0; k < times; ++k) {
-        if (k > 0) poly.triangulate();
-        OpenMesh::Subdivider::Uniform::CatmullClarkT<Poly> subdivide;
-        subdivide.attach(poly);
-        subdivide(1);
-        subdivide.detach();
-    }
-    OpenMesh::IO::write_mesh(poly, path + ".part.obj");
-    std::filesystem::rename(path + ".part.obj", path);
-    return path;
-}
+std::string subdivided_makehuman(int times) { return bench::subdivided_makehuman(kShared, times); }
 
 const Mesh& subdivided_mesh() {
     static const Mesh mesh = load_mesh(subdivided_makehuman(1));
