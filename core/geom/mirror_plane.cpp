@@ -59,9 +59,7 @@ float match_in(const Mesh& mesh, const PointGrid& grid, float c) {
     size_t samples = 0, matched = 0;
     for (size_t v = 0; v < n; v += stride, ++samples) {
         const glm::vec3& p = mesh.positions[v];
-        bool found = false;
-        grid.near({2.0f * c - p.x, p.y, p.z}, [&](uint32_t) { found = true; });
-        matched += found;
+        matched += grid.any_near({2.0f * c - p.x, p.y, p.z});
     }
     return float(matched) / float(samples);
 }

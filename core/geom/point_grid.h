@@ -34,6 +34,20 @@ public:
         }
     }
 
+    // Whether any point lies within `tolerance` of q: near's scan, stopped at the first (a
+    // cell of a dense mesh holds thousands of points).
+    bool any_near(const glm::vec3& q) const {
+        uint64_t keys[8];
+        const int count = cells_around(q, keys);
+        for (int k = 0; k < count; ++k) {
+            const uint32_t slot = find(keys[k]);
+            if (slot == kEmpty) continue;
+            for (uint32_t i = start_[slot]; i < start_[slot + 1]; ++i)
+                if (glm::length(points_[order_[i]] - q) <= tolerance_) return true;
+        }
+        return false;
+    }
+
 private:
     static constexpr uint32_t kEmpty = 0xffffffffu;
     int cells_around(const glm::vec3& q, uint64_t* keys) const;

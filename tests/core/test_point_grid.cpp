@@ -1,4 +1,4 @@
-// PointGrid (core/geom/point_grid.h) against brute force, and the two uses built on it:
+// PointGrid (core/geom/point_grid.h) against brute force (near and any_near), and the two uses built on it:
 // mirror images (core/skin/mirror_weights.h) and the factor's local solves.
 #include "core/geom/point_grid.h"
 #include "core/skin/local_solver.h"
@@ -51,6 +51,7 @@ TEST(PointGrid, FindsExactlyThePointsWithinTheTolerance) {
             grid.near(at, [&](uint32_t i) { got.push_back(i); });
             std::sort(got.begin(), got.end());
             EXPECT_EQ(got, brute_near(p, at, tol)) << "tolerance " << tol << " query " << q;
+            EXPECT_EQ(grid.any_near(at), !got.empty()) << "tolerance " << tol << " query " << q;
             found += got.size();
         }
         EXPECT_GT(found, 200u) << "tolerance " << tol;  // the on-point queries find at least themselves
