@@ -24,33 +24,33 @@ public:
     // particular order.
     template <class F>
     void near(const glm::vec3& q, F&& f) const {
-        uint64_t keys[8];
-        const int count = cells_around(q, keys);
-        for (int k = 0; k < count; ++k) {
-            const uint32_t slot = find(keys[k]);
-            if (slot == kEmpty) continue;
-            for (uint32_t i = start_[slot]; i < start_[slot + 1]; ++i)
-                if (glm::length(points_[order_[i]] - q) <= tolerance_) f(order_[i]);
-        }
+        scan(q, [&](uint32_t i) {
+            f(i);
+            return false;
+        });
     }
-
-    // Whether any point lies within `tolerance` of q: near's scan, stopped at the first (a
-    // cell of a dense mesh holds thousands of points).
+    // Whether any point lies within `tolerance` of q: the scan stops at the first (a cell of a
+    // dense mesh holds thousands of points).
     bool any_near(const glm::vec3& q) const {
-        uint64_t keys[8];
-        const int count = cells_around(q, keys);
-        for (int k = 0; k < count; ++k) {
-            const uint32_t slot = find(keys[k]);
-            if (slot == kEmpty) continue;
-            for (uint32_t i = start_[slot]; i < start_[slot + 1]; ++i)
-                if (glm::length(points_[order_[i]] - q) <= tolerance_) return true;
-        }
-        return false;
+        return scan(q, [](uint32_t) { return true; });
     }
 
 private:
     static constexpr uint32_t kEmpty = 0xffffffffu;
     int cells_around(const glm::vec3& q, uint64_t* keys) const;
+    // Calls stop(index) for the points within `tolerance` of q until it returns true; whether it did.
+    template <class F>
+    bool scan(const glm::vec3& q, F&& stop) const {
+        uint64_t keys[8];
+        const int count = cells_around(q, keys);
+        for (int k = 0; k < count; ++k) {
+            const uint32_t slot = find(keys[k]);
+            if (slot == kEmpty) continue;
+            for (uint32_t i = start_[slot]; i < start_[slot + 1]; ++i)
+                if (glm::length(points_[order_[i]] - q) <= tolerance_ && stop(order_[i])) return true;
+        }
+        return false;
+    }
     uint32_t find(uint64_t key) const;  // the run of the cell, or kEmpty
 
     std::span<const glm::vec3> points_;
