@@ -25,9 +25,7 @@ float head_across(const std::string& png_path) {
     int lo = img.w, hi = -1, top_x = -1;
     for (int y = 30; y < img.h - 30; ++y)
         for (int x = int(kPanelWidth) + 4; x < img.w; ++x) {
-            const glm::ivec3 c = img.at(x, y);
-            const bool skin = c.r > 110 && std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12;
-            if (!skin) continue;
+            if (!test::skin_grey(img.at(x, y))) continue;
             if (top_x < 0) top_x = x;  // the first row with skin is the highest
             lo = std::min(lo, x), hi = std::max(hi, x);
         }

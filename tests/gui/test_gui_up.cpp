@@ -21,20 +21,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool skin(const glm::ivec3& c) { return c.r > 110 && std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12; }
-
 // How much of the grey skin's width in the 3D view stands on its lowest rows (the bottom 4% of
 // its height): a standing character's feet, a character on its nose next to nothing.
 float share_on_the_ground(const test::PngImage& img) {
     int left = img.w, right = -1, top = img.h, bottom = -1;
     for (int y = 30; y < img.h - 30; ++y)
         for (int x = int(kPanelWidth) + 4; x < img.w; ++x)
-            if (skin(img.at(x, y))) left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+            if (test::skin_grey(img.at(x, y))) left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
     if (right <= left) return 0.0f;
     int on_ground = 0;
     for (int x = left; x <= right; ++x) {
         bool any = false;
-        for (int y = bottom - (bottom - top) / 25; y <= bottom; ++y) any = any || skin(img.at(x, y));
+        for (int y = bottom - (bottom - top) / 25; y <= bottom; ++y) any = any || test::skin_grey(img.at(x, y));
         on_ground += any;
     }
     return float(on_ground) / float(right - left + 1);
@@ -62,15 +60,17 @@ TEST(GuiUp, UpPlusYLaysAZUpCharacterDownAndPlusZStandsItAgain) {
     test::GuiSession s(mesh, dir);
     ASSERT_TRUE(s.start());
     s.press("3");
-    s.move({1200.0f, 740.0f});  // off the panel: no tooltip in the screenshots
-    s.press("F12");
-    ASSERT_TRUE(s.app.nth_line("rigstudio: screenshot ", 1).has_value());
+    // The n-th F12 screenshot, with the pointer off the panel (no tooltip in it).
+    const auto screenshot = [&](int n) {
+        s.move({1200.0f, 740.0f});
+        s.press("F12");
+        return s.app.nth_line("rigstudio: screenshot ", n).has_value();
+    };
+    ASSERT_TRUE(screenshot(1));
 
     ASSERT_TRUE(s.click_hook("radio:UpY"));
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Read +Y up, front +Z by hand").has_value());
-    s.move({1200.0f, 740.0f});
-    s.press("F12");
-    ASSERT_TRUE(s.app.nth_line("rigstudio: screenshot ", 2).has_value());
+    ASSERT_TRUE(screenshot(2));
     s.press("ctrl+s");
     s.press("Return");
     ASSERT_TRUE(s.app.nth_line("rigstudio: Saved ", 1).has_value());
@@ -79,9 +79,7 @@ TEST(GuiUp, UpPlusYLaysAZUpCharacterDownAndPlusZStandsItAgain) {
 
     ASSERT_TRUE(s.click_hook("radio:UpZ"));
     ASSERT_TRUE(s.app.seen_or_wait("rigstudio: Read +Z up, front -Y by hand").has_value());
-    s.move({1200.0f, 740.0f});
-    s.press("F12");
-    ASSERT_TRUE(s.app.nth_line("rigstudio: screenshot ", 3).has_value());
+    ASSERT_TRUE(screenshot(3));
     s.press("ctrl+s");
     ASSERT_TRUE(s.app.nth_line("rigstudio: Saved ", 2).has_value());
     s.quit();

@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -27,5 +28,9 @@ inline PngImage load_png(const std::string& path) {
     png.data.reset(stbi_load(path.c_str(), &png.w, &png.h, &n, 3));
     return png;
 }
+
+// The untextured skin as the viewport shades it: a light, even grey (the background and the
+// widgets are darker or coloured).
+inline bool skin_grey(const glm::ivec3& c) { return c.r > 110 && std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12; }
 
 }  // namespace rs::test
