@@ -75,8 +75,8 @@ void draw_confidence(const Document& doc, ViewState& view) {
 }
 
 // Turning the character about up, for a mesh whose facing was read wrongly (the template is
-// placed and fitted again). Says how far it is turned from the file, and why when the shape
-// said so.
+// placed and fitted again). Says how far it is turned from the file (the quarters and any yaw
+// that squared it), and why when the shape said so.
 void draw_turn(Document& doc) {
     ImGui::TextUnformatted("Turn:");
     struct Turn {
@@ -91,11 +91,14 @@ void draw_turn(Document& doc) {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
         test_hook_item(t.hook);
     }
-    const int turn = doc.scene().project.turn;
-    if (turn == 0) return;
-    ImGui::TextDisabled("turned %d degrees from the file", 90 * turn);
+    // The quarters and the yaw that put a character modelled off the axes square, as one angle.
+    const Project& p = doc.scene().project;
+    if (p.turn == 0 && p.yaw == 0.0f) return;
+    ImGui::TextDisabled("turned %g degrees from the file", double(90.0f * float(p.turn) + p.yaw));
+    std::string why;
     for (const std::string& n : doc.scene().fit.notes)
-        if (n.rfind("turned ", 0) == 0 && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.c_str());
+        if (n.rfind("turned ", 0) == 0) why += (why.empty() ? "" : "\n") + n;
+    if (!why.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
 }
 
 // Reading the file another way up, for a mesh from a file with no up axis of its own (OBJ,

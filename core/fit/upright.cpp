@@ -4,6 +4,7 @@
 #include "core/fit/facing.h"
 #include "core/fit/mesh_slicer.h"
 #include "core/geom/mirror_plane.h"
+#include "core/geom/mirror_yaw.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,24 +14,27 @@ namespace rs {
 namespace {
 
 // The mesh put square, its mirror plane at x = 0 (find_body_parts looks for left legs at +X and
-// right legs at -X): as it is or turned a quarter about up, whichever mirrors better across X,
-// moved onto that quick plane. A character standing sideways has its feet side by side along
-// Z, where the plane x = 0 cuts through both (the facing turns it for good later, and finds its
-// plane by the full vote, once it stands).
-Mesh put_square(const Mesh& mesh) {
-    Mesh turned = mesh;
+// right legs at -X): turned about up by its mirror yaw (a character modelled turned off the
+// axes), then as it is or turned a quarter, whichever mirrors better across X, moved onto that
+// quick plane. A character standing sideways has its feet side by side along Z, where the
+// plane x = 0 cuts through both (the facing turns it for good later, and finds its plane by the
+// full vote, once it stands). `yaw`: the mirror yaw's turn.
+Mesh put_square(const Mesh& mesh, float& yaw) {
+    Mesh square = mesh;
+    yaw = find_mirror_yaw(mesh).degrees;
+    yaw_about_up(square, yaw);
+    Mesh turned = square;
     turn_about_up(turned, 1);
-    const MirrorGuess as_is = quick_mirror_plane(mesh), quarter = quick_mirror_plane(turned);
+    const MirrorGuess as_is = quick_mirror_plane(square), quarter = quick_mirror_plane(turned);
     const bool turn = quarter.match > as_is.match;
-    Mesh work = turn ? std::move(turned) : mesh;
+    Mesh work = turn ? std::move(turned) : std::move(square);
     shift_x(work, -(turn ? quarter.x : as_is.x));
     return work;
 }
 
-}  // namespace
-
-float leg_reach(const Mesh& mesh) {
-    const Mesh work = put_square(mesh);
+// leg_reach, with the mirror yaw found on the way.
+float leg_reach(const Mesh& mesh, float& yaw) {
+    const Mesh work = put_square(mesh, yaw);
     const MeshSlicer slicer(work);
     const BodyParts parts = find_body_parts(slicer);
     float sum = 0.0f;
@@ -40,6 +44,13 @@ float leg_reach(const Mesh& mesh) {
     const glm::vec3 size = compute_bounds(work).size();
     const float largest = std::max({size.x, size.y, size.z, 1e-12f});
     return legs ? sum / float(legs) / largest : 0.0f;
+}
+
+}  // namespace
+
+float leg_reach(const Mesh& mesh) {
+    float yaw = 0.0f;
+    return leg_reach(mesh, yaw);
 }
 
 void stand_up(Mesh& mesh) {
@@ -53,8 +64,10 @@ Upright find_upright(const Mesh& mesh) {
     if (mesh.positions.size() < 8) return upright;
     Mesh standing = mesh;
     stand_up(standing);
-    const float as_read = leg_reach(mesh), z_up = leg_reach(standing);
+    float yaw_as_read = 0.0f, yaw_z_up = 0.0f;
+    const float as_read = leg_reach(mesh, yaw_as_read), z_up = leg_reach(standing, yaw_z_up);
     upright.z_up = z_up > kUprightMargin * as_read;
+    upright.yaw = upright.z_up ? yaw_z_up : yaw_as_read;
     if (upright.z_up) {
         char why[160];
         std::snprintf(why, sizeof why, "read +Z up its legs reach %.2f of its size, read +Y up %.2f", double(z_up), double(as_read));

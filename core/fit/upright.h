@@ -22,13 +22,15 @@ constexpr float kUprightMargin = 2.0f;
 // How high the legs found standing on the ground (find_body_parts) reach before they join the
 // body, on average, over the mesh's largest extent: a standing character's legs are a third to
 // a half of its height; lying, what touches the ground is a shoulder, a knee or nothing. The
-// mesh is put square first (facing ±Z or ±X, whichever mirrors better across X), so that a
-// character standing sideways has its left and right feet either side of x = 0.
+// mesh is put square first (turned by its mirror yaw, core/geom/mirror_yaw.h, then facing ±Z
+// or ±X, whichever mirrors better across X), so that a character standing sideways or turned
+// off the axes has its left and right feet either side of x = 0.
 float leg_reach(const Mesh& mesh);
 
 struct Upright {
     bool z_up = false;  // the file is +Z up: read it with z_up_axes()
     std::string why;    // the cue in words, when z_up
+    float yaw = 0.0f;   // the mirror yaw (find_mirror_yaw) of the mesh read so, found on the way
 };
 
 // Whether a mesh read +Y up (Axes{}) stands better read +Z up (by kUprightMargin).

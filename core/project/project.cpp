@@ -6,6 +6,7 @@
 #include "core/base/json_util.h"
 #include "core/project/project_upgrade.h"
 
+#include <cstdio>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -106,6 +107,7 @@ std::string project_to_json(const Project& p, const std::string& project_path) {
     };
     if (p.mirror_x != 0.0f) j["axes"]["mirror_x"] = p.mirror_x;
     if (p.turn != 0) j["axes"]["turn"] = 90 * p.turn;
+    if (p.yaw != 0.0f) j["axes"]["yaw"] = p.yaw;
     if (!p.pose.controls.empty()) j["pose"] = named_pose_json(p.pose);
     if (!p.library.empty()) j["poses"] = library_json(p.library);
     std::string text = j.dump(2);
@@ -139,6 +141,15 @@ Project project_from_json(const std::string& text, const std::string& file) {
         const int degrees = json_int_or(j["axes"], "turn", 0, 0, 270, {file, "\"axes\""});
         if (degrees % 90 != 0) throw InputError(file, "\"axes\": \"turn\" is " + std::to_string(degrees) + " (use 0, 90, 180 or 270)");
         p.turn = degrees / 90;
+        if (j["axes"].contains("yaw")) {
+            p.yaw = float(json_number(j["axes"], "yaw", {file, "\"axes\""}));
+            if (!(p.yaw > -45.0f && p.yaw <= 45.0f)) {
+                char what[120];
+                std::snprintf(what, sizeof what, "\"axes\": \"yaw\" is %g (use more than -45 and at most 45 degrees; \"turn\" takes the quarters)",
+                              double(p.yaw));
+                throw InputError(file, what);
+            }
+        }
     }
     p.template_name = json_string_or(j, "template", "", top);
     const json options = j.contains("options") ? j["options"] : json::object();

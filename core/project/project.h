@@ -30,6 +30,10 @@ struct Project {
     // file is in RigStudio's axes, that make the character face +Z (core/fit/facing.h): the
     // mesh is turned on opening, before the mirror plane is found.
     int turn = 0;
+    // Degrees about up, in (-45, 45], once the file is in RigStudio's axes and before the
+    // quarter turns, that put a character modelled turned off the axes square: its mirror plane
+    // across X or Z (core/geom/mirror_yaw.h).
+    float yaw = 0.0f;
     std::string template_name;  // "biped", "quadruped", ...
     WidgetSet widgets;          // includes added parts; mirror options live here
     ProjectOptions options;

@@ -6,6 +6,7 @@
 #include "core/fit/place_template.h"
 #include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
+#include "core/geom/mirror_yaw.h"
 #include "core/io/gltf_load.h"
 #include "core/io/mesh_load.h"
 #include "core/widgets/widgets_file.h"
@@ -41,14 +42,30 @@ std::string face_front(Scene& scene) {
 }
 
 // Stands a mesh from a file with no up axis of its own upright when it lies read +Y up
-// (core/fit/upright.h): the project keeps the axes that read it so. The fit's note, or "".
-std::string stand_upright(Scene& scene) {
+// (core/fit/upright.h): the project keeps the axes that read it so. The fit's note, or "";
+// `yaw`: the mirror yaw of the reading chosen, when it was looked at.
+std::string stand_upright(Scene& scene, std::optional<float>& yaw) {
     if (!lacks_up_axis(scene.project.mesh_path)) return "";
     const Upright upright = find_upright(scene.mesh);
+    yaw = upright.yaw;
     if (!upright.z_up) return "";
     scene.project.axes = z_up_axes();
     stand_up(scene.mesh);
     return "read +Z up, front -Y (--up and --front, or axes in the project, set them): " + upright.why;
+}
+
+// Turns a mesh opened without given axes square about up when it was modelled turned off the
+// axes (core/geom/mirror_yaw.h; `found`: the yaw find_upright found on the way, if it ran): the
+// project keeps the angle. The fit's note, or "".
+std::string square_up(Scene& scene, std::optional<float> found) {
+    const MirrorYaw yaw = found ? MirrorYaw{*found} : find_mirror_yaw(scene.mesh);
+    scene.project.yaw = yaw.degrees;
+    if (yaw.degrees == 0.0f) return "";
+    yaw_about_up(scene.mesh, yaw.degrees);
+    char note[200];
+    std::snprintf(note, sizeof note, "turned %.2f degrees about up to put it square: its mirror plane lay across neither X nor Z",
+                  double(yaw.degrees));
+    return note;
 }
 
 void place_widgets(Scene& scene, bool fit) {
@@ -99,9 +116,11 @@ Scene reread_scene(const Scene& scene, const Axes& axes) {
     }
     shift_x(next.mesh, p.mirror_x);  // back to the file's frame: off x = 0, unturned, the old axes undone
     turn_about_up(next.mesh, -p.turn);
+    yaw_about_up(next.mesh, -p.yaw);
     for (glm::vec3& v : next.mesh.positions) v = to_new * v;
     for (glm::vec3& n : next.mesh.normals) n = to_new * n;
     p.axes = axes;
+    const std::string square = square_up(next, std::nullopt);
     const std::string facing = face_front(next);
     shift_x(next.mesh, -p.mirror_x);
     next.bounds = compute_bounds(next.mesh);
@@ -110,6 +129,7 @@ Scene reread_scene(const Scene& scene, const Axes& axes) {
     const std::string read = "read " + axes.up + " up, front " + axes.front + " by hand: the ";
     refit(next, scene, read + (same_template ? "template" : p.template_name + " template (was " + scene.project.template_name + ")") + " placed and fitted again");
     if (!facing.empty()) next.fit.notes.insert(next.fit.notes.begin() + 1, facing);
+    if (!square.empty()) next.fit.notes.insert(next.fit.notes.begin() + 1, square);
     return next;
 }
 
@@ -122,8 +142,13 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         if (options.axes) scene.project.axes = *options.axes;
         if (scene.project.mesh_path.empty()) throw InputError(path, "the project names no mesh");
         scene.mesh = load_mesh(scene.project.mesh_path, scene.project.axes);
-        if (turned) scene.project.turn = 0, scene.project.mirror_x = find_mirror_plane(scene.mesh);  // both were for other axes
-        else turn_about_up(scene.mesh, scene.project.turn);
+        if (turned) {  // the turns and the plane were for other axes
+            scene.project.turn = 0, scene.project.yaw = 0.0f;
+            scene.project.mirror_x = find_mirror_plane(scene.mesh);
+        } else {
+            yaw_about_up(scene.mesh, scene.project.yaw);
+            turn_about_up(scene.mesh, scene.project.turn);
+        }
         shift_x(scene.mesh, -scene.project.mirror_x);
         scene.bounds = compute_bounds(scene.mesh);
     } else if (const std::string extras = read_gltf_project_extras(path); !extras.empty()) {
@@ -139,7 +164,9 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
         scene.project.axes = options.axes.value_or(Axes{});
         scene.mesh = load_mesh(path, scene.project.axes);
         const bool find_front = !options.axes && options.fit;
-        const std::string up = find_front ? stand_upright(scene) : "";
+        std::optional<float> yaw;
+        const std::string up = find_front ? stand_upright(scene, yaw) : "";
+        const std::string square = find_front ? square_up(scene, yaw) : "";
         const std::string facing = find_front ? face_front(scene) : "";
         if (!find_front) scene.project.mirror_x = find_mirror_plane(scene.mesh);
         shift_x(scene.mesh, -scene.project.mirror_x);
@@ -154,6 +181,7 @@ Scene open_scene(const std::string& path, const OpenOptions& options) {
             scene.fit.notes.insert(scene.fit.notes.begin(), note);
         }
         if (!facing.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), facing);
+        if (!square.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), square);
         if (!up.empty()) scene.fit.notes.insert(scene.fit.notes.begin(), up);
     }
     if (!options.widgets_file.empty()) apply_widgets_file(scene.project.widgets, options.widgets_file);

@@ -12,13 +12,14 @@ namespace rs {
 namespace {
 
 // The project as RigStudio reopens the export: its mesh is the file itself, already in
-// RigStudio's frame (so default axes, no turn, the mirror plane at x = 0), with the pose the caller holds.
+// RigStudio's frame (so default axes, no turn or yaw, the mirror plane at x = 0), with the pose the caller holds.
 json export_project(const Scene& scene, const Rig& rig, const RigPose& pose, const std::string& path) {
     Project p = scene.project;
     p.mesh_path = path;
     p.axes = Axes{};
     p.mirror_x = 0.0f;
     p.turn = 0;
+    p.yaw = 0.0f;
     p.pose = capture_pose(rig, pose);
     return json::parse(project_to_json(p, path));
 }
