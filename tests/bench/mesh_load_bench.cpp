@@ -5,6 +5,7 @@
 #include "core/fit/facing.h"
 #include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
+#include "core/geom/mirror_yaw.h"
 #include "core/io/mesh_load.h"
 
 #include <benchmark/benchmark.h>
@@ -74,6 +75,20 @@ void BM_FindUpright(benchmark::State& state) {
     state.counters["z_up"] = double(z_up);
 }
 BENCHMARK(BM_FindUpright)->Unit(benchmark::kMillisecond);
+// The turn about up that squares the makehuman body (core/geom/mirror_yaw.h): square as it is
+// (the scan alone), and modelled turned 20 degrees (the scan and the pairs' refinement).
+void BM_FindMirrorYaw(benchmark::State& state) {
+    Mesh mesh;
+    if (!load_makehuman(state, mesh)) return;
+    yaw_about_up(mesh, float(state.range(0)));
+    MirrorYaw yaw;
+    for (auto _ : state) {
+        yaw = find_mirror_yaw(mesh);
+        benchmark::DoNotOptimize(yaw);  // the struct: DoNotOptimize on a float garbled it (GCC 12, a register alternative)
+    }
+    state.counters["degrees"] = double(yaw.degrees);
+}
+BENCHMARK(BM_FindMirrorYaw)->Arg(0)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_glb, "CesiumMan.glb")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_fbx, "exchange/CesiumMan.fbx")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadMesh, CesiumMan_dae, "exchange/CesiumMan.dae")->Unit(benchmark::kMillisecond);

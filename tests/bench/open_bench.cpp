@@ -1,10 +1,11 @@
 // Opening a large mesh without axes, as the app does (open_scene): reading the OBJ, finding its
 // up (core/fit/upright.h), its facing and mirror plane (core/fit/facing.h, the plane's vote in
-// core/geom/mirror_plane.h), choosing the template and fitting it; and those stages alone, on
+// core/geom/mirror_plane.h), and its mirror yaw (core/geom/mirror_yaw.h), choosing the template and fitting it; and those stages alone, on
 // the makehuman body subdivided once (53,514 vertices) and twice (321,074).
 #include "core/fit/facing.h"
 #include "core/fit/upright.h"
 #include "core/geom/mirror_plane.h"
+#include "core/geom/mirror_yaw.h"
 #include "core/io/mesh_load.h"
 #include "core/project/scene.h"
 #include "subdivided_makehuman.h"
@@ -58,11 +59,13 @@ void BM_LargeMeshStage(benchmark::State& state, int stage) {
         if (stage == 0) benchmark::DoNotOptimize(find_upright(mesh).z_up);
         if (stage == 1) benchmark::DoNotOptimize(find_facing(mesh).quarter_turns);
         if (stage == 2) benchmark::DoNotOptimize(find_mirror_plane(mesh));
+        if (stage == 3) benchmark::DoNotOptimize(find_mirror_yaw(mesh));
     }
     state.counters["vertices"] = double(mesh.vertex_count());
 }
 BENCHMARK_CAPTURE(BM_LargeMeshStage, upright, 0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LargeMeshStage, facing, 1)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LargeMeshStage, mirror_plane, 2)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_LargeMeshStage, mirror_yaw, 3)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
