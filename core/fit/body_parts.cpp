@@ -23,6 +23,28 @@ std::vector<SliceCluster> feet_on_side(const std::vector<SliceCluster>& pieces, 
     return feet;
 }
 
+// Feet come in mirror pairs: a piece whose mirror image meets no piece of the other side (a
+// tail tip curled onto the ground just off the plane) is not a foot. The mirror plane is found
+// to a vertex's tolerance, so a tail lying on it falls to one side or the other as the mesh's
+// last digits do: the Rat with its vertices moved 0.05% of its diagonal at random had its tail
+// taken for a hind foot, and its fit skipped. Within `link` of touching counts. Where no piece
+// of a side has a partner (a stride), both sides are kept as they were.
+bool mirror_meets(const SliceCluster& a, const SliceCluster& b, float link) {
+    return -b.hi.x <= a.hi.x + link && -b.lo.x >= a.lo.x - link && b.lo.z <= a.hi.z + link && b.hi.z >= a.lo.z - link;
+}
+
+void keep_mirrored(std::vector<SliceCluster>& left, std::vector<SliceCluster>& right, float link) {
+    const auto partnered = [link](const std::vector<SliceCluster>& side, const std::vector<SliceCluster>& other) {
+        std::vector<SliceCluster> out;
+        for (const SliceCluster& c : side)
+            if (std::any_of(other.begin(), other.end(), [&](const SliceCluster& o) { return mirror_meets(c, o, link); })) out.push_back(c);
+        return out;
+    };
+    std::vector<SliceCluster> l = partnered(left, right), r = partnered(right, left);
+    if (l.empty() || r.empty()) return;
+    left = std::move(l), right = std::move(r);
+}
+
 LimbTrack track_leg(const MeshSlicer& slicer, const BodyParts& parts, const SliceCluster& foot, float sign,
                     const std::vector<SliceCluster>& others) {
     TrackOptions o;
@@ -60,6 +82,7 @@ BodyParts find_body_parts(const MeshSlicer& slicer) {
     }
     const float longest = pieces.front().length;
     std::vector<SliceCluster> left = feet_on_side(pieces, 1.0f, longest), right = feet_on_side(pieces, -1.0f, longest);
+    keep_mirrored(left, right, parts.link);
     if (left.empty() || right.empty()) {
         parts.why = "no separate feet on both sides of the mirror plane";
         return parts;

@@ -71,6 +71,12 @@ int pull_inside(FitTarget& t, const MeshSlicer& s, const InsideMesh& inside, flo
         // A centre on the parent would make a zero-length bone: keep at least half the
         // template's bone length from it.
         const int parent = t.set.find(w.def.parent);
+        // The root is the placement control's, on the ground between the feet, outside the
+        // skin by nature: pulled in, it went to whichever section centre was nearest, which
+        // the mesh's last digits decided (12 to 24% of the diagonal apart on seven of the nine
+        // quadrupeds with their vertices moved 0.05% of the diagonal at random), with the
+        // placement control floating inside the body.
+        if (parent < 0) continue;
         const bool end = parent >= 0 && is_chain_end(t.set, w);
         const glm::vec3 from = parent >= 0 ? t.set.widgets[parent].position : p;
         const float min_len = parent >= 0 ? 0.5f * glm::length(t.template_at(w.def.name) - t.template_at(w.def.parent)) : 0.0f;

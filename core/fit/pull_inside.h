@@ -8,7 +8,8 @@
 
 namespace rs {
 
-// For each fitted left or centre joint widget (not pivots, not locked) outside `inside` by more
+// For each fitted left or centre joint widget (not pivots, not locked, not the root: the
+// placement control stays on the ground) outside `inside` by more
 // than `tolerance`: the three axis-aligned sections through it are cut, and the widget moves to
 // the centre of the section piece nearest to it (in that piece's plane) whose centre is inside,
 // the nearest such centre of the three within FitParams::pull_reach of the widget's bone length

@@ -30,19 +30,19 @@ struct Character {
 // Kinds from ../shared/assets/README.md (a T-rex is a biped with a tail).
 const Character kCharacters[] = {
     {"Fox", "quadruped", 0.0209f},
-    {"Quaternius_Wolf", "quadruped", 0.0211f},
+    {"Quaternius_Wolf", "quadruped", 0.0214f},
     {"Quaternius_ShibaInu", "quadruped", 0.0245f},
     {"CesiumMan", "biped", 0.0127f},
     {"RiggedFigure", "biped", 0.0115f},
-    {"Quaternius_ModularMen_Casual", "biped", 0.0106f},
+    {"Quaternius_ModularMen_Casual", "biped", 0.0108f},
     {"Quaternius_Bull", "quadruped", 0.0307f},
     {"Quaternius_Husky", "quadruped", 0.0229f},
     {"Quaternius_Donkey", "quadruped", 0.0212f},
-    {"Quaternius_Stegosaurus", "quadruped", 0.0306f},
+    {"Quaternius_Stegosaurus", "quadruped", 0.0312f},
     {"Quaternius_Rat", "quadruped", 0.0286f},
-    {"Quaternius_Trex", "biped", 0.0270f},
+    {"Quaternius_Trex", "biped", 0.0253f},
     {"Quaternius_George", "biped", 0.0213f},
-    {"Quaternius_platformer_game_Character", "biped", 0.0241f},
+    {"Quaternius_platformer_game_Character", "biped", 0.0244f},
 };
 constexpr float kMargin = 0.001f;
 // The targets (#11): average and worst character.
@@ -246,7 +246,7 @@ TEST(FitScore, LeaveOneOut) {
     std::printf("leave-one-out average %.2f%% (in-sample %.2f%%), worst %.2f%%\n", 100.0 * held_out / n, 100.0 * in_sample / n,
                 100.0f * worst);
     EXPECT_LE(held_out / n, in_sample / n + 0.001);
-    EXPECT_NEAR(held_out / n, 0.0225, 0.0005);  // the figure the README gives
+    EXPECT_NEAR(held_out / n, 0.0224, 0.0005);  // the figure the README gives
     EXPECT_LE(held_out / n, kTargetAverage);
 }
 
