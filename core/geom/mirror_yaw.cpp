@@ -14,7 +14,7 @@ constexpr size_t kSamples = 2000;   // and the refinement
 constexpr size_t kPool = 20000;     // the scan seeks them among at most this many vertices
 constexpr float kTolerance = 0.01f; // of the diagonal, as mirror_match
 constexpr float kStep = 2.0f;       // degrees between the scan's directions
-constexpr int kRounds = 12;
+constexpr int kRounds = 12;         // of the refinement at most (it stops once the normal settles)
 constexpr float kPi = 3.14159265358979f;
 
 std::vector<glm::vec3> every_nth(const std::vector<glm::vec3>& points, size_t most) {
