@@ -95,10 +95,11 @@ void draw_turn(Document& doc) {
     const Project& p = doc.scene().project;
     if (p.turn == 0 && p.yaw == 0.0f) return;
     ImGui::TextDisabled("turned %g degrees from the file", double(90.0f * float(p.turn) + p.yaw));
-    std::string why;
+    if (!ImGui::IsItemHovered()) return;
+    std::string why;  // built only while hovered, not every frame
     for (const std::string& n : doc.scene().fit.notes)
         if (n.rfind("turned ", 0) == 0) why += (why.empty() ? "" : "\n") + n;
-    if (!why.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
+    if (!why.empty()) ImGui::SetTooltip("%s", why.c_str());
 }
 
 // Reading the file another way up, for a mesh from a file with no up axis of its own (OBJ,

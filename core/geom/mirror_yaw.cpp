@@ -127,12 +127,15 @@ MirrorYaw find_mirror_yaw(const Mesh& mesh) {
     return out;
 }
 
+glm::vec3 yawed(const glm::vec3& p, float degrees) {
+    const float a = degrees * kPi / 180.0f, c = std::cos(a), s = std::sin(a);
+    return {c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
+}
+
 void yaw_about_up(Mesh& mesh, float degrees) {
     if (degrees == 0.0f) return;
-    const float a = degrees * kPi / 180.0f, c = std::cos(a), s = std::sin(a);
-    const auto turn = [c, s](glm::vec3& p) { p = {c * p.x + s * p.z, p.y, -s * p.x + c * p.z}; };
-    for (glm::vec3& p : mesh.positions) turn(p);
-    for (glm::vec3& n : mesh.normals) turn(n);
+    for (glm::vec3& p : mesh.positions) p = yawed(p, degrees);
+    for (glm::vec3& n : mesh.normals) n = yawed(n, degrees);
 }
 
 }  // namespace rs

@@ -30,8 +30,11 @@ struct MirrorYaw {
 // normal, so their differences, summed, give the normal more exactly.
 MirrorYaw find_mirror_yaw(const Mesh& mesh);
 
-// Turns the mesh's positions and normals about +Y by `degrees` (counter-clockwise seen from
-// above, as turn_about_up's quarters: +X towards -Z). 0 leaves it exactly as it is.
+// A point (or direction) turned about +Y by `degrees`, counter-clockwise seen from above, as
+// turn_about_up's quarters: +X towards -Z.
+glm::vec3 yawed(const glm::vec3& p, float degrees);
+
+// Turns the mesh's positions and normals by yawed. 0 leaves it exactly as it is.
 void yaw_about_up(Mesh& mesh, float degrees);
 
 }  // namespace rs

@@ -83,10 +83,7 @@ TEST(MirrorYaw, ACharacterModelledTurnedOffTheAxesOpensSquareFittedAsTheSquareFi
 
 TEST(MirrorYaw, TheProjectKeepsTheYawAndOpensTheMeshSquareAgain) {
     RS_REQUIRE_SHARED_ASSET(spot, "spot.obj");
-    const std::string turned = test::moved_obj(spot, [](glm::vec3 p) {
-        const float a = 20.0f * 3.14159265f / 180.0f;
-        return glm::vec3(std::cos(a) * p.x + std::sin(a) * p.z, p.y, -std::sin(a) * p.x + std::cos(a) * p.z);
-    }, "yaw20");
+    const std::string turned = test::moved_obj(spot, [](glm::vec3 p) { return yawed(p, 20.0f); }, "yaw20");
     const Scene s = open_scene(turned);
     EXPECT_NEAR(s.project.yaw, -20.0f, 0.01f);
     const std::string path = test::temp_dir() + "/spot_yaw.rig.json";

@@ -3,6 +3,7 @@
 // from the top (7), the skin's long axis (its arms) runs across the view within 4 degrees,
 // where the file has it 30 degrees off; the saved project keeps the yaw and the widgets fitted as opening the
 // file fits them.
+#include "core/geom/mirror_yaw.h"
 #include "core/project/project.h"
 #include "core/project/scene.h"
 #include "support/gui_session.h"
@@ -33,25 +34,13 @@ float long_axis(const std::vector<glm::vec2>& points) {
     return 0.5f * float(std::atan2(2.0 * sxy, sxx - syy)) * kDegrees;
 }
 
-// The grey skin's pixels in the 3D view of a screenshot.
-std::vector<glm::vec2> skin_pixels(const std::string& png_path) {
-    const test::PngImage img = test::load_png(png_path);
-    std::vector<glm::vec2> out;
-    for (int y = 30; y < img.h - 30; ++y)
-        for (int x = int(kPanelWidth) + 4; x < img.w; ++x)
-            if (test::skin_grey(img.at(x, y))) out.emplace_back(float(x), float(y));
-    return out;
-}
 
 }  // namespace
 
 TEST(GuiSquare, ACharacterModelledTurnedOpensSquareAndTheProjectKeepsTheYaw) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "GUI tests run under Xvfb (scripts/test.sh starts it)";
     RS_REQUIRE_SHARED_ASSET(body, "makehuman_body.obj");
-    const float a = 30.0f / kDegrees;
-    const std::string mesh = test::moved_obj(body, [a](glm::vec3 p) {
-        return glm::vec3(std::cos(a) * p.x + std::sin(a) * p.z, p.y, -std::sin(a) * p.x + std::cos(a) * p.z);
-    }, "turned30");
+    const std::string mesh = test::moved_obj(body, [](glm::vec3 p) { return yawed(p, 30.0f); }, "turned30");
     // The file's own arms, seen from above: 30 degrees off its X axis.
     OpenOptions as_file;
     as_file.axes = Axes{};  // axes given: nothing is turned
@@ -75,7 +64,9 @@ TEST(GuiSquare, ACharacterModelledTurnedOpensSquareAndTheProjectKeepsTheYaw) {
     ASSERT_TRUE(s.app.nth_line("rigstudio: Saved ", 1).has_value());
     s.quit();
 
-    const std::vector<glm::vec2> skin = skin_pixels(shot->substr(std::string("rigstudio: screenshot ").size()));
+    std::vector<glm::vec2> skin;
+    for (const glm::ivec2& p : test::skin_pixels(test::load_png(shot->substr(std::string("rigstudio: screenshot ").size())), int(kPanelWidth) + 4))
+        skin.emplace_back(p);
     ASSERT_GT(skin.size(), 2000u);
     const float angle = long_axis(skin);
     std::printf("the skin's long axis seen from the top: %.2f degrees off the view's horizontal\n", angle);

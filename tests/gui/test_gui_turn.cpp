@@ -21,15 +21,12 @@ namespace {
 // Where the head is across the view, from -1 (left edge of the skin) to 1 (right edge): the
 // x of the highest grey skin pixel in the 3D view.
 float head_across(const std::string& png_path) {
-    const test::PngImage img = test::load_png(png_path);
-    int lo = img.w, hi = -1, top_x = -1;
-    for (int y = 30; y < img.h - 30; ++y)
-        for (int x = int(kPanelWidth) + 4; x < img.w; ++x) {
-            if (!test::skin_grey(img.at(x, y))) continue;
-            if (top_x < 0) top_x = x;  // the first row with skin is the highest
-            lo = std::min(lo, x), hi = std::max(hi, x);
-        }
-    if (top_x < 0 || hi <= lo) return 0.0f;
+    const std::vector<glm::ivec2> skin = test::skin_pixels(test::load_png(png_path), int(kPanelWidth) + 4);
+    if (skin.empty()) return 0.0f;
+    const int top_x = skin.front().x;  // the first row with skin is the highest
+    int lo = top_x, hi = top_x;
+    for (const glm::ivec2& p : skin) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+    if (hi <= lo) return 0.0f;
     return 2.0f * float(top_x - lo) / float(hi - lo) - 1.0f;
 }
 

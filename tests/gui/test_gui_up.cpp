@@ -25,9 +25,8 @@ namespace {
 // its height): a standing character's feet, a character on its nose next to nothing.
 float share_on_the_ground(const test::PngImage& img) {
     int left = img.w, right = -1, top = img.h, bottom = -1;
-    for (int y = 30; y < img.h - 30; ++y)
-        for (int x = int(kPanelWidth) + 4; x < img.w; ++x)
-            if (test::skin_grey(img.at(x, y))) left = std::min(left, x), right = std::max(right, x), top = std::min(top, y), bottom = std::max(bottom, y);
+    for (const glm::ivec2& p : test::skin_pixels(img, int(kPanelWidth) + 4))
+        left = std::min(left, p.x), right = std::max(right, p.x), top = std::min(top, p.y), bottom = std::max(bottom, p.y);
     if (right <= left) return 0.0f;
     int on_ground = 0;
     for (int x = left; x <= right; ++x) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace rs::test {
 
@@ -32,5 +33,15 @@ inline PngImage load_png(const std::string& path) {
 // The untextured skin as the viewport shades it: a light, even grey (the background and the
 // widgets are darker or coloured).
 inline bool skin_grey(const glm::ivec3& c) { return c.r > 110 && std::abs(c.r - c.g) < 12 && std::abs(c.g - c.b) < 12; }
+
+// The skin_grey pixels right of column `left` (the side panel's edge) and more than 30 rows
+// from the top and the bottom (the menu and status bars), row by row from the top.
+inline std::vector<glm::ivec2> skin_pixels(const PngImage& img, int left) {
+    std::vector<glm::ivec2> out;
+    for (int y = 30; y < img.h - 30; ++y)
+        for (int x = left; x < img.w; ++x)
+            if (skin_grey(img.at(x, y))) out.emplace_back(x, y);
+    return out;
+}
 
 }  // namespace rs::test
