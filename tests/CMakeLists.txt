@@ -48,7 +48,7 @@ foreach(b ${BENCHES})
 endforeach()
 
 # The weights study (tests/study/weights_study.cpp): how core/skin/weight_params.h was chosen.
-add_executable(weights_study study/weights_study.cpp support/weight_references.cpp support/test_support.cpp)
+add_executable(weights_study study/weights_study.cpp support/weight_references.cpp support/blender_heat.cpp support/test_support.cpp)
 target_compile_definitions(weights_study PRIVATE ${TEST_DEFS})
 target_include_directories(weights_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(weights_study PRIVATE rs_core GTest::gtest)

@@ -453,6 +453,13 @@ GltfSkin read_gltf_skin(const std::string& path) {
         for (int k : chain) state[k] = 2;
     }
     out.skeleton = skin.skeleton >= 0 && skin.skeleton < node_count ? joint_of_node[skin.skeleton] : -1;
+    for (int n = 0; n < node_count; ++n) {
+        if (model.nodes[n].skin != 0 || model.nodes[n].mesh < 0) continue;
+        // Bounded by node_count: a cycle of parents is refused by read_scene below.
+        int depth = 0;
+        for (int k = n; k >= 0 && depth++ <= node_count; k = parent_of_node[k]) out.mesh_world = local_matrix(model.nodes[k]) * out.mesh_world;
+        break;
+    }
 
     out.weights.slots = 4;  // 8 when the skin's meshes carry a second set
     for (const tinygltf::Node& n : model.nodes)

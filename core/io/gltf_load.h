@@ -40,6 +40,8 @@ struct GltfSkin {
     std::vector<glm::mat4> inverse_bind;  // per joint (identity when the file has none)
     std::vector<GltfJointPose> nodes;     // per joint: the node's transform as in the file
     int skeleton = -1;                    // the skin's skeleton root as a joint index, -1 when unset or not a joint
+    glm::mat4 mesh_world{1.0f};           // the world matrix of the first mesh node it skins: read_gltf's
+                                          // frame, where a joint's bind pose is mesh_world * inverse(inverse_bind)
     SkinWeights weights;                  // per read_gltf vertex, bones = joint indices; 4 or 8 slots
                                           // (vertices of other meshes: joint 0, weight 0)
     std::vector<GltfClip> clips;          // every animation

@@ -3,8 +3,13 @@
 // leave-one-out over a grid. Not a test: run it when changing the weights.
 //   weights_study                     the defaults, per character, with the treated bones
 //   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1|2)
-//   weights_study --grid              the grid, the all-in choice and the leave-one-out figures
+//   weights_study --grid [A.glb ...]  the grid, the all-in choice and the leave-one-out figures (with
+//                                     skinned files from elsewhere among the characters)
 //   SCORES=grid.csv weights_study --grid   also writes every setting's score per character
+//   weights_study --blender           Blender's figures on the 14 recomputed, beside the README's
+//   weights_study --unseen [k=v ...] A.glb ...  skinned files nobody tuned on: ours and Blender's bone heat
+//                                     (run here) against the file's own weights, on its skeleton
+#include "support/blender_heat.h"
 #include "support/weight_references.h"
 
 #include "core/skin/heat_weights.h"
@@ -100,7 +105,7 @@ void grid(const std::vector<test::WeightCase>& cases) {
     }
     if (const char* path = std::getenv("SCORES")) write_scores(path, settings, scores, cases);
     const test::LeaveOneOut loo = test::leave_one_out(scores, cases);
-    std::printf("\nchosen on all 14: %s\n", test::describe(settings[loo.all_in]).c_str());
+    std::printf("\nchosen on all %zu: %s\n", cases.size(), test::describe(settings[loo.all_in]).c_str());
     std::printf("%-40s %8s %8s %8s\n", "character", "all-in", "LOO", "Blender");
     double all = 0.0, held = 0.0;
     int below_all = 0, below_held = 0;
@@ -114,12 +119,81 @@ void grid(const std::vector<test::WeightCase>& cases) {
                 held / double(cases.size()), below_held);
 }
 
+// Skinned files from elsewhere as cases: each file's own weights are the reference, and
+// Blender 3.4's bone heat on the same bones (one Blender run) the figure to beat.
+std::vector<test::WeightCase> cases_from_files(const std::vector<std::string>& paths) {
+    std::vector<test::WeightCase> cases;
+    for (const std::string& path : paths) {
+        try {
+            cases.push_back(test::weight_case_from_gltf(path));
+        } catch (const std::exception& e) {
+            std::printf("%s: skipped: %s\n", path.c_str(), e.what());
+        }
+    }
+    std::vector<test::BlenderInput> inputs;
+    for (const auto& c : cases) inputs.push_back({&c.mesh, c.bones});
+    const test::BlenderWeights blender = test::blender_bone_heat(inputs);
+    if (!blender.problem.empty()) {
+        std::printf("Blender: %s\n", blender.problem.c_str());
+        return {};
+    }
+    for (size_t i = 0; i < cases.size(); ++i)
+        cases[i].blender_l1 = mean_l1_distance(weights_by_name(cases[i].bones, blender.weights[i]), cases[i].artist);
+    return cases;
+}
+
+// Blender's figures on the 14 recomputed here, as cases_from_files computes them for other
+// files, beside the figures of ../shared/assets/README.md: the same procedure must give the same.
+int blender_check(const std::vector<test::WeightCase>& cases) {
+    std::vector<test::BlenderInput> inputs;
+    for (const auto& c : cases) inputs.push_back({&c.mesh, c.bones});
+    const test::BlenderWeights blender = test::blender_bone_heat(inputs);
+    if (!blender.problem.empty()) return std::printf("Blender: %s\n", blender.problem.c_str()), 1;
+    for (size_t i = 0; i < cases.size(); ++i)
+        std::printf("%-40s Blender here %.3f, in the README %.3f\n", cases[i].name.c_str(),
+                    mean_l1_distance(weights_by_name(cases[i].bones, blender.weights[i]), cases[i].artist), cases[i].blender_l1);
+    return 0;
+}
+
+// Characters the constants were not chosen on, scored with `params`.
+int unseen(const std::vector<std::string>& paths, const WeightParams& params) {
+    const std::vector<test::WeightCase> cases = cases_from_files(paths);
+    double ours_sum = 0.0, blender_sum = 0.0;
+    int below = 0;
+    for (const test::WeightCase& c : cases) {
+        WeightReport report;
+        const double ours = test::weight_score(c, params, &report);
+        ours_sum += ours, blender_sum += c.blender_l1, below += ours < c.blender_l1;
+        size_t deforming = 0;
+        for (const Bone& b : c.bones) deforming += b.deform;
+        std::printf("%-40s %6zu vertices %4zu bones (%zu deforming): ours %.3f, Blender %.3f%s\n", c.name.c_str(),
+                    c.mesh.vertex_count(), c.bones.size(), deforming, ours, c.blender_l1, ours < c.blender_l1 ? "" : "  WORSE");
+        for (const BoneTreatment& t : report.bones) std::printf("    %s: %s\n", t.bone.c_str(), t.treatment.c_str());
+        if (std::getenv("DETAIL") && c.name.find(std::getenv("DETAIL")) != std::string::npos) print_masses(c, params);
+    }
+    if (!cases.empty())
+        std::printf("mean ours %.3f, Blender %.3f; below Blender on %d of %zu\n", ours_sum / double(cases.size()),
+                    blender_sum / double(cases.size()), below, cases.size());
+    return cases.empty() ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::vector<test::WeightCase> cases = test::load_weight_cases();
+    if (argc >= 2 && std::string(argv[1]) == "--unseen") {
+        WeightParams p;
+        std::vector<std::string> files;
+        for (int i = 2; i < argc; ++i)
+            if (!set(p, argv[i])) files.push_back(argv[i]);
+        return unseen(files, p);
+    }
+    std::vector<test::WeightCase> cases = test::load_weight_cases();
     if (cases.empty()) return std::printf("../shared/assets is absent\n"), 1;
-    if (argc == 2 && std::string(argv[1]) == "--grid") return grid(cases), 0;
+    if (argc == 2 && std::string(argv[1]) == "--blender") return blender_check(cases);
+    if (argc >= 2 && std::string(argv[1]) == "--grid") {
+        for (test::WeightCase& c : cases_from_files(std::vector<std::string>(argv + 2, argv + argc))) cases.push_back(std::move(c));
+        return grid(cases), 0;
+    }
     WeightParams p;
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) != "--grid" && !set(p, argv[i])) return std::printf("bad argument %s\n", argv[i]), 1;

@@ -6,8 +6,14 @@
 #include "support/test_support.h"
 
 #include <cstdio>
+#include <functional>
+#include <filesystem>
+#include <stdexcept>
 
 namespace rs::test {
+
+// A child within this cosine of its joint's Y axis (26 degrees) is the bone's tail.
+constexpr float kAlignedChild = 0.9f;
 
 const std::vector<WeightReference>& weight_references() {
     static const std::vector<WeightReference> r = {
@@ -31,6 +37,76 @@ std::vector<WeightCase> load_weight_cases() {
         out.push_back(std::move(c));
     }
     return out;
+}
+
+std::vector<Bone> weight_case_bones(const GltfSkin& skin) {
+    const size_t n = skin.names.size();
+    std::vector<Bone> bones(n);
+    std::vector<glm::vec3> y_axis(n);
+    for (size_t j = 0; j < n; ++j) {
+        const glm::mat4 bind = skin.mesh_world * glm::inverse(skin.inverse_bind[j]);
+        bones[j].name = skin.names[j], bones[j].parent = skin.parents[j], bones[j].head = glm::vec3(bind[3]);
+        y_axis[j] = glm::normalize(glm::vec3(bind[1]));
+        bones[j].deform = false;
+    }
+    for (size_t v = 0; v * size_t(skin.weights.slots) < skin.weights.bones.size(); ++v)
+        for (int k = 0; k < skin.weights.slots; ++k)
+            if (skin.weights.weights[v * size_t(skin.weights.slots) + size_t(k)] > 0.0f)
+                bones[size_t(skin.weights.bones[v * size_t(skin.weights.slots) + size_t(k)])].deform = true;
+    // Tails in parent order, since a leaf continues its parent's bone.
+    std::vector<char> done(n, 0);
+    const std::function<void(size_t)> aim = [&](size_t j) {
+        if (done[j]) return;
+        done[j] = 1;
+        const int p = bones[j].parent;
+        if (p >= 0) aim(size_t(p));
+        // The child best aligned with the joint's Y axis when one lies near it (Blender and
+        // Mixamo run a bone along Y), else with the way from its parent.
+        std::vector<size_t> children;
+        for (size_t c = 0; c < n; ++c)
+            if (bones[c].parent == int(j) && glm::length(bones[c].head - bones[j].head) > 1e-6f) children.push_back(c);
+        const auto best_along = [&](const glm::vec3& way, float& best) {
+            size_t pick = n;
+            for (size_t c : children) {
+                const glm::vec3 to = glm::normalize(bones[c].head - bones[j].head);
+                if (glm::dot(to, way) > best) best = glm::dot(to, way), pick = c;
+            }
+            return pick;
+        };
+        float on_y = kAlignedChild;
+        size_t pick = children.size() == 1 ? children[0] : best_along(y_axis[j], on_y);
+        if (pick == n && p >= 0 && glm::length(bones[j].head - bones[size_t(p)].head) > 1e-6f) {
+            float any = -2.0f;
+            pick = best_along(glm::normalize(bones[j].head - bones[size_t(p)].head), any);
+        }
+        if (pick < n) {
+            bones[j].tail = bones[pick].head;
+            return;
+        }
+        // A leaf, or no child ahead: its parent's bone again, or a short stub along Y for a root.
+        bones[j].tail = bones[j].head + (p >= 0 ? bones[size_t(p)].tail - bones[size_t(p)].head : 0.05f * y_axis[j]);
+    };
+    for (size_t j = 0; j < n; ++j) aim(j);
+    return bones;
+}
+
+WeightCase weight_case_from_gltf(const std::string& path) {
+    WeightCase c;
+    c.name = std::filesystem::path(path).stem().string();
+    c.mesh = load_mesh(path);
+    const GltfSkin skin = read_gltf_skin(path);
+    c.bones = weight_case_bones(skin);
+    if (skin.weights.bones.size() != c.mesh.vertex_count() * size_t(skin.weights.slots))
+        throw std::runtime_error(path + ": the skin's weights do not match the mesh's vertices");
+    c.artist = weights_by_name(c.bones, skin.weights);
+    // Blender's bone heat has absolute tolerances: on a Mixamo file 2 cm tall (a 0.01 scale on
+    // its armature) it weights almost nothing. Both sides are scaled to a diagonal of 2
+    // (RigStudio's weights do not depend on the scale).
+    const Bounds b = compute_bounds(c.mesh);
+    const float scale = 2.0f / glm::length(b.size());
+    for (glm::vec3& p : c.mesh.positions) p = (p - b.min) * scale;
+    for (Bone& bone : c.bones) bone.head = (bone.head - b.min) * scale, bone.tail = (bone.tail - b.min) * scale;
+    return c;
 }
 
 double weight_score(const WeightCase& c, const WeightParams& params, WeightReport* report) {

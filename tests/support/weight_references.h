@@ -2,6 +2,7 @@
 // same bones (mean L1 to the artist's weights, exact, from ../shared/assets/README.md), and the
 // score of RigStudio's weights on them for a set of WeightParams.
 #pragma once
+#include "core/io/gltf_load.h"
 #include "core/skin/skin_weights.h"
 
 #include <string>
@@ -24,6 +25,18 @@ struct WeightCase {
     std::vector<std::vector<std::pair<std::string, float>>> artist;
 };
 std::vector<WeightCase> load_weight_cases();  // empty when ../shared is absent
+
+// Any skinned glTF file as a case, for characters nobody here tuned on: its mesh, its skin's
+// joints as bones and the file's own weights as the artist's (blender_l1 left 0).
+// weight_case_bones says how the bones are made.
+WeightCase weight_case_from_gltf(const std::string& path);
+
+// Bones from a glTF skin in its bind pose: each head where the skin puts the joint (mesh_world
+// times its inverse bind matrix). A bone with one child ends at that child's head; with several,
+// at the one nearest its joint's Y axis (the axis Blender and Mixamo run a bone along) if one is
+// within 26 degrees of it (cosine 0.9), else at the one most nearly straight on from its parent; a leaf
+// repeats its parent's bone. A joint that no vertex weights does not deform.
+std::vector<Bone> weight_case_bones(const GltfSkin& skin);
 
 // Mean L1 to the artist of compute_skin_weights with `params` (4 influences).
 double weight_score(const WeightCase& c, const WeightParams& params, WeightReport* report = nullptr);
