@@ -15,7 +15,7 @@ struct WeightParams {
     double heat = 4.0;
     // Blender's normal bias, softened (core/skin/bone_distance.h): 0 ranks bones by distance
     // alone, 1 is Blender's.
-    float normal_bias = 0.5f;
+    float normal_bias = 0.55f;
     // Weights below this fraction of a vertex's total are dropped before renormalising.
     float prune = 0.02f;
     // A re-aimed leaf ends where it comes nearer another deform bone's head than its own (an
@@ -31,7 +31,7 @@ struct WeightParams {
     // (Blender's glTF importer aims a head with two ears at one ear, a pelvis at one thigh),
     // leaving the other side to the children. Branches (core/skin/bone_distance.h:
     // source_segments) add segments from a bone's head to its other children's heads.
-    Branches branches = Branches::AimedTwin;
+    Branches branches = Branches::Nearest;
     // On a mirror-symmetric mesh with mirror-symmetric bones (plane x = 0), the weights are
     // averaged with their mirror image, so they are symmetric by construction.
     bool symmetrize = true;

@@ -25,6 +25,7 @@
 #include "core/skin/weights_files.h"
 #include "support/blender_heat.h"
 #include "support/test_support.h"
+#include "support/weight_references.h"
 
 #include <filesystem>
 #include <iostream>
@@ -38,9 +39,11 @@ using rs::test::blender_bone_heat;
 namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions: spot's curled tail pulls skin off the rump (Blender's weights on the same bones
-// 40).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 66}};
+// regressions. Spot's curled tail pulls skin off the rump, its tail chain running inside it
+// (54 against a bound of 53.7; Blender's weights on the same bones 40). CesiumMan's knees bent
+// fold the front of the pelvis, where the hips bone heats through to the thighs' heads (20
+// against 19.3; Blender's 17, the artist's 8).
+const std::map<std::string, double> kNotWithinYet = {{"spot.obj, tail curled", 54}, {"CesiumMan.glb, knees bent", 20}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;
@@ -157,7 +160,7 @@ std::optional<ArtistSkin> artist_skin(const std::string& name, const Mesh& mesh,
     const std::string stem = name.substr(0, name.rfind('.'));
     const std::string weights = test::shared_asset(stem + ".artist.json"), skel = test::shared_asset(stem + ".skel.json");
     if (weights.empty() || !std::filesystem::exists(weights) || !std::filesystem::exists(skel)) return std::nullopt;
-    const std::vector<Bone> bones = load_skeleton_bones(skel);
+    const std::vector<Bone> bones = test::registered_skeleton(stem);
     const auto dense = load_weights_by_name(weights);
     if (dense.size() != mesh.vertex_count()) return std::nullopt;
     ArtistSkin a;

@@ -4,9 +4,8 @@
 // non-manifold fin, unwelded duplicates, degenerate triangles, loose vertices, huge and tiny
 // scales), the bundled samples with the bones of their own rig (invariants and left-right
 // symmetry), and the 14 shared characters with the artist's weights: mean L1 (4 influences) is
-// asserted below Blender 3.4's exact figure on the same bones (NAME.skel.json) on the 12 where
-// RigStudio beats it today, and no worse than today's figure + 0.01 on the other 2 (ShibaInu,
-// Stegosaurus: issue #12). The figures are printed. Timings are in
+// asserted below Blender 3.4's exact figure on the same bones (NAME.skel.json, registered onto
+// its mesh: test::registered_skeleton) on each of them. The figures are printed. Timings are in
 // tests/bench/weights_bench.cpp; the leave-one-out choice of the constants, the symmetry and
 // the bone treatments in test_weights_loo.cpp and test_weight_treatments.cpp.
 #include "core/geom/bvh.h"

@@ -4,7 +4,7 @@
 // scored under the setting chosen on the other 13. The defaults must be the setting chosen on
 // all 14, below Blender's figure on each of them, and the held-out figures are asserted (the
 // issue's targets are below Blender's on at least 12 and never 0.05 above; today 13, and
-// 0.033 above on ShibaInu).
+// 0.012 above on the Stegosaurus).
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
@@ -41,5 +41,5 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
     EXPECT_GE(below, 13);
-    EXPECT_LT(held / 14.0, 0.39);  // 0.386 today (0.384 all-in); before the treatments and the choice, 0.451 all-in
+    EXPECT_LT(held / 14.0, 0.38);  // 0.378 today (0.365 all-in); before the treatments and the choice, 0.451 all-in
 }

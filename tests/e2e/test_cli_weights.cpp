@@ -64,7 +64,8 @@ TEST(CliWeights, TheReportNamesTheTreatedBones) {
     for (const json& t : rep["bones_treated"]) treated[t["bone"].get<std::string>()] += t["treatment"].get<std::string>() + "; ";
     EXPECT_NE(treated["root"].find("no heat"), std::string::npos) << treated["root"];
     EXPECT_NE(treated["BackFoot.L"].find("re-aimed"), std::string::npos) << treated["BackFoot.L"];
-    EXPECT_EQ(treated.count("Body"), 0u);
+    // The body above it heats: only through a branch to its hips' head, besides its own bone.
+    EXPECT_EQ(treated["Body"], "heats also through a branch to Hips's head; ") << treated["Body"];
     // The root heats nothing: no vertex has weight on it.
     const json w = parse_json(test::read_file(dir + "/w.json"), "w.json");
     for (const json& v : w["weights"])

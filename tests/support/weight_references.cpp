@@ -32,11 +32,36 @@ std::vector<WeightCase> load_weight_cases() {
         WeightCase c;
         c.name = r.name, c.blender_l1 = r.blender_l1;
         c.mesh = load_mesh(shared_asset(c.name + ".glb"));
-        c.bones = load_skeleton_bones(shared_asset(c.name + ".skel.json"));
+        c.bones = registered_skeleton(c.name);
         c.artist = load_weights_by_name(shared_asset(c.name + ".artist.json"));
         out.push_back(std::move(c));
     }
     return out;
+}
+
+std::vector<Bone> registered_skeleton(const std::string& name, glm::vec3* moved) {
+    std::vector<Bone> bones = load_skeleton_bones(shared_asset(name + ".skel.json"));
+    if (moved) *moved = glm::vec3(0.0f);
+    const std::vector<Bone> skin = weight_case_bones(read_gltf_skin(shared_asset(name + ".glb")));
+    glm::vec3 lo(1e30f), hi(-1e30f), first(0.0f);
+    float spread = 0.0f;
+    size_t matched = 0;
+    for (const Bone& b : bones) {
+        lo = glm::min(lo, b.head), hi = glm::max(hi, b.head);
+        for (const Bone& s : skin) {
+            if (s.name != b.name) continue;
+            if (matched++ == 0) first = s.head - b.head;
+            spread = std::max(spread, glm::length(s.head - b.head - first));
+        }
+    }
+    // One offset for every head (within 1e-5 of the skeleton's size), and not nothing.
+    const float size = glm::length(hi - lo), tol = 1e-5f * size;
+    if (matched < bones.size() || spread > tol || glm::length(first) <= tol) return bones;
+    for (Bone& b : bones) b.head += first, b.tail += first;
+    if (moved) *moved = first;
+    std::fprintf(stderr, "%s.skel.json lies (%.4f, %.4f, %.4f) off its mesh's bind pose: moved onto it\n", name.c_str(),
+                 -first.x, -first.y, -first.z);
+    return bones;
 }
 
 std::vector<Bone> weight_case_bones(const GltfSkin& skin) {

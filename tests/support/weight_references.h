@@ -12,7 +12,7 @@ namespace rs::test {
 
 struct WeightReference {
     const char* name;   // NAME.glb, NAME.skel.json, NAME.artist.json in ../shared/assets
-    double blender_l1;  // Blender's bone heat on NAME.skel.json
+    double blender_l1;  // Blender's bone heat on NAME.skel.json (registered_skeleton)
 };
 const std::vector<WeightReference>& weight_references();
 
@@ -25,6 +25,12 @@ struct WeightCase {
     std::vector<std::vector<std::pair<std::string, float>>> artist;
 };
 std::vector<WeightCase> load_weight_cases();  // empty when ../shared is absent
+
+// NAME.skel.json from ../shared/assets, on its mesh: when all its heads lie one same offset away
+// from where NAME.glb's own skin puts them in its bind pose (the mesh node's transform left out
+// when the file was made: ShibaInu's lies 0.062 behind), the bones are moved onto the skin's.
+// `moved` gets the offset applied (zero when none was needed).
+std::vector<Bone> registered_skeleton(const std::string& name, glm::vec3* moved = nullptr);
 
 // Any skinned glTF file as a case, for characters nobody here tuned on: its mesh, its skin's
 // joints as bones and the file's own weights as the artist's (blender_l1 left 0).
