@@ -128,6 +128,7 @@ WeightCase weight_case_from_gltf(const std::string& path) {
     // its armature) it weights almost nothing. Both sides are scaled to a diagonal of 2
     // (RigStudio's weights do not depend on the scale).
     const Bounds b = compute_bounds(c.mesh);
+    if (!(glm::length(b.size()) > 0.0f)) throw std::runtime_error(path + ": the mesh has no extent");
     const float scale = 2.0f / glm::length(b.size());
     for (glm::vec3& p : c.mesh.positions) p = (p - b.min) * scale;
     for (Bone& bone : c.bones) bone.head = (bone.head - b.min) * scale, bone.tail = (bone.tail - b.min) * scale;

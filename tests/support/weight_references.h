@@ -39,9 +39,10 @@ WeightCase weight_case_from_gltf(const std::string& path);
 
 // Bones from a glTF skin in its bind pose: each head where the skin puts the joint (mesh_world
 // times its inverse bind matrix). A bone with one child ends at that child's head; with several,
-// at the one nearest its joint's Y axis (the axis Blender and Mixamo run a bone along) if one is
-// within 26 degrees of it (cosine 0.9), else at the one most nearly straight on from its parent; a leaf
-// repeats its parent's bone. A joint that no vertex weights does not deform.
+// at the one nearest its joint's Y axis (the axis Blender and Mixamo run a bone along) if one
+// is within 26 degrees of it (cosine 0.9), else at the one most nearly straight on from its
+// parent; a leaf repeats its parent's bone. A joint that no vertex weights does not deform (the
+// file's first skin is read: joints only other skins weight do not deform here).
 std::vector<Bone> weight_case_bones(const GltfSkin& skin);
 
 // Mean L1 to the artist of compute_skin_weights with `params` (4 influences).
