@@ -119,8 +119,24 @@ void grid(const std::vector<test::WeightCase>& cases) {
                 held / double(cases.size()), below_held);
 }
 
+// Blender 3.4's bone heat on each case's bones (one Blender run), scored as ours is: mean L1 to
+// the case's reference weights. Empty, with the problem printed, when Blender did not run.
+std::vector<double> blender_figures(const std::vector<test::WeightCase>& cases) {
+    std::vector<test::BlenderInput> inputs;
+    for (const auto& c : cases) inputs.push_back({&c.mesh, c.bones});
+    const test::BlenderWeights blender = test::blender_bone_heat(inputs);
+    if (!blender.problem.empty()) {
+        std::printf("Blender: %s\n", blender.problem.c_str());
+        return {};
+    }
+    std::vector<double> out;
+    for (size_t i = 0; i < cases.size(); ++i)
+        out.push_back(mean_l1_distance(weights_by_name(cases[i].bones, blender.weights[i]), cases[i].artist));
+    return out;
+}
+
 // Skinned files from elsewhere as cases: each file's own weights are the reference, and
-// Blender 3.4's bone heat on the same bones (one Blender run) the figure to beat.
+// Blender's bone heat on the same bones the figure to beat.
 std::vector<test::WeightCase> cases_from_files(const std::vector<std::string>& paths) {
     std::vector<test::WeightCase> cases;
     for (const std::string& path : paths) {
@@ -130,28 +146,19 @@ std::vector<test::WeightCase> cases_from_files(const std::vector<std::string>& p
             std::printf("%s: skipped: %s\n", path.c_str(), e.what());
         }
     }
-    std::vector<test::BlenderInput> inputs;
-    for (const auto& c : cases) inputs.push_back({&c.mesh, c.bones});
-    const test::BlenderWeights blender = test::blender_bone_heat(inputs);
-    if (!blender.problem.empty()) {
-        std::printf("Blender: %s\n", blender.problem.c_str());
-        return {};
-    }
-    for (size_t i = 0; i < cases.size(); ++i)
-        cases[i].blender_l1 = mean_l1_distance(weights_by_name(cases[i].bones, blender.weights[i]), cases[i].artist);
+    const std::vector<double> blender = blender_figures(cases);
+    if (blender.size() != cases.size()) return {};
+    for (size_t i = 0; i < cases.size(); ++i) cases[i].blender_l1 = blender[i];
     return cases;
 }
 
 // Blender's figures on the 14 recomputed here, as cases_from_files computes them for other
 // files, beside the figures of ../shared/assets/README.md: the same procedure must give the same.
 int blender_check(const std::vector<test::WeightCase>& cases) {
-    std::vector<test::BlenderInput> inputs;
-    for (const auto& c : cases) inputs.push_back({&c.mesh, c.bones});
-    const test::BlenderWeights blender = test::blender_bone_heat(inputs);
-    if (!blender.problem.empty()) return std::printf("Blender: %s\n", blender.problem.c_str()), 1;
+    const std::vector<double> blender = blender_figures(cases);
+    if (blender.size() != cases.size()) return 1;
     for (size_t i = 0; i < cases.size(); ++i)
-        std::printf("%-40s Blender here %.3f, in the README %.3f\n", cases[i].name.c_str(),
-                    mean_l1_distance(weights_by_name(cases[i].bones, blender.weights[i]), cases[i].artist), cases[i].blender_l1);
+        std::printf("%-40s Blender here %.3f, in the README %.3f\n", cases[i].name.c_str(), blender[i], cases[i].blender_l1);
     return 0;
 }
 
