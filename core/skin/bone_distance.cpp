@@ -220,14 +220,6 @@ int nearest_other_bone(const std::vector<Bone>& bones, size_t c, float tol) {
     return best;
 }
 
-// Whether bone c's mirror image (x -> -x) is at its parent's tail: the importer aimed the
-// parent at c's twin.
-bool twin_of_aimed_child(const std::vector<Bone>& bones, size_t c, float tol) {
-    const Bone& parent = bones[size_t(bones[c].parent)];
-    const glm::vec3 mirror(-bones[c].head.x, bones[c].head.y, bones[c].head.z);
-    return glm::length(mirror - parent.tail) <= 10.0f * tol;
-}
-
 }  // namespace
 
 SourceSegments source_segments(const std::vector<Bone>& sources, Branches branches, std::vector<BoneTreatment>* treated) {
@@ -244,7 +236,6 @@ SourceSegments source_segments(const std::vector<Bone>& sources, Branches branch
         if (p < 0 || size_t(p) >= sources.size() || !sources[c].deform || !sources[size_t(p)].deform) continue;
         const Bone& parent = sources[size_t(p)];
         if (glm::length(sources[c].head - parent.tail) <= tol || glm::length(sources[c].head - parent.head) <= tol) continue;
-        if (branches == Branches::AimedTwin && !twin_of_aimed_child(sources, c, tol)) continue;
         if (nearest_other_bone(sources, c, tol) != p) continue;  // the child starts in another bone's flesh
         Bone branch = parent;
         branch.tail = sources[c].head;

@@ -48,8 +48,7 @@ std::vector<Bone> source_bones(const std::vector<Bone>& bones, const TriangleBvh
 // (segment i is bone i), then branches (WeightParams::branches): segments from a deform bone's
 // head to a deform child's head that is not at its tail, when that head is nearer this bone
 // than any other bone outside the child's own chain (the child starts in this bone's flesh).
-// AimedTwin adds only the mirror twin of the child the bone was aimed at (a head aimed at one
-// of two ears); Nearest adds every such child. owner[s] is segment s's bone.
+// owner[s] is segment s's bone.
 struct SourceSegments {
     std::vector<Bone> segments;
     std::vector<uint16_t> owner;
@@ -74,7 +73,7 @@ struct SourceOptions {
     // cos between the vertex normal and the direction from the bone to the vertex. A bone the
     // vertex faces (across a gap, or an ear bone seen from the scalp beside it) ranks farther
     // than one behind its surface. b = 1 is Blender's; b is WeightParams::normal_bias.
-    float normal_bias = 0.55f;
+    float normal_bias = 0.8f;
 };
 
 // For each vertex v in `query` (indices into positions, normals and the occluders' vertices):

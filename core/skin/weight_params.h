@@ -7,7 +7,7 @@
 namespace rs {
 
 // Which extra segments a bone heats through (WeightParams::branches).
-enum class Branches { Off, AimedTwin, Nearest };
+enum class Branches { Off, Nearest };
 
 struct WeightParams {
     // Baran's c in H = c / d^2: larger is a sharper blend at the joints (the blend length
@@ -15,7 +15,7 @@ struct WeightParams {
     double heat = 4.0;
     // Blender's normal bias, softened (core/skin/bone_distance.h): 0 ranks bones by distance
     // alone, 1 is Blender's.
-    float normal_bias = 0.55f;
+    float normal_bias = 0.8f;
     // Weights below this fraction of a vertex's total are dropped before renormalising.
     float prune = 0.02f;
     // A re-aimed leaf ends where it comes nearer another deform bone's head than its own (an
@@ -30,7 +30,9 @@ struct WeightParams {
     // segment to its tail. Importers aim a bone with several children at one of them
     // (Blender's glTF importer aims a head with two ears at one ear, a pelvis at one thigh),
     // leaving the other side to the children. Branches (core/skin/bone_distance.h:
-    // source_segments) add segments from a bone's head to its other children's heads.
+    // source_segments) add segments from a bone's head to its other children's heads. (A
+    // narrower rule, only the mirror twin of the aimed child, fitted the 11 Quaternius files
+    // better and the others worse; it is gone: see the README's weights section.)
     Branches branches = Branches::Nearest;
     // On a mirror-symmetric mesh with mirror-symmetric bones (plane x = 0), the weights are
     // averaged with their mirror image, so they are symmetric by construction.

@@ -313,11 +313,11 @@ TEST(SkinWeights, ALeafBonePointingOutOfTheMeshIsReAimedThroughIt) {
         }
 }
 
-TEST(SkinWeights, ABoneAimedAtOneOfTwinChildrenAlsoReachesTheOther) {
+TEST(SkinWeights, ABoneAimedAtOneOfItsChildrenAlsoReachesTheOthers) {
     // A head aimed at its right ear (as Blender's importer aims a bone with several children at
-    // one of them): the aimed-twin branch adds the segment to the left ear's head, owned by the
-    // head; the neck's child at its tail gets nothing. Nearest adds the same here, and also the
-    // jaw, which starts in the head's flesh; never the tail hung far off, nearer the neck.
+    // one of them): branches add the segments to the left ear's head and to the jaw's, which
+    // start in the head's flesh, owned by the head; never to the tail hung far off, nearer the
+    // neck, and the neck's child at its tail gets nothing.
     std::vector<Bone> bones = {bone("neck", {0, 0, 0}, {0, 1, 0}), bone("head", {0, 1, 0}, {-0.5f, 2, 0}),
                                bone("ear.R", {-0.5f, 2, 0}, {-0.6f, 2.5f, 0}), bone("ear.L", {0.5f, 2, 0}, {0.6f, 2.5f, 0}),
                                bone("jaw", {0, 1.3f, 0.3f}, {0, 1.2f, 0.6f}), bone("tail", {0, 0.2f, -1}, {0, 0, -1.5f})};
@@ -325,21 +325,21 @@ TEST(SkinWeights, ABoneAimedAtOneOfTwinChildrenAlsoReachesTheOther) {
     const SourceSegments off = source_segments(bones, Branches::Off);
     EXPECT_EQ(off.segments.size(), bones.size());
     std::vector<BoneTreatment> treated;
-    const SourceSegments twin = source_segments(bones, Branches::AimedTwin, &treated);
-    ASSERT_EQ(twin.segments.size(), bones.size() + 1);
-    ASSERT_EQ(treated.size(), 1u);  // the report names the bone and its branch
+    const SourceSegments branched = source_segments(bones, Branches::Nearest, &treated);
+    ASSERT_EQ(branched.segments.size(), bones.size() + 2);  // ear.L and the jaw
+    ASSERT_EQ(treated.size(), 2u);  // the report names the bone and its branches
     EXPECT_EQ(treated[0].bone, "head");
     EXPECT_EQ(treated[0].treatment, "heats also through a branch to ear.L's head");
-    EXPECT_EQ(twin.owner.back(), 1);
-    EXPECT_EQ(twin.segments.back().head, bones[1].head);
-    EXPECT_EQ(twin.segments.back().tail, bones[3].head);
-    const SourceSegments nearest = source_segments(bones, Branches::Nearest);
-    ASSERT_EQ(nearest.segments.size(), bones.size() + 2);  // ear.L and the jaw; the tail starts nearer the neck
-    EXPECT_EQ(nearest.segments[bones.size() + 1].tail, bones[4].head);
+    EXPECT_EQ(treated[1].treatment, "heats also through a branch to jaw's head");
+    EXPECT_EQ(branched.owner[bones.size()], 1);
+    EXPECT_EQ(branched.owner[bones.size() + 1], 1);
+    EXPECT_EQ(branched.segments[bones.size()].head, bones[1].head);
+    EXPECT_EQ(branched.segments[bones.size()].tail, bones[3].head);
+    EXPECT_EQ(branched.segments[bones.size() + 1].tail, bones[4].head);
     // A vertex tied between two segments of one bone is that bone's alone.
     std::vector<VertexSources> v(1);
     v[0].count = 3, v[0].bones = {6, 1, 3, 0};
-    segments_to_bones(v, twin.owner);
+    segments_to_bones(v, branched.owner);
     EXPECT_EQ(v[0].count, 2);
     EXPECT_EQ(v[0].bones[0], 1);
     EXPECT_EQ(v[0].bones[1], 3);

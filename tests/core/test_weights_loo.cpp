@@ -41,5 +41,5 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
     EXPECT_GE(below, 13);
-    EXPECT_LT(held / 14.0, 0.38);  // 0.378 today (0.365 all-in); before the treatments and the choice, 0.451 all-in
+    EXPECT_LT(held / 14.0, 0.37);  // 0.368 today (0.360 all-in); before the treatments and the choice, 0.451 all-in
 }

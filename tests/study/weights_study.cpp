@@ -2,7 +2,7 @@
 // characters (mean L1 to the artist's weights, Blender's figure beside) and chooses them by
 // leave-one-out over a grid. Not a test: run it when changing the weights.
 //   weights_study                     the defaults, per character, with the treated bones
-//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1|2)
+//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1)
 //   weights_study --grid [A.glb ...]  the grid, the all-in choice and the leave-one-out figures (with
 //                                     skinned files from elsewhere among the characters)
 //   SCORES=grid.csv weights_study --grid   also writes every setting's score per character
@@ -38,7 +38,7 @@ bool set(WeightParams& p, const std::string& kv) {
     else if (k == "entry") p.outside_entry = float(v);
     else if (k == "drop") p.drop_outside_parents = v != 0.0;
     else if (k == "sym") p.symmetrize = v != 0.0;
-    else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 2));
+    else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 1));
     else return false;
     return true;
 }

@@ -144,11 +144,11 @@ double weight_score(const WeightCase& c, const WeightParams& params, WeightRepor
 std::vector<WeightParams> weight_grid() {
     std::vector<WeightParams> out;
     for (double heat : {3.0, 4.0, 5.0})
-        for (float bias : {0.4f, 0.45f, 0.5f, 0.55f, 0.6f, 0.65f, 0.7f})
+        for (float bias : {0.4f, 0.45f, 0.5f, 0.55f, 0.6f, 0.65f, 0.7f, 0.75f, 0.8f, 0.85f, 0.9f, 1.0f})
             for (float prune : {0.01f, 0.02f})
                 for (bool stop : {false, true})
                     for (bool drop : {false, true})
-                        for (Branches branch : {Branches::Off, Branches::AimedTwin, Branches::Nearest}) {
+                        for (Branches branch : {Branches::Off, Branches::Nearest}) {
                             WeightParams p;
                             p.heat = heat, p.normal_bias = bias, p.prune = prune, p.leaf_stops_at_heads = stop, p.drop_outside_parents = drop;
                             p.branches = branch;
@@ -161,7 +161,7 @@ std::string describe(const WeightParams& p) {
     char s[200];
     std::snprintf(s, sizeof s, "heat %.1f, bias %.2f, prune %.2f, leaves stop at heads %s, outside roots dropped %s, branches %s",
                   p.heat, p.normal_bias, p.prune, p.leaf_stops_at_heads ? "on" : "off", p.drop_outside_parents ? "on" : "off",
-                  p.branches == Branches::Off ? "off" : p.branches == Branches::AimedTwin ? "aimed twin" : "nearest");
+                  p.branches == Branches::Off ? "off" : "to every child");
     return s;
 }
 
