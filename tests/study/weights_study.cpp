@@ -9,6 +9,8 @@
 //   weights_study --blender           Blender's figures on the 14 recomputed, beside the README's
 //   weights_study --unseen [k=v ...] A.glb ...  skinned files nobody tuned on: ours and Blender's bone heat
 //                                     (run here) against the file's own weights, on its skeleton
+//   DETAIL=NAME [ROWS=n] weights_study ...  also each bone's summed weight, artist's and ours, for
+//                                     the characters whose name contains NAME (12 rows, or n)
 #include "support/blender_heat.h"
 #include "support/weight_references.h"
 
@@ -60,7 +62,7 @@ void print_masses(const test::WeightCase& c, const WeightParams& p) {
     std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
         return std::abs(a.second.first - a.second.second) > std::abs(b.second.first - b.second.second);
     });
-    for (size_t i = 0; i < std::min<size_t>(rows.size(), 12); ++i)
+    for (size_t i = 0; i < std::min<size_t>(rows.size(), std::getenv("ROWS") ? size_t(std::atoi(std::getenv("ROWS"))) : 12); ++i)
         std::printf("    %-24s artist %7.1f  ours %7.1f\n", rows[i].first.c_str(), rows[i].second.first, rows[i].second.second);
 }
 
