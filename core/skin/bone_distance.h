@@ -73,7 +73,7 @@ struct SourceOptions {
     // cos between the vertex normal and the direction from the bone to the vertex. A bone the
     // vertex faces (across a gap, or an ear bone seen from the scalp beside it) ranks farther
     // than one behind its surface. b = 1 is Blender's; b is WeightParams::normal_bias.
-    float normal_bias = 0.8f;
+    float normal_bias = WeightParams{}.normal_bias;
 };
 
 // For each vertex v in `query` (indices into positions, normals and the occluders' vertices):

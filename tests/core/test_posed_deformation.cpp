@@ -40,9 +40,9 @@ namespace {
 
 // Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
 // regressions. Spot's knees bent fold the skin at every bent leg joint, the stifles, elbows,
-// hocks and shoulders most (85 against a bound of 80.7; Blender's weights on the same bones 67). CesiumMan's knees bent fold the front of the
-// pelvis, where the hips bone heats through to the thighs' heads (20 against 19.3; Blender's
-// 17, the artist's 8).
+// hocks and shoulders most (85 against a bound of 80.7; Blender's weights on the same bones
+// 67). CesiumMan's knees bent fold the front of the pelvis, where the hips bone heats through
+// to the thighs' heads (20 against 19.3; Blender's 17, the artist's 8).
 const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 85}, {"CesiumMan.glb, knees bent", 20}};
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.

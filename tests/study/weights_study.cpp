@@ -62,7 +62,8 @@ void print_masses(const test::WeightCase& c, const WeightParams& p) {
     std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
         return std::abs(a.second.first - a.second.second) > std::abs(b.second.first - b.second.second);
     });
-    for (size_t i = 0; i < std::min<size_t>(rows.size(), std::getenv("ROWS") ? size_t(std::atoi(std::getenv("ROWS"))) : 12); ++i)
+    const size_t shown = std::min<size_t>(rows.size(), std::getenv("ROWS") ? size_t(std::atoi(std::getenv("ROWS"))) : 12);
+    for (size_t i = 0; i < shown; ++i)
         std::printf("    %-24s artist %7.1f  ours %7.1f\n", rows[i].first.c_str(), rows[i].second.first, rows[i].second.second);
 }
 
