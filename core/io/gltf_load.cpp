@@ -146,8 +146,9 @@ struct GltfReader {
     const tinygltf::Model& model;
     const std::string& path;
     Mesh mesh;
-    int skin = -1;                  // with `weights`: the skin whose weights are read too
     SkinWeights* weights = nullptr;  // read_gltf_skin's output, one entry per vertex read
+    std::vector<char> reads_skin{};   // with `weights`: per skin, whether its weights are read
+    std::vector<int> rigid_joint{};   // with `weights`: per node, the joint an unskinned mesh there follows, or -1
 
     // Primitives of one node that share their vertex accessors (as RigStudio's exports and many
     // tools write them) share their vertices: (node, POSITION, NORMAL, TEXCOORD_0, JOINTS_0) -> base.
@@ -177,7 +178,7 @@ struct GltfReader {
                 mesh.positions.push_back(glm::vec3(world * glm::vec4(pos.get(i, 0), pos.get(i, 1), pos.get(i, 2), 1.0f)));
             read_normals(prim, normal_matrix, base, pos.count());
             read_uvs(prim, base, pos.count());
-            if (weights) read_weights(prim, node_skin == skin, pos.count());
+            if (weights) read_weights(prim, node_skin, node_index, pos.count());
         }
         Primitive out{uint32_t(mesh.indices.size()), 0, prim.material};
         const bool flip = glm::determinant(glm::mat3(world)) < 0.0f;  // mirrored node: keep CCW outward
@@ -214,11 +215,18 @@ struct GltfReader {
         }
     }
 
-    // JOINTS_n/WEIGHTS_n into the weights' slots 4n..4n+3; zero weights when not skinned by `skin`.
-    void read_weights(const tinygltf::Primitive& prim, bool skinned, size_t count) {
+    // JOINTS_n/WEIGHTS_n into the weights' slots 4n..4n+3 when the node's skin is read; an
+    // unskinned mesh under a joint weighted 1 to it; any other vertex zero weights.
+    void read_weights(const tinygltf::Primitive& prim, int node_skin, int node_index, size_t count) {
         const size_t base = weights->bones.size() / size_t(weights->slots);
         weights->bones.resize((base + count) * weights->slots, 0);
         weights->weights.resize((base + count) * weights->slots, 0.0f);
+        const bool skinned = node_skin >= 0 && size_t(node_skin) < reads_skin.size() && reads_skin[size_t(node_skin)];
+        if (node_skin < 0 && rigid_joint[size_t(node_index)] >= 0)
+            for (size_t i = 0; i < count; ++i) {
+                weights->bones[(base + i) * weights->slots] = uint16_t(rigid_joint[size_t(node_index)]);
+                weights->weights[(base + i) * weights->slots] = 1.0f;
+            }
         for (int set = 0; skinned && set * 4 < weights->slots; ++set) {
             const auto j = prim.attributes.find("JOINTS_" + std::to_string(set));
             const auto w = prim.attributes.find("WEIGHTS_" + std::to_string(set));
@@ -453,6 +461,16 @@ GltfSkin read_gltf_skin(const std::string& path) {
         for (int k : chain) state[k] = 2;
     }
     out.skeleton = skin.skeleton >= 0 && skin.skeleton < node_count ? joint_of_node[skin.skeleton] : -1;
+    // The skins over the same joints (one character cut into pieces, each with its own skin)
+    // are read as one; a mesh hung unskinned under a joint (a robot's rigid parts) follows it.
+    std::vector<char> reads_skin(model.skins.size(), 0);
+    for (size_t s = 0; s < model.skins.size(); ++s) reads_skin[s] = model.skins[s].joints == skin.joints;
+    std::vector<int> rigid_joint(node_count, -1);
+    for (int n = 0; n < node_count; ++n) {
+        if (model.nodes[n].mesh < 0 || model.nodes[n].skin >= 0) continue;
+        int depth = 0;  // bounded: deeper trees and cycles of parents are refused by read_scene below
+        for (int k = n; k >= 0 && depth++ <= kMaxNodeDepth && rigid_joint[n] < 0; k = parent_of_node[k]) rigid_joint[n] = joint_of_node[k];
+    }
     for (int n = 0; n < node_count; ++n) {
         if (model.nodes[n].skin != 0 || model.nodes[n].mesh < 0) continue;
         // Bounded by node_count: a cycle of parents is refused by read_scene below.
@@ -463,12 +481,14 @@ GltfSkin read_gltf_skin(const std::string& path) {
 
     out.weights.slots = 4;  // 8 when the skin's meshes carry a second set
     for (const tinygltf::Node& n : model.nodes)
-        if (n.skin == 0 && n.mesh >= 0 && n.mesh < int(model.meshes.size()))
+        if (n.skin >= 0 && size_t(n.skin) < reads_skin.size() && reads_skin[size_t(n.skin)] && n.mesh >= 0 &&
+            n.mesh < int(model.meshes.size()))
             for (const tinygltf::Primitive& prim : model.meshes[n.mesh].primitives)
                 if (prim.attributes.count("JOINTS_1")) out.weights.slots = 8;
     GltfReader reader{model, path, {}};
-    reader.skin = 0;
     reader.weights = &out.weights;
+    reader.reads_skin = std::move(reads_skin);
+    reader.rigid_joint = std::move(rigid_joint);
     read_scene(reader);
     for (size_t slot = 0; slot < out.weights.bones.size(); ++slot)
         if (out.weights.weights[slot] != 0.0f && out.weights.bones[slot] >= out.names.size())

@@ -42,12 +42,14 @@ struct GltfSkin {
     int skeleton = -1;                    // the skin's skeleton root as a joint index, -1 when unset or not a joint
     glm::mat4 mesh_world{1.0f};           // the world matrix of the first mesh node it skins: read_gltf's
                                           // frame, where a joint's bind pose is mesh_world * inverse(inverse_bind)
-    SkinWeights weights;                  // per read_gltf vertex, bones = joint indices; 4 or 8 slots
-                                          // (vertices of other meshes: joint 0, weight 0)
+    SkinWeights weights;                  // per read_gltf vertex, bones = joint indices; 4 or 8 slots:
+                                          // meshes of every skin over the same joints, an unskinned
+                                          // mesh under a joint weighted 1 to it (it moves with the
+                                          // joint), other vertices joint 0, weight 0
     std::vector<GltfClip> clips;          // every animation
 };
 
-// The first skin of the file. Throws InputError(path, problem) when unreadable or without a skin.
+// The first skin of the file (with the weights of the skins over the same joints). Throws InputError(path, problem) when unreadable or without a skin.
 GltfSkin read_gltf_skin(const std::string& path);
 
 // World matrices per joint from the node transforms (`pose`, e.g. a clip's) and the parents.

@@ -4,6 +4,7 @@
 // (weight_case_bones, for characters from elsewhere) follow the shared skeletons' convention.
 #include "core/io/gltf_load.h"
 #include "core/base/json_util.h"
+#include "core/skin/weights_files.h"
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
@@ -90,9 +91,7 @@ TEST(WeightCases, BonesReadFromASkinFollowTheSharedSkeletonsConvention) {
             ASSERT_EQ(mine.count(b.name), 1u) << b.name;
             const Bone& o = *mine.at(b.name);
             EXPECT_EQ(parent_name(ours, o), parent_name(shared, b)) << b.name;
-            // read_gltf_skin reads a file's first skin: a joint only other skins weight (ModularMen's
-            // pieces have their own) does not deform here.
-            EXPECT_TRUE(!o.deform || b.deform) << b.name;
+            EXPECT_EQ(o.deform, b.deform) << b.name;
             if (!b.deform) continue;
             ++here_deforming;
             here += glm::length(o.tail - b.tail) <= tol;
@@ -104,4 +103,23 @@ TEST(WeightCases, BonesReadFromASkinFollowTheSharedSkeletonsConvention) {
         same += here, deforming += here_deforming;
     }
     EXPECT_GE(double(same), 0.9 * double(deforming));  // 430 of 455 today
+}
+
+// NAME.glb's skin as read_gltf_skin reads it is NAME.artist.json's weights, vertex for vertex:
+// ModularMen and the platformer Character are pieces with a skin each (four skins over the same
+// joints), all of which are read (with only the first, most of their vertices were unweighted).
+TEST(WeightCases, TheSkinReadFromAGlbIsTheArtistsWeights) {
+    RS_REQUIRE_SHARED_ASSET(probe, "CesiumMan.glb");
+    for (const test::WeightReference& r : test::weight_references()) {
+        SCOPED_TRACE(r.name);
+        const test::WeightCase from_glb = test::weight_case_from_gltf(test::shared_asset(std::string(r.name) + ".glb"));
+        const auto artist = load_weights_by_name(test::shared_asset(std::string(r.name) + ".artist.json"));
+        ASSERT_EQ(from_glb.artist.size(), artist.size());
+        size_t unweighted = 0;
+        for (const auto& v : from_glb.artist) unweighted += v.empty();
+        EXPECT_EQ(unweighted, 0u);
+        const double l1 = mean_l1_distance(from_glb.artist, artist);
+        std::cout << r.name << ": L1 " << l1 << " between the .glb's skin and the artist's file\n";
+        EXPECT_LT(l1, 1e-4);
+    }
 }

@@ -41,8 +41,8 @@ WeightCase weight_case_from_gltf(const std::string& path);
 // times its inverse bind matrix). A bone with one child ends at that child's head; with several,
 // at the one nearest its joint's Y axis (the axis Blender and Mixamo run a bone along) if one
 // is within 26 degrees of it (cosine 0.9), else at the one most nearly straight on from its
-// parent; a leaf repeats its parent's bone. A joint that no vertex weights does not deform (the
-// file's first skin is read: joints only other skins weight do not deform here).
+// parent; a leaf repeats its parent's bone. A joint that no vertex weights does not deform
+// (read_gltf_skin reads every skin over the first skin's joints, and rigid parts under joints).
 std::vector<Bone> weight_case_bones(const GltfSkin& skin);
 
 // Mean L1 to the artist of compute_skin_weights with `params` (4 influences).
