@@ -43,7 +43,7 @@ int command_weights(const std::vector<std::string>& argv) {
         if (args.has("--report")) {
             json pieces = json::array();
             for (const PieceReport& p : report.pieces)
-                pieces.push_back({{"vertices", p.vertices}, {"method", p.method}, {"reason", p.reason}});
+                pieces.push_back({{"vertices", p.vertices}, {"method", p.method}, {"reason", p.reason}, {"moves_with", p.moves_with}});
             json timings = json::object();
             for (const auto& [stage, ms] : report.timings_ms) timings[stage] = ms;
             json treated = json::array();

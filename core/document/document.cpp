@@ -461,7 +461,8 @@ void Document::poll_weights() {
     arrive_weights(std::move(*r.weights));
     std::string how;
     for (const PieceReport& p : r.report.pieces)
-        how += (how.empty() ? "" : ", ") + p.method + (p.reason.empty() ? "" : " (" + p.reason + ")");
+        how += (how.empty() ? "" : ", ") + p.method + (p.reason.empty() ? "" : " (" + p.reason + ")") +
+               (p.moves_with.empty() ? "" : " moving wholly with " + p.moves_with);
     report("Skin weights ready: " + std::to_string(weights_->vertex_count()) + " vertices; pieces: " + how);
 }
 

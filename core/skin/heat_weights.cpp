@@ -65,7 +65,8 @@
 // their mirror image (core/skin/mirror_weights.h): the solve is symmetric only up to the
 // order of floating-point sums and ties, this makes the result symmetric by construction.
 // Every vertex then keeps its options.max_influences largest weights, pruned of tiny ones and
-// renormalised (prune_and_normalize, core/skin/prune_weights.cpp).
+// renormalised (prune_and_normalize, core/skin/prune_weights.cpp). Last, a piece that gives
+// most of its weight to one bone is bound wholly to it (core/skin/rigid_pieces.h).
 #include "core/base/parallel_for.h"
 #include "core/geom/point_grid.h"
 #include "core/skin/bone_distance.h"
@@ -73,6 +74,7 @@
 #include "core/skin/local_solver.h"
 #include "core/skin/mirror_weights.h"
 #include "core/skin/prune_weights.h"
+#include "core/skin/rigid_pieces.h"
 #include "core/skin/skin_weights.h"
 
 #include <algorithm>
@@ -464,7 +466,7 @@ std::vector<PieceReport> piece_reports(const Welded& w, const Pieces& pieces) {
     std::vector<PieceReport> out = pieces.report;
     size_t loose = 0;
     for (uint32_t o = 0; o < w.of.size(); ++o) loose += pieces.label[w.of[o]] < 0;
-    if (loose > 0) out.push_back({loose, "proximity", "vertices in no triangle"});
+    if (loose > 0) out.push_back({loose, "proximity", "vertices in no triangle", ""});
     return out;
 }
 
@@ -538,6 +540,10 @@ SkinWeights compute_skin_weights(const Mesh& mesh, const std::vector<Bone>& bone
     SkinWeights out = final_weights(mesh, w, pieces, proximity_piece, dense, sources, so.min_distance, options.max_influences > 4 ? 8 : 4,
                                    options.params.prune, options.threads);
     r.pieces = piece_reports(w, pieces);
+    r.piece_of_vertex.resize(mesh.vertex_count());
+    for (size_t o = 0; o < mesh.vertex_count(); ++o) r.piece_of_vertex[o] = pieces.label[w.of[o]];
+    for (const RigidPiece& rigid : make_pieces_rigid(out, r.piece_of_vertex, pieces.count, options.params.rigid_share))
+        r.pieces[size_t(rigid.piece)].moves_with = sources[size_t(rigid.bone)].name;
     stage("prune");
     r.timings_ms["total"] = ms_since(start);
     report_progress(options, 1.0f);

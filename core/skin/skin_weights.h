@@ -40,6 +40,7 @@ struct PieceReport {
     size_t vertices = 0;      // original vertices in the piece
     std::string method;       // "heat", "proximity", ...
     std::string reason;       // why a fallback was taken ("" for heat)
+    std::string moves_with;   // the bone it was bound to wholly (WeightParams::rigid_share), or ""
 };
 
 // A bone whose segment is not where the flesh is, and what was done about it.
@@ -50,6 +51,7 @@ struct BoneTreatment {
 
 struct WeightReport {
     std::vector<PieceReport> pieces;
+    std::vector<int> piece_of_vertex;          // per vertex, its entry in `pieces` (-1: in no triangle)
     std::vector<BoneTreatment> bones;          // bones treated before the heat (bone_distance.h)
     bool symmetric = false;                    // the weights were made mirror-symmetric
     std::map<std::string, double> timings_ms;  // per stage

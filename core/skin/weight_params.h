@@ -34,6 +34,10 @@ struct WeightParams {
     // narrower rule, only the mirror twin of the aimed child, fitted the 11 Quaternius files
     // better and the others worse; it is gone: see the README's weights section.)
     Branches branches = Branches::Nearest;
+    // A separate piece of the mesh that gives at least this share of its weight to one bone
+    // moves wholly with that bone (core/skin/rigid_pieces.h: eyes, teeth, a robot's plates); 0
+    // blends every piece.
+    float rigid_share = 0.8f;
     // On a mirror-symmetric mesh with mirror-symmetric bones (plane x = 0), the weights are
     // averaged with their mirror image, so they are symmetric by construction.
     bool symmetrize = true;

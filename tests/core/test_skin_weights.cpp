@@ -362,6 +362,36 @@ TEST(SkinWeights, TwoSeparateBoxesEachTakeTheirOwnBone) {
     for (size_t v = 0; v < m.vertex_count(); ++v) EXPECT_FLOAT_EQ(weight_of(w, v, m.positions[v].x < 0 ? 0 : 1), 1.0f) << v;
 }
 
+// A pad beside the thigh just above the knee, a separate piece: the heat gives the shin part of
+// it (0.21 at its lower end, 0.13 of its weight in all), and it is bound wholly to the thigh
+// (WeightParams::rigid_share), while the limb itself, one piece across the knee, stays blended.
+TEST(SkinWeights, ASeparatePieceMostlyOnOneBoneMovesWhollyWithIt) {
+    const Limb limb;
+    const Mesh m = merged(limb.mesh, fine_box({0.03f, 0.12f, 0.03f}, 4, {0.16f, 0.7f, 0.0f}));
+    const auto pad_upper = [&](const SkinWeights& w, float& least) {
+        least = 1.0f;
+        for (size_t v = limb.mesh.vertex_count(); v < m.vertex_count(); ++v) least = std::min(least, weight_of(w, v, 0));
+    };
+    WeightOptions o;
+    o.params.rigid_share = 0.0f;
+    const SkinWeights blended = compute_skin_weights(m, limb.bones, o);
+    float least_blended, least_rigid;
+    pad_upper(blended, least_blended);
+    EXPECT_LT(least_blended, 0.9f);  // the heat alone blends the pad's lower end
+    WeightReport report;
+    const SkinWeights w = weights(m, limb.bones, &report);
+    expect_valid(w, m.vertex_count(), 4, limb.bones);
+    pad_upper(w, least_rigid);
+    EXPECT_FLOAT_EQ(least_rigid, 1.0f);
+    ASSERT_EQ(report.pieces.size(), 2u);
+    EXPECT_EQ(report.pieces[0].moves_with, "");
+    EXPECT_EQ(report.pieces[1].moves_with, "upper");
+    for (size_t v = 0; v < limb.mesh.vertex_count(); ++v)
+        if (std::abs(limb.mesh.positions[v].y - 0.5f) < 1e-4f) {
+            EXPECT_NEAR(weight_of(w, v, 0), 0.5f, 0.1f);
+        }
+}
+
 TEST(SkinWeights, ALimbBlendsAtTheKneeOnly) {
     const Limb limb;
     const SkinWeights w = weights(limb.mesh, limb.bones);

@@ -4,7 +4,7 @@
 // scored under the setting chosen on the other 13. The defaults must be the setting chosen on
 // all 14, below Blender's figure on each of them, and the held-out figures are asserted (the
 // issue's targets are below Blender's on at least 12 and never 0.05 above; today 13, and
-// 0.012 above on the Stegosaurus).
+// 0.030 above on ModularMen).
 #include "support/test_support.h"
 #include "support/weight_references.h"
 
@@ -17,11 +17,7 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     const std::vector<test::WeightCase> cases = test::load_weight_cases();
     ASSERT_EQ(cases.size(), 14u);
     const std::vector<WeightParams> grid = test::weight_grid();
-    std::vector<std::vector<double>> scores;
-    for (const WeightParams& p : grid) {
-        scores.emplace_back();
-        for (const test::WeightCase& c : cases) scores.back().push_back(test::weight_score(c, p));
-    }
+    const std::vector<std::vector<double>> scores = test::grid_scores(grid, cases);
     const test::LeaveOneOut loo = test::leave_one_out(scores, cases);
     const WeightParams chosen = grid[loo.all_in], defaults;
     EXPECT_EQ(chosen.heat, defaults.heat);
@@ -29,6 +25,7 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     EXPECT_EQ(chosen.leaf_stops_at_heads, defaults.leaf_stops_at_heads);
     EXPECT_EQ(chosen.drop_outside_parents, defaults.drop_outside_parents);
     EXPECT_EQ(chosen.branches, defaults.branches);
+    EXPECT_EQ(chosen.rigid_share, defaults.rigid_share);
     double held = 0.0, all = 0.0;
     int below = 0;
     for (size_t c = 0; c < cases.size(); ++c) {
@@ -41,5 +38,5 @@ TEST(WeightsLeaveOneOut, TheDefaultsAreTheChoiceAndHoldOnHeldOutCharacters) {
     }
     std::cout << "mean all-in " << all / 14.0 << ", leave-one-out " << held / 14.0 << ", held out below Blender on " << below << "\n";
     EXPECT_GE(below, 13);
-    EXPECT_LT(held / 14.0, 0.37);  // 0.368 today (0.360 all-in); before the treatments and the choice, 0.451 all-in
+    EXPECT_LT(held / 14.0, 0.37);  // 0.364 today (0.356 all-in); before the treatments and the choice, 0.451 all-in
 }

@@ -49,6 +49,7 @@ TEST(CliWeights, WeightsEveryVertexForASharedSkeleton) {
     const json rep = parse_json(test::read_file(dir + "/r.json"), "r.json");
     ASSERT_GE(rep["pieces"].size(), 1u);
     EXPECT_TRUE(rep["pieces"][0].contains("method"));
+    EXPECT_EQ(rep["pieces"][0]["moves_with"], "");  // one piece, the whole body: blended
     EXPECT_TRUE(rep["timings_ms"].contains("load"));
 }
 

@@ -2,7 +2,7 @@
 // characters (mean L1 to the artist's weights, Blender's figure beside) and chooses them by
 // leave-one-out over a grid. Not a test: run it when changing the weights.
 //   weights_study                     the defaults, per character, with the treated bones
-//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1)
+//   weights_study heat=2 bias=0.4     other values (keys: heat bias prune stop drop entry sym branch=0|1 rigid)
 //   weights_study --grid [A.glb ...]  the grid, the all-in choice and the leave-one-out figures (with
 //                                     skinned files from elsewhere among the characters)
 //   SCORES=grid.csv weights_study --grid   also writes every setting's score per character
@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <map>
 #include <cstdlib>
+#include <numeric>
 #include <string>
 
 using namespace rs;
@@ -41,6 +42,7 @@ bool set(WeightParams& p, const std::string& kv) {
     else if (k == "drop") p.drop_outside_parents = v != 0.0;
     else if (k == "sym") p.symmetrize = v != 0.0;
     else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 1));
+    else if (k == "rigid") p.rigid_share = float(v);
     else return false;
     return true;
 }
@@ -99,13 +101,10 @@ void write_scores(const char* path, const std::vector<WeightParams>& settings, c
 
 void grid(const std::vector<test::WeightCase>& cases) {
     const std::vector<WeightParams> settings = test::weight_grid();
-    std::vector<std::vector<double>> scores;
-    for (const WeightParams& p : settings) {
-        scores.emplace_back();
-        double sum = 0.0;
-        for (const auto& c : cases) sum += scores.back().emplace_back(test::weight_score(c, p));
-        std::printf("%-80s mean %.4f\n", test::describe(p).c_str(), sum / double(cases.size()));
-    }
+    const std::vector<std::vector<double>> scores = test::grid_scores(settings, cases);
+    for (size_t s = 0; s < settings.size(); ++s)
+        std::printf("%-80s mean %.4f\n", test::describe(settings[s]).c_str(),
+                    std::accumulate(scores[s].begin(), scores[s].end(), 0.0) / double(cases.size()));
     if (const char* path = std::getenv("SCORES")) write_scores(path, settings, scores, cases);
     const test::LeaveOneOut loo = test::leave_one_out(scores, cases);
     std::printf("\nchosen on all %zu: %s\n", cases.size(), test::describe(settings[loo.all_in]).c_str());

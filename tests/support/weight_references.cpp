@@ -2,6 +2,7 @@
 
 #include "core/io/mesh_load.h"
 #include "core/skin/heat_weights.h"
+#include "core/skin/rigid_pieces.h"
 #include "core/skin/weights_files.h"
 #include "support/test_support.h"
 
@@ -148,21 +149,47 @@ std::vector<WeightParams> weight_grid() {
             for (float prune : {0.01f, 0.02f})
                 for (bool stop : {false, true})
                     for (bool drop : {false, true})
-                        for (Branches branch : {Branches::Off, Branches::Nearest}) {
-                            WeightParams p;
-                            p.heat = heat, p.normal_bias = bias, p.prune = prune, p.leaf_stops_at_heads = stop, p.drop_outside_parents = drop;
-                            p.branches = branch;
-                            out.push_back(p);
-                        }
+                        for (Branches branch : {Branches::Off, Branches::Nearest})
+                            for (float rigid : {0.0f, 0.9f, 0.8f, 0.7f}) {  // innermost: grid_scores reuses one solve
+                                WeightParams p;
+                                p.heat = heat, p.normal_bias = bias, p.prune = prune, p.leaf_stops_at_heads = stop,
+                                p.drop_outside_parents = drop, p.branches = branch, p.rigid_share = rigid;
+                                out.push_back(p);
+                            }
     return out;
 }
 
 std::string describe(const WeightParams& p) {
     char s[200];
-    std::snprintf(s, sizeof s, "heat %.1f, bias %.2f, prune %.2f, leaves stop at heads %s, outside roots dropped %s, branches %s",
+    std::snprintf(s, sizeof s,
+                  "heat %.1f, bias %.2f, prune %.2f, leaves stop at heads %s, outside roots dropped %s, branches %s, rigid pieces %.2f",
                   p.heat, p.normal_bias, p.prune, p.leaf_stops_at_heads ? "on" : "off", p.drop_outside_parents ? "on" : "off",
-                  p.branches == Branches::Off ? "off" : "to every child");
+                  p.branches == Branches::Off ? "off" : "to every child", p.rigid_share);
     return s;
+}
+
+std::vector<std::vector<double>> grid_scores(const std::vector<WeightParams>& grid, const std::vector<WeightCase>& cases) {
+    std::vector<std::vector<double>> scores(grid.size());
+    for (const WeightCase& c : cases) {
+        std::string solved;  // the setting (without its rigid share) `base` was solved with
+        SkinWeights base;
+        WeightReport report;
+        for (size_t s = 0; s < grid.size(); ++s) {
+            WeightParams p = grid[s];
+            p.rigid_share = 0.0f;
+            if (describe(p) != solved) {
+                WeightOptions o;
+                o.params = p;
+                report = {};
+                base = compute_skin_weights(c.mesh, c.bones, o, &report);
+                solved = describe(p);
+            }
+            SkinWeights w = base;
+            make_pieces_rigid(w, report.piece_of_vertex, int(report.pieces.size()), grid[s].rigid_share);
+            scores[s].push_back(mean_l1_distance(weights_by_name(c.bones, w), c.artist));
+        }
+    }
+    return scores;
 }
 
 LeaveOneOut leave_one_out(const std::vector<std::vector<double>>& scores, const std::vector<WeightCase>& cases) {

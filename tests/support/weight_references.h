@@ -49,9 +49,14 @@ std::vector<Bone> weight_case_bones(const GltfSkin& skin);
 double weight_score(const WeightCase& c, const WeightParams& params, WeightReport* report = nullptr);
 
 // The settings leave-one-out chooses among: every combination of the heat constant, the
-// normal bias, and the two bone treatments on or off (the rest at their defaults).
+// normal bias, the prune threshold, the two bone treatments and the branches on or off, and
+// the rigid share (the rest at their defaults).
 std::vector<WeightParams> weight_grid();
 std::string describe(const WeightParams& p);
+
+// scores[s][c]: the score of grid[s] on cases[c]. Settings that differ only in their rigid
+// share (innermost in weight_grid) share one solve: make_pieces_rigid is the weights' last step.
+std::vector<std::vector<double>> grid_scores(const std::vector<WeightParams>& grid, const std::vector<WeightCase>& cases);
 
 // scores[s][c]: the score of setting s on case c. The setting chosen on all cases (most cases
 // below Blender's figure, then least mean of score / Blender's figure), and per case the score
