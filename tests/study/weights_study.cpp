@@ -178,6 +178,9 @@ int unseen(const std::vector<std::string>& paths, const WeightParams& params) {
         std::printf("%-40s %6zu vertices %4zu bones (%zu deforming): ours %.3f, Blender %.3f%s\n", c.name.c_str(),
                     c.mesh.vertex_count(), c.bones.size(), deforming, ours, c.blender_l1, ours < c.blender_l1 ? "" : "  WORSE");
         for (const BoneTreatment& t : report.bones) std::printf("    %s: %s\n", t.bone.c_str(), t.treatment.c_str());
+        size_t rigid = 0;
+        for (const PieceReport& piece : report.pieces) rigid += !piece.moves_with.empty();
+        std::printf("    %zu of %zu pieces moving wholly with one bone\n", rigid, report.pieces.size());
         if (std::getenv("DETAIL") && c.name.find(std::getenv("DETAIL")) != std::string::npos) print_masses(c, params);
     }
     if (!cases.empty())
