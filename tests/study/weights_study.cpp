@@ -29,23 +29,6 @@ using namespace rs;
 
 namespace {
 
-bool set(WeightParams& p, const std::string& kv) {
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos) return false;
-    const std::string k = kv.substr(0, eq);
-    const double v = std::atof(kv.c_str() + eq + 1);
-    if (k == "heat") p.heat = v;
-    else if (k == "bias") p.normal_bias = float(v);
-    else if (k == "prune") p.prune = float(v);
-    else if (k == "stop") p.leaf_stops_at_heads = v != 0.0;
-    else if (k == "entry") p.outside_entry = float(v);
-    else if (k == "drop") p.drop_outside_parents = v != 0.0;
-    else if (k == "sym") p.symmetrize = v != 0.0;
-    else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 1));
-    else if (k == "rigid") p.rigid_share = float(v);
-    else return false;
-    return true;
-}
 
 // Per bone, the summed weight over the vertices (artist, ours), largest differences first.
 void print_masses(const test::WeightCase& c, const WeightParams& p) {
@@ -196,7 +179,7 @@ int main(int argc, char** argv) {
         WeightParams p;
         std::vector<std::string> files;
         for (int i = 2; i < argc; ++i)
-            if (!set(p, argv[i])) files.push_back(argv[i]);
+            if (!test::set_weight_param(p, argv[i])) files.push_back(argv[i]);
         return unseen(files, p);
     }
     std::vector<test::WeightCase> cases = test::load_weight_cases();
@@ -208,7 +191,7 @@ int main(int argc, char** argv) {
     }
     WeightParams p;
     for (int i = 1; i < argc; ++i)
-        if (std::string(argv[i]) != "--grid" && !set(p, argv[i])) return std::printf("bad argument %s\n", argv[i]), 1;
+        if (std::string(argv[i]) != "--grid" && !test::set_weight_param(p, argv[i])) return std::printf("bad argument %s\n", argv[i]), 1;
     print_one(cases, p);
     return 0;
 }

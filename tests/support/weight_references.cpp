@@ -6,7 +6,9 @@
 #include "core/skin/weights_files.h"
 #include "support/test_support.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <filesystem>
 #include <stdexcept>
@@ -157,6 +159,24 @@ std::vector<WeightParams> weight_grid() {
                                 out.push_back(p);
                             }
     return out;
+}
+
+bool set_weight_param(WeightParams& p, const std::string& kv) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) return false;
+    const std::string k = kv.substr(0, eq);
+    const double v = std::atof(kv.c_str() + eq + 1);
+    if (k == "heat") p.heat = v;
+    else if (k == "bias") p.normal_bias = float(v);
+    else if (k == "prune") p.prune = float(v);
+    else if (k == "stop") p.leaf_stops_at_heads = v != 0.0;
+    else if (k == "entry") p.outside_entry = float(v);
+    else if (k == "drop") p.drop_outside_parents = v != 0.0;
+    else if (k == "sym") p.symmetrize = v != 0.0;
+    else if (k == "branch") p.branches = Branches(std::clamp(int(v), 0, 1));
+    else if (k == "rigid") p.rigid_share = float(v);
+    else return false;
+    return true;
 }
 
 std::string describe(const WeightParams& p) {

@@ -52,6 +52,9 @@ double weight_score(const WeightCase& c, const WeightParams& params, WeightRepor
 // normal bias, the prune threshold, the two bone treatments and the branches on or off, and
 // the rigid share (the rest at their defaults).
 std::vector<WeightParams> weight_grid();
+// Sets one constant from "key=value" (keys: heat bias prune stop drop entry sym branch=0|1
+// rigid); false when kv is no such pair.
+bool set_weight_param(WeightParams& p, const std::string& kv);
 std::string describe(const WeightParams& p);
 
 // scores[s][c]: the score of grid[s] on cases[c]. Settings that differ only in their rigid
