@@ -16,7 +16,9 @@
 //        what "sees" means, is core/skin/bone_distance.h. c = WeightParams::heat = 4: Baran
 //        suggests c ~ 1, which in this normalisation blends over twice the width artists
 //        paint (the blend length scales as d / sqrt(c)); leave-one-out over the 14 reference
-//        characters chooses c = 4 among 3, 4 and 5 (core/skin/weight_params.h).
+//        characters chooses c = 4 among 3, 4 and 5 (core/skin/weight_params.h). On
+//        RigStudio's own skeleton the posed-deformation test chooses c = 2.5
+//        (rig_weight_params).
 //   p_j  p_ij = 1/k when bone j is one of the k (tied) bones heating vertex i, else 0.
 //
 // Since sum_j p_j = 1 wherever H > 0, the weights of a piece sum to 1 everywhere; and since

@@ -120,8 +120,11 @@ void share_twist_weights(const Skeleton& s, const std::vector<glm::vec3>& positi
     }
 }
 
-SkinWeights bind_skin(const Mesh& mesh, const Skeleton& skeleton, const WeightOptions& options, WeightReport* report) {
-    SkinWeights w = compute_skin_weights(mesh, skeleton_bones(skeleton), options, report);
+SkinWeights bind_skin(const Mesh& mesh, const Skeleton& skeleton, const WeightOptions& options, WeightReport* report,
+                      const WeightParams& params) {
+    WeightOptions o = options;
+    o.params = params;
+    SkinWeights w = compute_skin_weights(mesh, skeleton_bones(skeleton), o, report);
     share_twist_weights(skeleton, mesh.positions, w);
     return w;
 }

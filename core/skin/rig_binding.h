@@ -18,10 +18,11 @@ std::vector<Bone> skeleton_bones(const Skeleton& skeleton);
 // each joint's place along it (elbow 0, twist k at k/3, and the last one holds to the wrist).
 void share_twist_weights(const Skeleton& skeleton, const std::vector<glm::vec3>& positions, SkinWeights& weights);
 
-// The weights of a mesh for a skeleton: compute_skin_weights on its bones, then the twist
-// joints' share. Bone index = joint index.
+// The weights of a mesh for a skeleton: compute_skin_weights on its bones with `params` (the
+// rig's constants, rig_weight_params; options.params is not used), then the twist joints'
+// share. Bone index = joint index.
 SkinWeights bind_skin(const Mesh& mesh, const Skeleton& skeleton, const WeightOptions& options = {},
-                      WeightReport* report = nullptr);
+                      WeightReport* report = nullptr, const WeightParams& params = rig_weight_params());
 
 // The inverse bind matrices (inverse rest world) of every joint.
 std::vector<glm::mat4> inverse_bind_matrices(const Skeleton& skeleton);

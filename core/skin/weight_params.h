@@ -43,4 +43,18 @@ struct WeightParams {
     bool symmetrize = true;
 };
 
+// On RigStudio's own skeleton (Build Rig, core/skin/rig_binding.h) there are no artist weights
+// to score against, so its constants are chosen on the posed-deformation test instead
+// (tests/core/test_posed_deformation.cpp: 16 characters, eight poses; the most poses within
+// their bound, then the fewest bad triangles, over heat 2 to 5, bias 0.55 to 1 and branches on
+// or off; leave-one-out in the README's weights section). Its blend is wider and its normal
+// bias Blender's own: RigStudio's bones are aimed as its rig needs, and what counts there is
+// how the skin bends, not how close it comes to an artist's painting on another skeleton.
+inline WeightParams rig_weight_params() {
+    WeightParams p;
+    p.heat = 2.5;
+    p.normal_bias = 1.0f;
+    return p;
+}
+
 }  // namespace rs

@@ -30,9 +30,11 @@ const Mesh& subdivided_mesh() {
     return mesh;
 }
 
-void run(benchmark::State& state, const Mesh& mesh, const std::vector<Bone>& bones, int threads) {
+// `params`: the artist-skeleton constants, or on RigStudio's own bones the rig's, as the app uses.
+void run(benchmark::State& state, const Mesh& mesh, const std::vector<Bone>& bones, int threads, const WeightParams& params = {}) {
     WeightOptions options;
     options.threads = threads;
+    options.params = params;
     for (auto _ : state) {
         SkinWeights w = compute_skin_weights(mesh, bones, options);
         benchmark::DoNotOptimize(w.weights.data());
@@ -56,7 +58,7 @@ void BM_WeightsMakehumanSubdividedBipedRig(benchmark::State& state) {
         Scene scene = open_scene(kShared + "/makehuman_body.obj", OpenOptions{std::string("biped"), std::nullopt, ""});
         return skeleton_bones(build_scene_rig(scene).result.rig.skeleton);
     }();
-    run(state, mesh, bones, 2);
+    run(state, mesh, bones, 2, rig_weight_params());
 }
 
 void BM_WeightsBundledSample(benchmark::State& state, const char* sample) {
@@ -66,7 +68,7 @@ void BM_WeightsBundledSample(benchmark::State& state, const char* sample) {
         Scene scene = open_scene(bundled_sample(sample));
         entry = {scene.mesh, skeleton_bones(build_scene_rig(scene).result.rig.skeleton)};
     }
-    run(state, entry.first, entry.second, 2);
+    run(state, entry.first, entry.second, 2, rig_weight_params());
 }
 
 // The whole `rigstudio weights` command's work on the subdivided body and its 163 bones: load

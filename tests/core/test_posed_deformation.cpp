@@ -12,7 +12,8 @@
 // character without artist weights is held to Blender 3.4's automatic weights (bone heat) on
 // RigStudio's own bones, which the test computes with Blender (tools/blender/bone_heat.py), and
 // Blender's figures are printed for every character. And no limb joint twists about its own
-// bone by 60 degrees or more.
+// bone by 60 degrees or more. tests/study/posed_grid.py runs it over a grid of constants
+// (RS_WEIGHTS) and prints the choice and its leave-one-out.
 #include "core/project/scene.h"
 #include "core/project/scene_rig.h"
 #include "core/rig/evaluate.h"
@@ -31,6 +32,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 
 using namespace rs;
 using rs::test::BlenderWeights;
@@ -38,12 +40,15 @@ using rs::test::blender_bone_heat;
 
 namespace {
 
-// Where the bound does not hold yet (issue #12), today's count of bad triangles, held against
-// regressions. Spot's knees bent fold the skin at every bent leg joint, the stifles, elbows,
-// hocks and shoulders most (85 against a bound of 80.7; Blender's weights on the same bones
-// 67). CesiumMan's knees bent fold the front of the pelvis, where the hips bone heats through
-// to the thighs' heads (20 against 19.3; Blender's 17, the artist's 8).
-const std::map<std::string, double> kNotWithinYet = {{"spot.obj, knees bent", 85}, {"CesiumMan.glb, knees bent", 20}};
+// The rig's weight constants (rig_weight_params), or for a study run of the choice behind
+// them, those RS_WEIGHTS names ("heat=3 bias=0.8 branch=0": the keys of set_weight_param).
+WeightParams posed_params() {
+    WeightParams p = rig_weight_params();
+    std::istringstream in(std::getenv("RS_WEIGHTS") ? std::getenv("RS_WEIGHTS") : "");
+    for (std::string kv; in >> kv;)
+        if (!test::set_weight_param(p, kv)) ADD_FAILURE() << "RS_WEIGHTS: no such constant: " << kv;
+    return p;
+}
 
 // The most a limb joint may turn about its own bone in these poses, in degrees.
 constexpr float kMostTwist = 60.0f;
@@ -238,7 +243,7 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
         SCOPED_TRACE(ch.name);
         const Scene& scene = rigged[i].scene;
         const Rig& rig = rigged[i].rig;
-        const SkinWeights w = bind_skin(scene.mesh, rig.skeleton);
+        const SkinWeights w = bind_skin(scene.mesh, rig.skeleton, {}, nullptr, posed_params());
         RigState state;
         state.resize(rig);
         std::vector<glm::vec3> posed(scene.mesh.vertex_count());
@@ -283,9 +288,7 @@ TEST(PosedDeformation, NoCharactersSkinCollapsesTearsOrFlips) {
             const auto [twisted, twist] = most_twisted_limb_joint(rig, state, skin);
             std::cout << "  the most twisted limb joint: " << twisted << ", " << twist << " degrees\n";
             EXPECT_LT(twist, kMostTwist) << p.name << ": " << twisted;
-            const auto today = kNotWithinYet.find(ch.name + ", " + p.name);
-            if (today == kNotWithinYet.end()) EXPECT_LE(double(d.bad()), bound) << p.name;
-            else EXPECT_LE(double(d.bad()), 1.1 * today->second) << p.name << ": worse than today";
+            EXPECT_LE(double(d.bad()), bound) << p.name;
         }
     }
 }
