@@ -49,7 +49,8 @@ struct GltfSkin {
     std::vector<GltfClip> clips;          // every animation
 };
 
-// The first skin of the file (with the weights of the skins over the same joints). Throws InputError(path, problem) when unreadable or without a skin.
+// The first skin of the file (with the weights of the skins over the same joints). Throws
+// InputError(path, problem) when unreadable or without a skin.
 GltfSkin read_gltf_skin(const std::string& path);
 
 // World matrices per joint from the node transforms (`pose`, e.g. a clip's) and the parents.

@@ -1,5 +1,6 @@
 #include "core/skin/rigid_pieces.h"
 
+#include <algorithm>
 #include <map>
 
 namespace rs {
@@ -20,10 +21,12 @@ std::vector<RigidPiece> make_pieces_rigid(SkinWeights& weights, std::span<const 
     }
     std::vector<int> bone_of(size_t(piece_count), -1);
     for (int p = 0; p < piece_count; ++p) {
-        RigidPiece best{p, -1, 0.0f};
-        for (const auto& [bone, m] : mass[size_t(p)])  // ascending bone: ties go to the first
-            if (total[size_t(p)] > 0.0 && float(m / total[size_t(p)]) > best.share) best.bone = bone, best.share = float(m / total[size_t(p)]);
-        if (best.bone >= 0 && best.share >= share) bone_of[size_t(p)] = best.bone, out.push_back(best);
+        const auto& m = mass[size_t(p)];  // non-empty only with weight, so total > 0
+        if (m.empty()) continue;
+        // Ascending bones with a strict comparison: a tie goes to the first.
+        const auto top = std::max_element(m.begin(), m.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+        const RigidPiece piece{p, top->first, float(top->second / total[size_t(p)])};
+        if (piece.share >= share) bone_of[size_t(p)] = piece.bone, out.push_back(piece);
     }
     for (size_t v = 0; v < piece_of_vertex.size(); ++v) {
         const int p = piece_of_vertex[v];
